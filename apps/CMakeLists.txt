@@ -1,0 +1,16 @@
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The command line. Subcommands live in one file each (command_<name>.cpp).
+add_executable(exoservo
+  src/main.cpp
+  src/command_fk.cpp
+  src/command_model.cpp
+  src/config_paths.cpp
+  src/parse.cpp)
+target_link_libraries(exoservo PRIVATE exoservo::kinematics CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(exoservo PRIVATE
+  EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+exoservo_warnings(exoservo)
+install(TARGETS exoservo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

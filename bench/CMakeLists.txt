@@ -1,0 +1,14 @@
+find_package(benchmark REQUIRED)
+
+add_executable(bench_kinematics kinematics_bench.cpp)
+target_link_libraries(bench_kinematics PRIVATE exoservo::kinematics exoservo_test_support benchmark::benchmark)
+target_compile_definitions(bench_kinematics PRIVATE EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+exoservo_warnings(bench_kinematics)
+
+# Smoke run in the test suite: the benchmark must build and run. Timing goals are read from a full
+# run (see README), never asserted in a test: these machines are shared and noisy.
+if(EXOSERVO_BUILD_TESTS)
+  add_test(NAME bench.kinematics_runs
+           COMMAND bench_kinematics --benchmark_min_time=0.01 --benchmark_filter=Tick)
+endif()

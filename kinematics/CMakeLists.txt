@@ -1,0 +1,12 @@
+exoservo_add_module(kinematics
+  SOURCES
+    src/anthropometrics.cpp
+    src/dynamics.cpp
+    src/forward_kinematics.cpp
+    src/jacobian.cpp
+    src/pseudo_inverse.cpp
+    src/regressor.cpp
+    src/robot_file.cpp
+    src/robot_model.cpp
+    src/tick_evaluation.cpp
+  PUBLIC_DEPS exoservo::core)

@@ -1,0 +1,28 @@
+// Forward kinematics of the modified DH chain into a caller-owned workspace. Everything else
+// (Jacobians, regressor, dynamics) reads the frames computed here, so one FK pass per tick serves
+// all of them. Real-time safe: noexcept, no allocation.
+#pragma once
+
+#include <array>
+
+#include "exoservo/kinematics/robot_model.hpp"
+
+namespace exoservo::kinematics {
+
+/// Frames of the chain at one configuration. Arrays are indexed by joint number minus one:
+/// element i describes frame i+1 of Table 1 (frame 0 is the base).
+struct Frames {
+  std::array<Matrix3, kDof> R_parent;  ///< R_{i-1,i}: orientation of frame i in frame i-1
+  std::array<Vector3, kDof> p_parent;  ///< origin of frame i in frame i-1 (fixed in frame i-1)
+  std::array<Matrix3, kDof> R_base;    ///< R_{0,i}
+  std::array<Vector3, kDof> o_base;    ///< origin of frame i in the base frame
+  Isometry3 T_base_tool = Isometry3::Identity();
+};
+
+/// Fills `frames` for configuration q (rad).
+void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frames) noexcept;
+
+/// Pose of frame `link` (0 = base, 1..7) in the base frame.
+Isometry3 frame_pose(const Frames& frames, int link) noexcept;
+
+}  // namespace exoservo::kinematics

@@ -1,0 +1,56 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# exoservo_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, its cases registered with
+# CTest one by one (gtest_discover_tests).
+function(exoservo_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  exoservo_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+exoservo_add_test(core_test
+  SOURCES core/clock_test.cpp core/config_node_test.cpp core/error_test.cpp
+  LIBS exoservo::core)
+
+exoservo_add_test(kinematics_test
+  SOURCES
+    kinematics/anthropometrics_test.cpp
+    kinematics/dynamics_test.cpp
+    kinematics/jacobian_test.cpp
+    kinematics/kdl_crosscheck_test.cpp
+    kinematics/pseudo_inverse_test.cpp
+    kinematics/regressor_test.cpp
+    kinematics/robot_file_test.cpp
+    kinematics/robot_model_test.cpp
+  LIBS exoservo::kinematics exoservo_test_support)
+
+# The real-time test owns the process's malloc (support/alloc_counter.cpp), so it is its own binary.
+if(EXOSERVO_SANITIZERS)
+  set(alloc_counter support/alloc_counter_unavailable.cpp)
+else()
+  set(alloc_counter support/alloc_counter.cpp)
+endif()
+exoservo_add_test(realtime_test
+  SOURCES kinematics/realtime_test.cpp ${alloc_counter}
+  LIBS exoservo::kinematics exoservo_test_support)
+
+find_package(nlohmann_json 3 REQUIRED)
+exoservo_add_test(cli_test
+  SOURCES apps/cli_test.cpp
+  LIBS exoservo::kinematics exoservo_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+add_dependencies(cli_test exoservo)
+
+# find_package(exoservo) from an installed tree, by a project that is not this one.
+add_test(NAME install.consumer_project_links_kinematics
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+set_tests_properties(install.consumer_project_links_kinematics PROPERTIES TIMEOUT 600)

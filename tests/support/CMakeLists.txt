@@ -1,0 +1,8 @@
+# Shared by the tests and the benchmarks: Orocos KDL as an independent reference implementation
+# of the same chain (used only here), and random-state helpers.
+find_package(orocos_kdl REQUIRED)
+add_library(exoservo_test_support STATIC kdl_reference.cpp)
+target_include_directories(exoservo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(exoservo_test_support SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(exoservo_test_support PUBLIC exoservo::kinematics ${orocos_kdl_LIBRARIES})
+exoservo_warnings(exoservo_test_support)
