@@ -9,7 +9,9 @@ function(exoservo_warnings target)
   if(EXOSERVO_SANITIZERS)
     target_compile_options(${target} PRIVATE -fsanitize=${EXOSERVO_SANITIZERS} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)
-    target_link_options(${target} PRIVATE -fsanitize=${EXOSERVO_SANITIZERS})
+    # PUBLIC: an instrumented static library needs the sanitizer runtime wherever it is linked,
+    # including a downstream project using the installed package.
+    target_link_options(${target} PUBLIC -fsanitize=${EXOSERVO_SANITIZERS})
   endif()
 endfunction()
 

@@ -1,6 +1,6 @@
 // exoservo fk --q-deg q1,...,q7 [--robot FILE] [--json]: tool pose, Jacobian and gravity torque.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -23,7 +23,7 @@ Command add_fk_command(CLI::App& app);
 
 /// Process exit codes.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;    ///< something went wrong inside exoservo
-inline constexpr int kExitBadInput = 2;   ///< bad arguments or input files
+inline constexpr int kExitFailure = 1;   ///< something went wrong inside exoservo
+inline constexpr int kExitBadInput = 2;  ///< bad arguments or input files
 
 }  // namespace exoservo::apps

@@ -1,7 +1,7 @@
 // exoservo: the command line. Parses arguments, runs the chosen subcommand, maps errors to exit
 // codes (2: bad input, 1: internal failure) with a one-line message on stderr.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <string>

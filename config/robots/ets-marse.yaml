@@ -49,8 +49,8 @@ joints:
     motion: shoulder internal/external rotation
     dh: {alpha_deg: 90, a_m: 0, d_m: d_e, theta_offset_deg: 0}
     workspace_deg: [-85, 75]
-    max_velocity_deg_s: 200
-    max_torque_nm: 10
+    max_velocity_deg_s: 160
+    max_torque_nm: 15
     link: {mass_kg: 0, com_m: [0, 0, 0], inertia_kgm2: [0, 0, 0, 0, 0, 0]}
   - name: elbow
     motion: elbow flexion/extension

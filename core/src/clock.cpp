@@ -22,8 +22,8 @@ double SteadyClock::now() const noexcept {
 }
 
 void SteadyClock::sleep_until(double t) const {
-  const auto deadline = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(t));
+  const auto deadline =
+      start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t));
   std::this_thread::sleep_until(deadline);
 }
 

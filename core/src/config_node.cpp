@@ -39,8 +39,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& source_
   try {
     state->node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
-                      "not valid YAML: " + e.msg);
+    throw ConfigError(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "not valid YAML: " + e.msg);
   }
   if (!state->node || state->node.IsNull()) {
     throw ConfigError(source_name, 0, "", "", "the file is empty");
@@ -119,8 +118,7 @@ void ConfigNode::allow_only(std::initializer_list<std::string_view> allowed) con
       for (std::string_view a : allowed) {
         list += (list.empty() ? "" : ", ") + std::string(a);
       }
-      throw ConfigError(file(), at_line, join_key(state_->key, name), "",
-                        "unknown key (allowed here: " + list + ")");
+      throw ConfigError(file(), at_line, join_key(state_->key, name), "", "unknown key (allowed here: " + list + ")");
     }
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
       throw ConfigError(file(), at_line, join_key(state_->key, name), "", "duplicate key");

@@ -5,8 +5,8 @@
 namespace exoservo {
 namespace {
 
-std::string format_config_message(const std::string& file, int line, const std::string& key,
-                                  const std::string& value, const std::string& problem) {
+std::string format_config_message(const std::string& file, int line, const std::string& key, const std::string& value,
+                                  const std::string& problem) {
   std::string message = file;
   if (line > 0) {
     message += ":" + std::to_string(line);
@@ -24,8 +24,7 @@ std::string format_config_message(const std::string& file, int line, const std::
 
 }  // namespace
 
-ConfigError::ConfigError(std::string file, int line, std::string key, std::string value,
-                         const std::string& problem)
+ConfigError::ConfigError(std::string file, int line, std::string key, std::string value, const std::string& problem)
     : Error(format_config_message(file, line, key, value, problem)),
       file_(std::move(file)),
       line_(line),

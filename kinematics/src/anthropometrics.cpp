@@ -9,10 +9,10 @@ namespace exoservo::kinematics {
 namespace {
 
 struct SegmentRatios {
-  double length_per_height;  // Drillis & Contini (1966), Winter (2009) Fig. 4.1
-  double mass_fraction;      // Dempster (1955), Winter (2009) Table 4.1
-  double com_fraction;       // from the proximal end, Winter (2009) Table 4.1
-  double gyration_fraction;  // about the centre of mass, Winter (2009) Table 4.1
+  double length_per_height;    // Drillis & Contini (1966), Winter (2009) Fig. 4.1
+  double mass_fraction;        // Dempster (1955), Winter (2009) Table 4.1
+  double com_fraction;         // from the proximal end, Winter (2009) Table 4.1
+  double gyration_fraction;    // about the centre of mass, Winter (2009) Table 4.1
   double axial_to_transverse;  // de Leva (1996) Table 4 (males): r_long / mean(r_sag, r_trans)
 };
 

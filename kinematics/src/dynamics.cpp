@@ -9,8 +9,8 @@ const Vector3 kZ = Vector3::UnitZ();
 
 // Recursive Newton–Euler in link frames (Craig 1989, eqs. 6.45–6.53). `base_acceleration` is the
 // fictitious acceleration of frame 0 that stands for gravity, v̇_0 = −g (zero to leave gravity out).
-Vector7 newton_euler(const RobotModel& model, const Frames& frames, const Vector7& dq,
-                     const Vector7& ddq, const Vector3& base_acceleration) noexcept {
+Vector7 newton_euler(const RobotModel& model, const Frames& frames, const Vector7& dq, const Vector7& ddq,
+                     const Vector3& base_acceleration) noexcept {
   std::array<Vector3, kDof> force;   // F_i = m_i v̇_Ci
   std::array<Vector3, kDof> moment;  // N_i = I_i ω̇_i + ω_i × I_i ω_i
   Vector3 omega = Vector3::Zero();
@@ -62,8 +62,8 @@ Matrix7 mass_matrix(const RobotModel& model, const Frames& frames) noexcept {
     const RigidBody& body = model.joints[k].link;
     m[k] = body.mass;
     h[k] = body.mass * body.com;
-    I_o[k] = body.inertia +
-             body.mass * (body.com.squaredNorm() * Matrix3::Identity() - body.com * body.com.transpose());
+    I_o[k] =
+        body.inertia + body.mass * (body.com.squaredNorm() * Matrix3::Identity() - body.com * body.com.transpose());
   }
   for (int i = kDof - 1; i >= 1; --i) {
     // Move composite i into its parent's frame: r' = R r + p, so
@@ -74,8 +74,7 @@ Matrix7 mass_matrix(const RobotModel& model, const Frames& frames) noexcept {
     const Vector3 h_rot = R * h[k];
     m[k - 1] += m[k];
     h[k - 1] += h_rot + m[k] * p;
-    I_o[k - 1] += R * I_o[k] * R.transpose() +
-                  m[k] * (p.squaredNorm() * Matrix3::Identity() - p * p.transpose()) +
+    I_o[k - 1] += R * I_o[k] * R.transpose() + m[k] * (p.squaredNorm() * Matrix3::Identity() - p * p.transpose()) +
                   2.0 * p.dot(h_rot) * Matrix3::Identity() - (h_rot * p.transpose() + p * h_rot.transpose());
   }
   Matrix7 M;
@@ -119,9 +118,7 @@ Matrix7 coriolis_matrix(const RobotModel& model, const Frames& frames, const Vec
   // b(v) = C(q, v) v = Σ_jk Γ_ijk v_j v_k is a quadratic form whose Christoffel symbols Γ_ijk are
   // symmetric in (j, k). Polarisation recovers the bilinear form, and with it the Christoffel
   // Coriolis matrix: C_ij = Σ_k Γ_ijk q̇_k = ½ [b(e_j + q̇) − b(e_j) − b(q̇)]_i.
-  const auto b = [&](const Vector7& v) {
-    return newton_euler(model, frames, v, Vector7::Zero(), Vector3::Zero());
-  };
+  const auto b = [&](const Vector7& v) { return newton_euler(model, frames, v, Vector7::Zero(), Vector3::Zero()); };
   const Vector7 b_dq = b(dq);
   Matrix7 C;
   for (int j = 0; j < kDof; ++j) {

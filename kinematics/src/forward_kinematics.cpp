@@ -17,9 +17,11 @@ void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frame
     const double ct = std::cos(theta);
     const double st = std::sin(theta);
     Matrix3& Rl = frames.R_parent[k];
-    Rl << ct, -st, 0.0,
-          st * ca, ct * ca, -sa,
-          st * sa, ct * sa, ca;
+    // clang-format off
+    Rl << ct,      -st,      0.0,
+          st * ca,  ct * ca, -sa,
+          st * sa,  ct * sa,  ca;
+    // clang-format on
     frames.p_parent[k] = Vector3(dh.a, -sa * dh.d, ca * dh.d);
     o += R * frames.p_parent[k];
     R = R * Rl;

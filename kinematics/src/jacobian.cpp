@@ -18,8 +18,7 @@ Matrix67 jacobian_at(const Frames& frames, int link, const Vector3& p) noexcept 
 // d/dt [z_j × (p − o_j); z_j] = [ż_j × (p − o_j) + z_j × (ṗ − ȯ_j); ż_j] with ż_j = ω_j × z_j.
 // ω_j, ȯ_j follow outward: the origin of frame j is fixed in frame j−1, so
 // ȯ_j = ȯ_{j−1} + ω_{j−1} × (o_j − o_{j−1}) and ω_j = ω_{j−1} + z_j q̇_j.
-Matrix67 jacobian_derivative_at(const Frames& frames, int link, const Vector3& p,
-                                const Vector7& dq) noexcept {
+Matrix67 jacobian_derivative_at(const Frames& frames, int link, const Vector3& p, const Vector7& dq) noexcept {
   Matrix67 J_dot = Matrix67::Zero();
   Vector3 omega = Vector3::Zero();
   Vector3 v_origin = Vector3::Zero();
@@ -70,8 +69,7 @@ Matrix67 tool_jacobian_derivative(const Frames& frames, const Vector7& dq) noexc
   return jacobian_derivative_at(frames, kDof, frames.T_base_tool.translation(), dq);
 }
 
-Matrix67 point_jacobian_derivative(const Frames& frames, int link, const Vector3& p_link,
-                                   const Vector7& dq) noexcept {
+Matrix67 point_jacobian_derivative(const Frames& frames, int link, const Vector3& p_link, const Vector7& dq) noexcept {
   if (!valid_link(link)) {
     return Matrix67::Constant(std::numeric_limits<double>::quiet_NaN());
   }

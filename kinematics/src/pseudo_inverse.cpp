@@ -5,8 +5,8 @@
 namespace exoservo::kinematics {
 
 template <int Rows>
-void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J,
-                           const DampingPolicy& policy, PseudoInverse<Rows>& out) noexcept {
+void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J, const DampingPolicy& policy,
+                           PseudoInverse<Rows>& out) noexcept {
   using Square = Eigen::Matrix<double, Rows, Rows>;
   const Square JJt = J * J.transpose();
 
@@ -30,9 +30,9 @@ void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J,
   out.J_pinv = llt.solve(J).transpose();
 }
 
-template void damped_pseudo_inverse<3>(const Eigen::Matrix<double, 3, core::kDof>&,
-                                       const DampingPolicy&, PseudoInverse<3>&) noexcept;
-template void damped_pseudo_inverse<6>(const Eigen::Matrix<double, 6, core::kDof>&,
-                                       const DampingPolicy&, PseudoInverse<6>&) noexcept;
+template void damped_pseudo_inverse<3>(const Eigen::Matrix<double, 3, core::kDof>&, const DampingPolicy&,
+                                       PseudoInverse<3>&) noexcept;
+template void damped_pseudo_inverse<6>(const Eigen::Matrix<double, 6, core::kDof>&, const DampingPolicy&,
+                                       PseudoInverse<6>&) noexcept;
 
 }  // namespace exoservo::kinematics

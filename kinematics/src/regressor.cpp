@@ -11,8 +11,7 @@ constexpr std::size_t kLastIndex = kDof - 1;
 
 Vector5 kinematic_parameters(const RobotModel& model) noexcept {
   Vector5 gamma;
-  gamma << model.joints[kUpperArmIndex].dh.d, model.joints[kForearmIndex].dh.d,
-      model.T_link7_tool.translation();
+  gamma << model.joints[kUpperArmIndex].dh.d, model.joints[kForearmIndex].dh.d, model.T_link7_tool.translation();
   return gamma;
 }
 

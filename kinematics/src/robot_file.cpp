@@ -60,9 +60,11 @@ Matrix3 read_inertia(const ConfigNode& node) {
     node[i].as_double_in(-10.0, 10.0);
   }
   Matrix3 inertia;
+  // clang-format off
   inertia << v[0], v[3], v[4],
              v[3], v[1], v[5],
              v[4], v[5], v[2];
+  // clang-format on
   const Eigen::SelfAdjointEigenSolver<Matrix3> eig(inertia, Eigen::EigenvaluesOnly);
   const Vector3 p = eig.eigenvalues();
   const double tol = 1e-12 * std::max(1.0, p.cwiseAbs().maxCoeff());
@@ -162,8 +164,6 @@ RobotModel parse_robot_model(const ConfigNode& root) {
   return model;
 }
 
-RobotModel load_robot_model(const std::string& path) {
-  return parse_robot_model(core::ConfigNode::load_file(path));
-}
+RobotModel load_robot_model(const std::string& path) { return parse_robot_model(core::ConfigNode::load_file(path)); }
 
 }  // namespace exoservo::kinematics

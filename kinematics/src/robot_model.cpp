@@ -24,8 +24,7 @@ bool physically_consistent(const Matrix3& inertia) {
   const Eigen::SelfAdjointEigenSolver<Matrix3> eig(inertia, Eigen::EigenvaluesOnly);
   const Vector3 p = eig.eigenvalues();
   const double tol = 1e-12 * std::max(1.0, p.cwiseAbs().maxCoeff());
-  return p.minCoeff() >= -tol && p[0] <= p[1] + p[2] + tol && p[1] <= p[0] + p[2] + tol &&
-         p[2] <= p[0] + p[1] + tol;
+  return p.minCoeff() >= -tol && p[0] <= p[1] + p[2] + tol && p[1] <= p[0] + p[2] + tol && p[2] <= p[0] + p[1] + tol;
 }
 
 }  // namespace
@@ -84,8 +83,7 @@ RigidBody combine(const RigidBody& a, const RigidBody& b) {
 
 RobotModel with_attached_body(const RobotModel& model, int link, const RigidBody& body) {
   if (link < 1 || link > kDof) {
-    throw InputError("with_attached_body: link must be 1.." + std::to_string(kDof) + ", got " +
-                     std::to_string(link));
+    throw InputError("with_attached_body: link must be 1.." + std::to_string(kDof) + ", got " + std::to_string(link));
   }
   if (!(body.mass >= 0.0) || !body.com.allFinite() || !physically_consistent(body.inertia)) {
     throw InputError("with_attached_body: the body's mass, centre of mass or inertia is not physical");

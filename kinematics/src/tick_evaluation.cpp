@@ -2,8 +2,8 @@
 
 namespace exoservo::kinematics {
 
-void evaluate_tick(const RobotModel& model, const Vector7& q, const Vector7& dq,
-                   const DampingPolicy& policy, TickEvaluation& out) noexcept {
+void evaluate_tick(const RobotModel& model, const Vector7& q, const Vector7& dq, const DampingPolicy& policy,
+                   TickEvaluation& out) noexcept {
   forward_kinematics(model, q, out.frames);
   out.M = mass_matrix(model, out.frames);
   out.coriolis = coriolis_torque(model, out.frames, dq);

@@ -110,13 +110,13 @@ TEST(Cli, FkRejectsBadInputWithExitCodeTwo) {
     const char* args;
     const char* message;
   };
-  for (const Case& c : {Case{"fk --q-deg 0,90,0,90,0,0", "expected 7 joint angles"},
-                        Case{"fk --q-deg 0,90,0,abc,0,0,0", "item 4 'abc' is not a finite number"},
-                        Case{"fk --q-deg 0,90,0,130,0,0,0", "joint 4 (elbow) = 130° is outside the workspace [0°, 120°]"},
-                        Case{"fk --q-deg 0,90,,90,0,0,0", "item 3 is empty"},
-                        Case{"fk --q-deg 0,90,0,nan,0,0,0", "not a finite number"},
-                        Case{"fk", "--q-deg is required"},
-                        Case{"fk --q-deg 0,0,0,0,0,0,0 --robot /nonexistent.yaml", "no file named '/nonexistent.yaml'"}}) {
+  for (const Case& c :
+       {Case{"fk --q-deg 0,90,0,90,0,0", "expected 7 joint angles"},
+        Case{"fk --q-deg 0,90,0,abc,0,0,0", "item 4 'abc' is not a finite number"},
+        Case{"fk --q-deg 0,90,0,130,0,0,0", "joint 4 (elbow) = 130° is outside the workspace [0°, 120°]"},
+        Case{"fk --q-deg 0,90,,90,0,0,0", "item 3 is empty"},
+        Case{"fk --q-deg 0,90,0,nan,0,0,0", "not a finite number"}, Case{"fk", "--q-deg is required"},
+        Case{"fk --q-deg 0,0,0,0,0,0,0 --robot /nonexistent.yaml", "no file named '/nonexistent.yaml'"}}) {
     const CliRun r = run(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;

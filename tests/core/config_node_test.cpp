@@ -58,8 +58,7 @@ TEST(ConfigNode, MissingKeyNamesThePath) {
 
 TEST(ConfigNode, UnknownKeyIsRejectedWithTheAllowedOnes) {
   const ConfigNode root = ConfigNode::parse(kDoc, "demo.yaml");
-  const std::string message =
-      config_error([&] { root.allow_only({"name", "gain", "count", "flag", "list"}); });
+  const std::string message = config_error([&] { root.allow_only({"name", "gain", "count", "flag", "list"}); });
   EXPECT_EQ(message, "demo.yaml:6: nested: unknown key (allowed here: name, gain, count, flag, list)");
 }
 

@@ -59,7 +59,8 @@ TEST_P(Dynamics, MassMatrixDerivativeMinusTwiceCoriolisIsSkewSymmetric) {
   for (int trial = 0; trial < 20; ++trial) {
     const Vector7 q = rnd_.configuration(model_);
     const Vector7 dq = rnd_.vector(2.0);
-    const Matrix7 M_dot = (mass_matrix(model_, frames_at(q + h * dq)) - mass_matrix(model_, frames_at(q - h * dq))) / (2 * h);
+    const Matrix7 M_dot =
+        (mass_matrix(model_, frames_at(q + h * dq)) - mass_matrix(model_, frames_at(q - h * dq))) / (2 * h);
     const Matrix7 N = M_dot - 2.0 * coriolis_matrix(model_, frames_at(q), dq);
     EXPECT_LT((N + N.transpose()).norm(), 1e-8);
     // A fixture that could not fail: make sure N is not trivially zero.
@@ -74,7 +75,8 @@ TEST_P(Dynamics, GravityIsTheGradientOfPotentialEnergy) {
     const Vector7 G = gravity_torque(model_, frames_at(q));
     for (int j = 0; j < kDof; ++j) {
       const Vector7 e = Vector7::Unit(j) * h;
-      const double dU = (potential_energy(model_, frames_at(q + e)) - potential_energy(model_, frames_at(q - e))) / (2 * h);
+      const double dU =
+          (potential_energy(model_, frames_at(q + e)) - potential_energy(model_, frames_at(q - e))) / (2 * h);
       EXPECT_NEAR(G[j], dU, 1e-7) << "joint " << j + 1;
     }
   }

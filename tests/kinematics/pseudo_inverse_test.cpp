@@ -94,9 +94,10 @@ TEST(PseudoInverse, DampingFadesOutContinuouslyAtTheThreshold) {
     PseudoInverse<3> out;
     const DampingPolicy policy{0.01, 0.05};
     damped_pseudo_inverse<3>(jacobian_at(model, q).topRows<3>(), policy, out);
-    EXPECT_NEAR(out.damping, out.manipulability < policy.manipulability_threshold
-                                 ? policy.max_damping * (1.0 - out.manipulability / policy.manipulability_threshold)
-                                 : 0.0,
+    EXPECT_NEAR(out.damping,
+                out.manipulability < policy.manipulability_threshold
+                    ? policy.max_damping * (1.0 - out.manipulability / policy.manipulability_threshold)
+                    : 0.0,
                 1e-15);
     if (out.manipulability > previous_w) {
       EXPECT_LE(out.damping, previous_lambda + 1e-15);  // more dexterous, less damping

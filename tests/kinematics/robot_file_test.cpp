@@ -97,14 +97,14 @@ TEST(RobotFile, UnknownTopLevelKeyIsRejected) {
 TEST(RobotFile, MissingFieldIsRejected) {
   const Mutation m = mutate("    max_torque_nm: 15\n", "", "missing_field");
   const ConfigError e = load_error(m.path);
-  EXPECT_EQ(e.key(), "joints[3].max_torque_nm");
+  EXPECT_EQ(e.key(), "joints[2].max_torque_nm");
   EXPECT_NE(std::string(e.what()).find("missing key"), std::string::npos);
   EXPECT_GT(e.line(), 0);
 }
 
 TEST(RobotFile, WrongTypeIsRejected) {
   const Mutation m = mutate("max_torque_nm: 15", "max_torque_nm: fifteen", "wrong_type");
-  expect_error(load_error(m.path), m, 0, "joints[3].max_torque_nm", "fifteen", "expected a number");
+  expect_error(load_error(m.path), m, 0, "joints[2].max_torque_nm", "fifteen", "expected a number");
 }
 
 TEST(RobotFile, ValueOutOfRangeIsRejected) {

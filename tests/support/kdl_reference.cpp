@@ -19,9 +19,8 @@ KDL::Chain build_chain(const kinematics::RobotModel& model) {
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
                                   KDL::Frame(KDL::Rotation::RotX(j.dh.alpha), KDL::Vector(j.dh.a, 0.0, 0.0))));
     const auto& I = j.link.inertia;
-    const KDL::RigidBodyInertia inertia(
-        j.link.mass, KDL::Vector(j.link.com.x(), j.link.com.y(), j.link.com.z()),
-        KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+    const KDL::RigidBodyInertia inertia(j.link.mass, KDL::Vector(j.link.com.x(), j.link.com.y(), j.link.com.z()),
+                                        KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
     // KDL's Segment stores f_tip relative to the joint at zero (joint.pose(0)⁻¹ · f_tip), which
     // would cancel the offset; handing it RotZ(offset) · TransZ(d) keeps RotZ(q + offset) TransZ(d).
     const KDL::Joint joint(KDL::Joint::RotZ, 1.0, j.dh.theta_offset);

@@ -42,7 +42,7 @@ class ConfigNode {
 
   // --- scalars ---
   bool is_scalar() const;
-  double as_double() const;  ///< a finite number
+  double as_double() const;                         ///< a finite number
   double as_double_in(double lo, double hi) const;  ///< finite and within [lo, hi]
   int as_int_in(int lo, int hi) const;
   bool as_bool() const;

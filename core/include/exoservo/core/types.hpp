@@ -25,10 +25,10 @@ using Quaternion = Eigen::Quaterniond;
 
 /// What the robot driver (or the simulated plant) reports each tick. Units: s, rad, rad/s, N·m.
 struct RobotState {
-  double t = 0.0;                    ///< time of the sample on the loop's clock, s
-  Vector7 q = Vector7::Zero();       ///< joint positions, rad
-  Vector7 dq = Vector7::Zero();      ///< joint velocities, rad/s
-  Vector7 tau = Vector7::Zero();     ///< torque applied in the last tick, N·m
+  double t = 0.0;                 ///< time of the sample on the loop's clock, s
+  Vector7 q = Vector7::Zero();    ///< joint positions, rad
+  Vector7 dq = Vector7::Zero();   ///< joint velocities, rad/s
+  Vector7 tau = Vector7::Zero();  ///< torque applied in the last tick, N·m
 };
 
 /// Degrees ↔ radians at the edges (config keys ending in _deg, printed tables).

@@ -16,11 +16,11 @@
 namespace exoservo::kinematics {
 
 struct SegmentParameters {
-  double mass = 0.0;                ///< kg
-  double length = 0.0;              ///< proximal to distal joint (hand: wrist to knuckle III), m
-  double com_from_proximal = 0.0;   ///< m, along the segment's long axis
-  double gyration_transverse = 0.0; ///< radius of gyration about the centre of mass, m
-  double gyration_axial = 0.0;      ///< radius of gyration about the long axis, m
+  double mass = 0.0;                 ///< kg
+  double length = 0.0;               ///< proximal to distal joint (hand: wrist to knuckle III), m
+  double com_from_proximal = 0.0;    ///< m, along the segment's long axis
+  double gyration_transverse = 0.0;  ///< radius of gyration about the centre of mass, m
+  double gyration_axial = 0.0;       ///< radius of gyration about the long axis, m
 };
 
 struct ArmSegments {

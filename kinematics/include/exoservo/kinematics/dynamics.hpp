@@ -20,12 +20,10 @@ Vector7 coriolis_torque(const RobotModel& model, const Frames& frames, const Vec
 Vector7 gravity_torque(const RobotModel& model, const Frames& frames) noexcept;
 
 /// τ = M q̈ + C q̇ + G by recursive Newton–Euler.
-Vector7 inverse_dynamics(const RobotModel& model, const Frames& frames, const Vector7& dq,
-                         const Vector7& ddq) noexcept;
+Vector7 inverse_dynamics(const RobotModel& model, const Frames& frames, const Vector7& dq, const Vector7& ddq) noexcept;
 
 /// q̈ = M⁻¹ (τ − C q̇ − G).
-Vector7 forward_dynamics(const RobotModel& model, const Frames& frames, const Vector7& dq,
-                         const Vector7& tau) noexcept;
+Vector7 forward_dynamics(const RobotModel& model, const Frames& frames, const Vector7& dq, const Vector7& tau) noexcept;
 
 /// The Coriolis matrix built from the Christoffel symbols of M, so that Ṁ − 2C is skew-symmetric.
 /// Not for the tick (15 Newton–Euler passes): the controllers need only C q̇.

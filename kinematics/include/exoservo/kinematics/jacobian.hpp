@@ -20,7 +20,6 @@ Matrix67 point_jacobian(const Frames& frames, int link, const Vector3& p_link) n
 Matrix67 tool_jacobian_derivative(const Frames& frames, const Vector7& dq) noexcept;
 
 /// J̇(q, q̇) of a point rigidly attached to frame `link` (1..7).
-Matrix67 point_jacobian_derivative(const Frames& frames, int link, const Vector3& p_link,
-                                   const Vector7& dq) noexcept;
+Matrix67 point_jacobian_derivative(const Frames& frames, int link, const Vector3& p_link, const Vector7& dq) noexcept;
 
 }  // namespace exoservo::kinematics

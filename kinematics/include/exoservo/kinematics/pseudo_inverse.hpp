@@ -26,12 +26,12 @@ struct PseudoInverse {
 
 /// Real-time safe (noexcept, no allocation). Rows is 3 (position task) or 6 (pose task).
 template <int Rows>
-void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J,
-                           const DampingPolicy& policy, PseudoInverse<Rows>& out) noexcept;
+void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J, const DampingPolicy& policy,
+                           PseudoInverse<Rows>& out) noexcept;
 
-extern template void damped_pseudo_inverse<3>(const Eigen::Matrix<double, 3, core::kDof>&,
-                                              const DampingPolicy&, PseudoInverse<3>&) noexcept;
-extern template void damped_pseudo_inverse<6>(const Eigen::Matrix<double, 6, core::kDof>&,
-                                              const DampingPolicy&, PseudoInverse<6>&) noexcept;
+extern template void damped_pseudo_inverse<3>(const Eigen::Matrix<double, 3, core::kDof>&, const DampingPolicy&,
+                                              PseudoInverse<3>&) noexcept;
+extern template void damped_pseudo_inverse<6>(const Eigen::Matrix<double, 6, core::kDof>&, const DampingPolicy&,
+                                              PseudoInverse<6>&) noexcept;
 
 }  // namespace exoservo::kinematics

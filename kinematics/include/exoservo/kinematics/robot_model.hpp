@@ -13,8 +13,8 @@
 
 namespace exoservo::kinematics {
 
-using core::kDof;
 using core::Isometry3;
+using core::kDof;
 using core::Matrix3;
 using core::Vector3;
 using core::Vector7;
@@ -30,9 +30,9 @@ struct DhRow {
 
 /// Inertial parameters of a rigid body, expressed in the frame of the link it belongs to.
 struct RigidBody {
-  double mass = 0.0;                      ///< kg
-  Vector3 com = Vector3::Zero();          ///< centre of mass in the link frame, m
-  Matrix3 inertia = Matrix3::Zero();      ///< inertia tensor about the centre of mass, link axes, kg·m²
+  double mass = 0.0;                  ///< kg
+  Vector3 com = Vector3::Zero();      ///< centre of mass in the link frame, m
+  Matrix3 inertia = Matrix3::Zero();  ///< inertia tensor about the centre of mass, link axes, kg·m²
 };
 
 /// Workspace and actuator limits of one joint.
@@ -44,16 +44,16 @@ struct JointLimits {
 };
 
 struct Joint {
-  std::string name;   ///< e.g. "shoulder_horizontal"
-  std::string motion; ///< therapist's words, e.g. "shoulder horizontal flexion/extension"
+  std::string name;    ///< e.g. "shoulder_horizontal"
+  std::string motion;  ///< therapist's words, e.g. "shoulder horizontal flexion/extension"
   DhRow dh;
   JointLimits limits;
-  RigidBody link;     ///< the link that joint i moves (frame i), including attached bodies
+  RigidBody link;  ///< the link that joint i moves (frame i), including attached bodies
 };
 
 struct RobotModel {
   std::string name;
-  std::string source;               ///< file it was loaded from, for messages ("" if built in code)
+  std::string source;  ///< file it was loaded from, for messages ("" if built in code)
   std::array<Joint, kDof> joints;
   Isometry3 T_link7_tool = Isometry3::Identity();  ///< tool (hand) frame in frame 7
   /// Gravity acceleration expressed in frame 0 (base), m/s². For the ETS-MARSE z0 points down.

@@ -18,7 +18,7 @@ struct TickEvaluation {
   PseudoInverse<6> J_pinv;
 };
 
-void evaluate_tick(const RobotModel& model, const Vector7& q, const Vector7& dq,
-                   const DampingPolicy& policy, TickEvaluation& out) noexcept;
+void evaluate_tick(const RobotModel& model, const Vector7& q, const Vector7& dq, const DampingPolicy& policy,
+                   TickEvaluation& out) noexcept;
 
 }  // namespace exoservo::kinematics
