@@ -24,6 +24,9 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(kinematics)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(report)
 add_subdirectory(apps)
 
 if(EXOSERVO_BUILD_TESTS OR EXOSERVO_BUILD_BENCHMARKS)

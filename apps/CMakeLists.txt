@@ -5,11 +5,18 @@ find_package(nlohmann_json 3 REQUIRED)
 # The command line. Subcommands live in one file each (command_<name>.cpp).
 add_executable(exoservo
   src/main.cpp
+  src/command_compare.cpp
   src/command_fk.cpp
+  src/command_lists.cpp
   src/command_model.cpp
+  src/command_sim.cpp
   src/config_paths.cpp
-  src/parse.cpp)
-target_link_libraries(exoservo PRIVATE exoservo::kinematics CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  src/parse.cpp
+  src/progress_bar.cpp
+  src/run_session.cpp
+  src/session_config.cpp)
+target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::report CLI11::CLI11 fmt::fmt
+                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(exoservo PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 exoservo_warnings(exoservo)

@@ -13,7 +13,7 @@ packages=(
   # vision
   libopencv-dev libvisp-dev libapriltag-dev libfreenect-dev
   # sim
-  libmujoco-dev
+  libmujoco-dev libqhull-dev  # mujoco's CMake target names /usr/include/libqhull_r
   # calibration
   libceres-dev
   # tests and benchmarks (Orocos KDL is a reference implementation, used only there)

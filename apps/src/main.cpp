@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("exoservo ") + exoservo::core::version());
   app.require_subcommand(0, 1);
 
-  const std::vector<Command> commands{add_model_command(app), add_fk_command(app)};
+  const std::vector<Command> commands{
+      add_sim_command(app),      add_compare_command(app), add_exercises_command(app), add_controllers_command(app),
+      add_subjects_command(app), add_model_command(app),   add_fk_command(app)};
 
   try {
     app.parse(argc, argv);

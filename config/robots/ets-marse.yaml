@@ -26,6 +26,8 @@ tool:
   translation_m: [0.075, 0.0, 0.0]
   rpy_deg: [0.0, 0.0, 0.0]
 
+# Armature: motor rotor inertia reflected through the harmonic drive, J_rotor × ratio²
+# (docs/model.md, "Reflected rotor inertia").
 # Limits: workspace from Table 2. Continuous torque = motor nominal torque × harmonic-drive ratio
 # × 0.75 efficiency; velocity = motor nominal speed / ratio (docs/model.md, "Actuator limits").
 joints:
@@ -35,6 +37,7 @@ joints:
     workspace_deg: [0, 140]
     max_velocity_deg_s: 120
     max_torque_nm: 40
+    armature_kgm2: 4.41
     link: {mass_kg: 3.475, com_m: [0, 0, -0.0466],
            inertia_kgm2: [0.009216, 0.009127, 0.006344, 0.0, 0.0, 0.000506]}
   - name: shoulder_vertical
@@ -43,6 +46,7 @@ joints:
     workspace_deg: [0, 140]
     max_velocity_deg_s: 120
     max_torque_nm: 40
+    armature_kgm2: 4.41
     link: {mass_kg: 3.737, com_m: [0, -0.1959, 0],
            inertia_kgm2: [0.022341, 0.007212, 0.022827, 0.002753, 0.0, 0.0]}
   - name: shoulder_rotation
@@ -51,6 +55,7 @@ joints:
     workspace_deg: [-85, 75]
     max_velocity_deg_s: 160
     max_torque_nm: 15
+    armature_kgm2: 0.463
     link: {mass_kg: 0, com_m: [0, 0, 0], inertia_kgm2: [0, 0, 0, 0, 0, 0]}
   - name: elbow
     motion: elbow flexion/extension
@@ -58,6 +63,7 @@ joints:
     workspace_deg: [0, 120]
     max_velocity_deg_s: 160
     max_torque_nm: 15
+    armature_kgm2: 0.463
     link: {mass_kg: 2.066, com_m: [0, -0.163, 0],
            inertia_kgm2: [0.013234, 0.002914, 0.013565, 0.001878, 0.0, 0.0]}
   - name: forearm
@@ -66,6 +72,7 @@ joints:
     workspace_deg: [-85, 85]
     max_velocity_deg_s: 240
     max_torque_nm: 6
+    armature_kgm2: 0.0925
     link: {mass_kg: 0, com_m: [0, 0, 0], inertia_kgm2: [0, 0, 0, 0, 0, 0]}
   - name: wrist_deviation
     motion: wrist ulnar/radial deviation
@@ -73,6 +80,7 @@ joints:
     workspace_deg: [-30, 20]
     max_velocity_deg_s: 240
     max_torque_nm: 4
+    armature_kgm2: 0.0379
     link: {mass_kg: 0.779, com_m: [0.121, 0, 0],
            inertia_kgm2: [0.000642, 0.001246, 0.001228, 0.0, 0.000107, 0.0]}
   - name: wrist_flexion
@@ -81,5 +89,6 @@ joints:
     workspace_deg: [-50, 60]
     max_velocity_deg_s: 240
     max_torque_nm: 4
+    armature_kgm2: 0.0379
     link: {mass_kg: 0.496, com_m: [0.0622, 0, 0],
            inertia_kgm2: [0.000403, 0.000612, 0.000605, 0.0, 0.000037, 0.0]}

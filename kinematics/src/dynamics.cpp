@@ -44,7 +44,7 @@ Vector7 newton_euler(const RobotModel& model, const Frames& frames, const Vector
     }
     n = moment[k] + n_child + com.cross(force[k]);
     f = f_child + force[k];
-    tau[i] = n.z();
+    tau[i] = n.z() + model.joints[k].armature * ddq[i];
   }
   return tau;
 }
@@ -83,7 +83,7 @@ Matrix7 mass_matrix(const RobotModel& model, const Frames& frames) noexcept {
     // Wrench that gives composite j a unit acceleration about z_j at rest: f = z × h, n = I_o z.
     Vector3 f = kZ.cross(h[k]);
     Vector3 n = I_o[k] * kZ;
-    M(j, j) = n.z();
+    M(j, j) = n.z() + model.joints[k].armature;
     for (int i = j; i >= 1; --i) {
       const auto c = static_cast<std::size_t>(i);
       f = frames.R_parent[c] * f;

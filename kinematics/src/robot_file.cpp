@@ -91,7 +91,8 @@ RigidBody read_link(const ConfigNode& node) {
 }
 
 Joint read_joint(const ConfigNode& node, const LengthTable& lengths) {
-  node.allow_only({"name", "motion", "dh", "workspace_deg", "max_velocity_deg_s", "max_torque_nm", "link"});
+  node.allow_only(
+      {"name", "motion", "dh", "workspace_deg", "max_velocity_deg_s", "max_torque_nm", "armature_kgm2", "link"});
   Joint joint;
   joint.name = node.at("name").as_string();
   if (joint.name.empty()) {
@@ -112,6 +113,7 @@ Joint read_joint(const ConfigNode& node, const LengthTable& lengths) {
   joint.limits.upper = deg_to_rad(upper);
   joint.limits.max_velocity = deg_to_rad(node.at("max_velocity_deg_s").as_double_in(1e-3, 1000.0));
   joint.limits.max_torque = node.at("max_torque_nm").as_double_in(1e-3, 500.0);
+  joint.armature = node.at("armature_kgm2").as_double_in(0.0, 50.0);
   joint.link = read_link(node.at("link"));
   return joint;
 }

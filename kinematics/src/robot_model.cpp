@@ -46,6 +46,9 @@ void validate(const RobotModel& model) {
     if (!(j.link.mass >= 0.0) || !std::isfinite(j.link.mass) || !j.link.com.allFinite()) {
       invalid(model, id + ": link mass must be ≥ 0 and the centre of mass finite");
     }
+    if (!(j.armature >= 0.0) || !std::isfinite(j.armature)) {
+      invalid(model, id + ": armature must be ≥ 0");
+    }
     if (!physically_consistent(j.link.inertia)) {
       invalid(model, id + ": link inertia is not a physical inertia tensor");
     }

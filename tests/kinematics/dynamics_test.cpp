@@ -103,6 +103,8 @@ TEST_P(Dynamics, KineticEnergyMatchesTheSumOverBodies) {
       const Matrix3 R = f.R_base[static_cast<std::size_t>(link - 1)];
       const Vector3 w = twist.tail<3>();
       energy += 0.5 * (b.mass * twist.head<3>().squaredNorm() + w.dot(R * b.inertia * R.transpose() * w));
+      const double rate = dq[link - 1];  // the rotor's share: ½ J_armature q̇²
+      energy += 0.5 * model_.joints[static_cast<std::size_t>(link - 1)].armature * rate * rate;
     }
     EXPECT_NEAR(kinetic_energy(model_, f, dq), energy, 1e-12);
   }

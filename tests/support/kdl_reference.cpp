@@ -23,7 +23,8 @@ KDL::Chain build_chain(const kinematics::RobotModel& model) {
                                         KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
     // KDL's Segment stores f_tip relative to the joint at zero (joint.pose(0)⁻¹ · f_tip), which
     // would cancel the offset; handing it RotZ(offset) · TransZ(d) keeps RotZ(q + offset) TransZ(d).
-    const KDL::Joint joint(KDL::Joint::RotZ, 1.0, j.dh.theta_offset);
+    // KDL::Joint's `inertia` argument is the rotor inertia: ChainDynParam adds it to M's diagonal.
+    const KDL::Joint joint(KDL::Joint::RotZ, 1.0, j.dh.theta_offset, j.armature);
     chain.addSegment(KDL::Segment(joint, joint.pose(0.0) * KDL::Frame(KDL::Vector(0.0, 0.0, j.dh.d)), inertia));
   }
   const auto& R = model.T_link7_tool.linear();

@@ -1,6 +1,7 @@
 // Rigid-body dynamics M(q) q̈ + C(q, q̇) q̇ + G(q) = τ (Brahmi et al. 2018 eq. (1) without
 // friction and disturbance; Rahman et al. eq. (1)). Recursive Newton–Euler (Craig 1989, §6.5) in
 // link frames for inverse dynamics, C q̇ and G; composite-rigid-body algorithm for M.
+// Each joint's reflected rotor inertia (Joint::armature) adds to the diagonal of M.
 // Call forward_kinematics first. Real-time safe unless noted.
 #pragma once
 

@@ -49,6 +49,9 @@ struct Joint {
   DhRow dh;
   JointLimits limits;
   RigidBody link;  ///< the link that joint i moves (frame i), including attached bodies
+  /// Motor rotor inertia reflected through the gear, J_rotor N², kg·m². It adds to M_ii only
+  /// (the rotor spins about its own axis at N q̇_i; gyroscopic coupling of the rotors is neglected).
+  double armature = 0.0;
 };
 
 struct RobotModel {

@@ -1,0 +1,201 @@
+// exoservo compare: a grid of simulated sessions (exercises × controllers × subjects), a
+// comparison table in markdown and JSON, and a combined report.
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "commands.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/report/html_report.hpp"
+#include "exoservo/report/output_files.hpp"
+#include "exoservo/report/svg_plot.hpp"
+#include "run_session.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+struct CompareOptions {
+  std::string exercises;
+  std::string controllers;
+  std::string subjects = "s1";
+  std::string out_dir;
+  std::string config;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+std::vector<std::string> split_names(const std::string& option, const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) {
+      throw InputError(option + ": empty name in '" + text + "'");
+    }
+    names.push_back(item);
+  }
+  if (names.empty()) {
+    throw InputError(option + ": at least one name is needed");
+  }
+  return names;
+}
+
+const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+std::string markdown_table(const std::vector<RunOutcome>& runs) {
+  std::string md =
+      "| exercise | subject | controller | max \\|error\\| deg (joint) | RMS error deg (same joint) | tool RMS mm | "
+      "RMS ‖τ‖ N·m | chattering N·m/tick | stopped |\n|---|---|---|---:|---:|---:|---:|---:|---|\n";
+  for (const RunOutcome& r : runs) {
+    const report::Metrics& m = r.metrics;
+    const int j = m.worst_moving_joint;
+    md += fmt::format("| {} | {} | {} | {:.3f} ({}) | {:.3f} | {:.2f} | {:.3f} | {:.4f} | {} |\n", r.info.exercise,
+                      r.info.subject, r.info.controller, m.worst_moving_max_abs_error_deg,
+                      j >= 0 ? r.info.joint_names[static_cast<std::size_t>(j)] : "-", j >= 0 ? m.rms_error_deg[j] : 0.0,
+                      m.cartesian_rms_m * 1000.0, m.torque_rms_norm_nm, m.chattering_nm, r.info.stopped ? "yes" : "no");
+  }
+  return md;
+}
+
+std::string json_table(const std::vector<RunOutcome>& runs) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const RunOutcome& r : runs) {
+    const report::Metrics& m = r.metrics;
+    nlohmann::ordered_json max_abs = nlohmann::ordered_json::array();
+    nlohmann::ordered_json rms = nlohmann::ordered_json::array();
+    for (int j = 0; j < core::kDof; ++j) {
+      max_abs.push_back(m.max_abs_error_deg[j]);
+      rms.push_back(m.rms_error_deg[j]);
+    }
+    all.push_back({{"exercise", r.info.exercise},
+                   {"subject", r.info.subject},
+                   {"controller", r.info.controller},
+                   {"run", r.out_dir},
+                   {"worst_moving_joint", m.worst_moving_joint + 1},
+                   {"worst_moving_max_abs_error_deg", m.worst_moving_max_abs_error_deg},
+                   {"max_abs_error_deg", max_abs},
+                   {"rms_error_deg", rms},
+                   {"cartesian_rms_error_m", m.cartesian_rms_m},
+                   {"torque_rms_norm_nm", m.torque_rms_norm_nm},
+                   {"chattering", m.chattering_nm},
+                   {"stopped", r.info.stopped}});
+  }
+  return nlohmann::ordered_json{{"schema", "exoservo.comparison/1"}, {"runs", all}}.dump(2) + "\n";
+}
+
+std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector<std::string>& exercises,
+                          const std::vector<std::string>& subjects, const std::string& markdown) {
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>exoservo comparison</title>\n"
+      "<style>body{font-family:sans-serif;margin:24px}table{border-collapse:collapse}"
+      "td,th{border:1px solid #ccc;padding:3px 8px}</style></head><body>\n<h1>Comparison</h1>\n<table>\n";
+  std::istringstream lines(markdown);
+  std::string line;
+  int row = 0;
+  while (std::getline(lines, line)) {
+    if (row++ == 1) {
+      continue;  // the markdown alignment row
+    }
+    html += "<tr>";
+    std::stringstream cells(line.substr(1));
+    std::string cell;
+    while (std::getline(cells, cell, '|')) {
+      html += (row == 1 ? "<th>" : "<td>") + report::html_escape(cell) + (row == 1 ? "</th>" : "</td>");
+    }
+    html += "</tr>\n";
+  }
+  html += "</table>\n<p>Each run's own report: ";
+  for (const RunOutcome& r : runs) {
+    const std::string rel = r.out_dir.substr(r.out_dir.find_last_of('/') + 1) + "/report.html";
+    html += "<a href=\"" + report::html_escape(rel) + "\">" + report::html_escape(rel) + "</a> ";
+  }
+  html += "</p>\n";
+  for (const std::string& exercise : exercises) {
+    for (const std::string& subject : subjects) {
+      std::vector<report::Series> series;
+      std::size_t color = 0;
+      std::string joint_label;
+      for (const RunOutcome& r : runs) {
+        if ((r.info.exercise != exercise && r.out_dir.find(exercise) == std::string::npos) ||
+            r.info.subject != subject || r.moving_error_deg.empty()) {
+          continue;
+        }
+        // The joint with the largest error in this run.
+        std::size_t worst = 0;
+        for (std::size_t i = 0; i < r.info.moving_joints.size(); ++i) {
+          if (r.info.moving_joints[i] == r.metrics.worst_moving_joint) {
+            worst = i;
+          }
+        }
+        joint_label = r.info.joint_names[static_cast<std::size_t>(r.info.moving_joints[worst])];
+        series.push_back({r.info.controller + " (" + joint_label + ")", r.t, r.moving_error_deg[worst],
+                          kColors[color++ % 6], false});
+      }
+      if (!series.empty()) {
+        html +=
+            "<h2>" + report::html_escape(exercise + " · " + subject) + "</h2>\n" +
+            report::line_plot(series, {"Tracking error of each run's worst moving joint", "t (s)", "deg", 1100, 300});
+      }
+    }
+  }
+  html += "</body></html>\n";
+  return html;
+}
+
+int run_compare(const CompareOptions& o) {
+  const auto exercises = split_names("--exercises", o.exercises);
+  const auto controllers = split_names("--controllers", o.controllers);
+  const auto subjects = split_names("--subjects", o.subjects);
+  report::prepare_output_dir(o.out_dir);
+  std::vector<RunOutcome> runs;
+  const std::size_t total = exercises.size() * controllers.size() * subjects.size();
+  for (const std::string& exercise : exercises) {
+    for (const std::string& subject : subjects) {
+      for (const std::string& controller : controllers) {
+        RunRequest request;
+        request.exercise = exercise;
+        request.controller = controller;
+        request.subject = subject;
+        request.seed = o.seed;
+        request.config = o.config;
+        request.show_progress = !o.quiet;
+        const auto stem = [](const std::string& s) {
+          const std::string base = s.substr(s.find_last_of('/') + 1);
+          return base.substr(0, base.rfind(".yaml") == std::string::npos ? base.size() : base.rfind(".yaml"));
+        };
+        request.out_dir = o.out_dir + "/" + stem(exercise) + "--" + stem(controller) + "--" + stem(subject);
+        if (!o.quiet) {
+          fmt::print(stderr, "run {}/{}\n", runs.size() + 1, total);
+        }
+        runs.push_back(run_session(request));
+      }
+    }
+  }
+  const std::string markdown = markdown_table(runs);
+  report::write_file_atomically(o.out_dir + "/comparison.md", markdown);
+  report::write_file_atomically(o.out_dir + "/comparison.json", json_table(runs));
+  report::write_file_atomically(o.out_dir + "/report.html", combined_html(runs, exercises, subjects, markdown));
+  fmt::print("{}\nwritten: {0}/comparison.md, comparison.json, report.html\n", markdown, o.out_dir);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("compare", "Run a grid of simulated sessions and compare them");
+  auto o = std::make_shared<CompareOptions>();
+  sub->add_option("--exercises", o->exercises, "Comma-separated exercise names or files")->required();
+  sub->add_option("--controllers", o->controllers, "Comma-separated controller names or files")->required();
+  sub->add_option("--subjects", o->subjects, "Comma-separated subject names or files")->capture_default_str();
+  sub->add_option("--out", o->out_dir, "Output folder, new or empty")->required();
+  sub->add_option("--seed", o->seed, "Seed for every run")->capture_default_str();
+  sub->add_option("--config", o->config, "Session file (default: the shipped sim/default.yaml)");
+  sub->add_flag("--quiet", o->quiet, "No progress output");
+  return {sub, [o]() { return run_compare(*o); }};
+}
+
+}  // namespace exoservo::apps

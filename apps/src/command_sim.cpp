@@ -1,0 +1,39 @@
+// exoservo sim: one simulated session; writes metrics.json, log.csv and report.html.
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "run_session.hpp"
+
+namespace exoservo::apps {
+
+Command add_sim_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("sim", "Simulate a therapy session on the simulated exoskeleton and subject");
+  auto request = std::make_shared<RunRequest>();
+  request->exercise = "elbow-flexion-slow";
+  request->controller = "smc";
+  request->subject = "s1";
+  auto quiet = std::make_shared<bool>(false);
+  sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file")->capture_default_str();
+  sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
+      ->capture_default_str();
+  sub->add_option("--subject", request->subject, "Subject name (exoservo subjects) or file")->capture_default_str();
+  sub->add_option("--seed", request->seed, "Seed of the plant's perturbations and noise")->capture_default_str();
+  sub->add_option("--config", request->config, "Session file (default: the shipped sim/default.yaml)");
+  sub->add_option("--robot", request->robot, "Robot name or file")->capture_default_str();
+  sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
+  sub->add_flag("--quiet", *quiet, "No progress bar");
+  return {sub, [request, quiet]() {
+            RunRequest r = *request;
+            if (r.out_dir.empty()) {
+              r.out_dir = fresh_run_dir("runs");
+            }
+            r.show_progress = !*quiet;
+            fmt::print("{}", summary_table(run_session(r)));
+            return kExitOk;
+          }};
+}
+
+}  // namespace exoservo::apps

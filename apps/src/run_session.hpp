@@ -1,0 +1,42 @@
+// One simulated session from names or files to the three files a run leaves behind
+// (metrics.json, log.csv, report.html). Shared by `sim` and `compare`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "exoservo/report/metrics.hpp"
+
+namespace exoservo::apps {
+
+struct RunRequest {
+  std::string exercise;    ///< name of a shipped exercise or a file
+  std::string controller;  ///< name of a shipped controller or a file
+  std::string subject;     ///< name of a shipped subject or a file
+  std::string robot = "ets-marse";
+  std::string config;  ///< session file; empty: the shipped sim/default.yaml
+  std::uint64_t seed = 1;
+  std::string out_dir;  ///< must not exist or be empty
+  bool show_progress = true;
+};
+
+struct RunOutcome {
+  report::RunInfo info;
+  report::Metrics metrics;
+  std::string out_dir;
+  /// Time and reference − true error (deg) of each moving joint, every tick, for combined plots.
+  std::vector<double> t;
+  std::vector<std::vector<double>> moving_error_deg;
+};
+
+/// Loads everything first (so a bad file fails before any simulation), runs, writes the files.
+RunOutcome run_session(const RunRequest& request);
+
+/// runs/<YYYYmmdd-HHMMSS>[-N]: a folder name that does not exist yet.
+std::string fresh_run_dir(const std::string& parent);
+
+/// The summary table printed at the end of a run.
+std::string summary_table(const RunOutcome& outcome);
+
+}  // namespace exoservo::apps

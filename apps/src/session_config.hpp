@@ -1,0 +1,39 @@
+// The session file (config/sim/default.yaml documents it): loop rate, plant differences, the
+// controllers' nominal model and the supervisor's limits.
+#pragma once
+
+#include <string>
+
+#include "exoservo/control/controller.hpp"
+#include "exoservo/control/supervisor.hpp"
+#include "exoservo/sim/plant_config.hpp"
+
+namespace exoservo::apps {
+
+struct NominalSpec {
+  bool diagonal_inertia = true;
+  bool armature = false;  ///< whether the model knows the motors' reflected rotor inertia
+  bool has_subject = true;
+  double subject_height_m = 1.77;
+  double subject_mass_kg = 81.0;
+  core::Vector7 coulomb = core::Vector7::Zero();
+  double coulomb_smoothing = core::deg_to_rad(1.0);
+};
+
+struct SessionConfig {
+  std::string source;
+  double dt = 0.0005;
+  double settle_s = 1.0;
+  double log_rate_hz = 500.0;
+  sim::PlantConfig plant;
+  NominalSpec nominal;
+  control::SupervisorLimits supervisor;
+};
+
+SessionConfig load_session_config(const std::string& path);
+
+/// What the controllers know: the robot file's model, diagonal inertias if so configured, with
+/// the average subject's arm, and the nominal Coulomb friction.
+control::NominalModel make_nominal_model(const kinematics::RobotModel& robot, const NominalSpec& spec);
+
+}  // namespace exoservo::apps

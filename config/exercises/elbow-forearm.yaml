@@ -1,0 +1,16 @@
+# Simultaneous elbow and forearm: pronate while extending, then supinate while flexing (max 100°/s): Rahman et al. Fig. 8
+# Format: rest_deg is the posture the exercise starts and ends in (joints 1..7, degrees); each
+# waypoint names the joints it moves (the others keep their previous value); one repetition
+# visits the waypoints in order. Every posture and the path between them stays 5° inside the
+# workspace of seed 001 Table 2. Joint names are those of config/robots/ets-marse.yaml.
+name: elbow-forearm
+description: "Simultaneous elbow and forearm: pronate while extending, then supinate while flexing (max 100°/s): Rahman et al. Fig. 8"
+space: joint
+profile: cubic
+max_velocity_deg_s: 100
+repetitions: 2
+dwell_s: 0.3
+rest_deg: [30, 20, 0, 90, 0, -5, 0]
+waypoints:
+  - {elbow: 10, forearm: -75}
+  - {elbow: 110, forearm: 75}

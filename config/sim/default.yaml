@@ -1,0 +1,53 @@
+# The default simulation session: how the simulated plant differs from the controllers' nominal
+# model (docs/simulation.md gives the source of every value), what the controllers' model holds,
+# and the safety supervisor's limits. `exoservo sim --config FILE` takes a file of this form.
+
+loop:
+  rate_hz: 2000          # Rahman et al. §IV, Brahmi et al. §4.1: 0.5 ms control period
+  settle_s: 1.0          # simulated after the reference ends
+  log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
+
+plant:
+  full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)
+  mass_perturbation: 0.10      # each link mass × (1 ± 10 %), inertia with it: CAD vs as built
+  com_perturbation_m: 0.01     # each centre of mass moved up to ±1 cm per axis
+  subject_arm: true            # the subject's own arm (nominal: an average adult male arm)
+  friction:                    # harmonic drives and bearings: Coulomb with stiction, and viscous
+    coulomb_nm: [1.5, 1.5, 0.8, 0.8, 0.4, 0.2, 0.2]
+    viscous_nms_per_rad: [0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05]
+  torque_saturation: true      # at the robot file's max_torque_nm
+  command_delay_ticks: 1       # computed at tick k, applied from tick k+1, held (zero-order hold)
+  actuator_time_constant_s: 0.0005  # current loop and motor electrical lag
+  encoder:
+    # Hall-sensor commutation counts on the motor side: 6 × pole pairs × gear ratio
+    # (EC90 flat 12 pole pairs, ratio 120; EC45 flat 8 pole pairs, ratios 160/160/100/64/64).
+    counts_per_rev: [8640, 8640, 7680, 7680, 4800, 3072, 3072]
+    velocity_filter_hz: 20     # backward difference through a first-order low-pass
+  human_passive: true          # the subject's passive joint stiffness and damping
+  spasticity: true             # as the subject file says (only spastic subjects have it)
+  disturbance:                 # external torque noise, off by default
+    enabled: false
+    std_nm: [0.5, 0.5, 0.3, 0.3, 0.1, 0.05, 0.05]
+    bandwidth_hz: 2
+  end_stop_margin_deg: 5       # mechanical stops beyond the Table 2 workspace
+
+nominal:
+  diagonal_inertia: true       # Rahman et al. §IV: only Ixx, Iyy, Izz
+  # Rahman et al. §IV estimated masses and inertias from the CAD model: links, not the motors'
+  # rotor inertia reflected through the gears. Their SMC and CTC gains fit that link-only model
+  # (docs/simulation.md, "Reflected rotor inertia"); the plant has it.
+  armature: false
+  # Rahman et al. §IV: "the dynamic model also includes ... adult male arm's model"; their
+  # subjects averaged 177 cm and 81 kg.
+  subject: {height_m: 1.77, mass_kg: 81}
+  coulomb_nm: [1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15]   # eq. (2), about two thirds of the truth
+  coulomb_smoothing_deg_s: 1.0
+
+supervisor:
+  workspace_margin_deg: 1      # stop within 1° of a Table 2 limit (exercises keep 5° away)
+  velocity_fraction: 1.0       # of each joint's max velocity in the robot file
+  torque_rate_nm_s: 2000       # 1 N·m per 0.5 ms tick
+  torque_trip_s: 0.05          # a command above the limit is clipped; held above it this long, stop
+  torque_trip_factor: 3.0      # ... and above 3 × the limit, stop at once
+  hold_damping_nms_per_rad: 2.0
+  hold_s: 1.0

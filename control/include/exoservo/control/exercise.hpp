@@ -1,0 +1,44 @@
+// A passive-therapy exercise: a rest posture, the postures to visit, speed, repetitions.
+// One YAML file each in config/exercises/ (the files document the format).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "exoservo/control/trajectory.hpp"
+#include "exoservo/kinematics/robot_model.hpp"
+
+namespace exoservo::core {
+class ConfigNode;
+}
+
+namespace exoservo::control {
+
+/// Exercises keep this far inside the joint workspace (Table 2) at every instant.
+inline constexpr double kExerciseMarginDeg = 5.0;
+
+struct Exercise {
+  std::string name;
+  std::string description;
+  std::string source;  ///< file it came from
+  Profile profile = Profile::kCubic;
+  double max_speed = 0.0;  ///< peak joint speed, rad/s
+  int repetitions = 1;
+  double dwell = 0.0;              ///< s at each waypoint
+  Vector7 rest = Vector7::Zero();  ///< start and end posture, rad
+  std::vector<Vector7> waypoints;  ///< one repetition, rad
+};
+
+/// Reads and validates an exercise file against the robot's joint names and workspace. Every
+/// posture, and the trajectory between them, must stay kExerciseMarginDeg inside the workspace;
+/// a violation names the joint and the value.
+Exercise load_exercise(const std::string& path, const kinematics::RobotModel& model);
+Exercise parse_exercise(const core::ConfigNode& root, const kinematics::RobotModel& model);
+
+/// rest → waypoints × repetitions → rest.
+JointTrajectory exercise_trajectory(const Exercise& exercise);
+
+/// Names of the joints that move in the exercise (indices 0..6).
+std::vector<int> moving_joints(const Exercise& exercise);
+
+}  // namespace exoservo::control

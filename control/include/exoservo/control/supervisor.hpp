@@ -1,0 +1,101 @@
+// Safety supervisor, first version. Sits between every controller and the driver. Each tick it
+// checks the measured state and the command: joint workspace (with a margin), joint speed, torque
+// above the limit, NaN/inf anywhere; it saturates and rate-limits the torque it passes on. A
+// violation stops the exercise safely: hold (nominal gravity compensation plus damping) for a
+// while, then zero torque; the violation is recorded as an event. Real-time safe.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "exoservo/core/types.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/robot_model.hpp"
+
+namespace exoservo::control {
+
+using core::Vector7;
+
+struct SupervisorLimits {
+  double workspace_margin = core::deg_to_rad(1.0);  ///< stop this close to a Table 2 limit, rad
+  double velocity_fraction = 1.0;                   ///< of each joint's max_velocity
+  double torque_rate = 2000.0;                      ///< N·m/s per joint (0.5 ms tick: 1 N·m per tick)
+  /// A command above the torque limit is clipped to it. The exercise stops when a joint's command
+  /// stays above the limit for `torque_trip_time` (the controller has lost authority: a real
+  /// drive's I²t protection would trip), or at once when it exceeds `torque_trip_factor` × limit.
+  double torque_trip_time = 0.05;
+  double torque_trip_factor = 3.0;
+  double hold_damping = 2.0;  ///< N·m·s/rad while holding
+  double hold_time = 1.0;     ///< s of hold before zero torque
+};
+
+enum class SafetyState { kRunning, kHolding, kStopped };
+
+enum class SafetyEventKind { kWorkspace, kVelocity, kTorqueLimit, kNonFinite, kControllerFault };
+
+struct SafetyEvent {
+  double t = 0.0;
+  SafetyEventKind kind = SafetyEventKind::kNonFinite;
+  int joint = -1;      ///< 0..6, −1 when not joint-specific
+  double value = 0.0;  ///< the offending value (rad, rad/s, N·m)
+  double limit = 0.0;
+};
+
+const char* to_string(SafetyEventKind kind) noexcept;
+const char* to_string(SafetyState state) noexcept;
+
+class SafetySupervisor {
+ public:
+  /// `nominal` supplies torque and speed limits and the gravity model for the hold.
+  SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits);
+
+  /// The torque to send this tick, given the measured state and the controller's command.
+  /// `command_ok` false (a controller fault) stops like any violation.
+  Vector7 filter(const core::RobotState& state, const Vector7& command, bool command_ok) noexcept;
+
+  SafetyState state() const noexcept { return state_; }
+  bool stopped() const noexcept { return state_ != SafetyState::kRunning; }
+  /// Events in order; at most kMaxEvents are kept (the rest are counted).
+  static constexpr std::size_t kMaxEvents = 16;
+  std::size_t event_count() const noexcept { return events_recorded_; }
+  const SafetyEvent& event(std::size_t i) const noexcept { return events_[i]; }
+  std::size_t events_dropped() const noexcept { return events_dropped_; }
+  /// Counts of ticks where the command was clipped by the torque limit or the rate limit.
+  std::size_t saturated_ticks() const noexcept { return saturated_ticks_; }
+
+ private:
+  void trip(const SafetyEvent& event) noexcept;
+  Vector7 limit(const Vector7& wanted) noexcept;
+
+  kinematics::RobotModel nominal_;
+  SupervisorLimits limits_;
+  Vector7 max_torque_;
+  Vector7 max_velocity_;
+  Vector7 lower_;
+  Vector7 upper_;
+  Vector7 last_ = Vector7::Zero();  // torque sent last tick
+  double last_tick_time_ = 0.0;
+  double dt_ = 0.0;
+  bool first_ = true;
+  SafetyState state_ = SafetyState::kRunning;
+  double hold_started_ = 0.0;
+  std::array<SafetyEvent, kMaxEvents> events_{};
+  std::size_t events_recorded_ = 0;
+  std::size_t events_dropped_ = 0;
+  std::size_t saturated_ticks_ = 0;
+  Vector7 over_limit_since_ = Vector7::Constant(-1.0);  // time each joint went above its limit, −1: not
+  kinematics::Frames frames_;
+};
+
+}  // namespace exoservo::control
+
+namespace exoservo::core {
+class ConfigNode;
+}
+
+namespace exoservo::control {
+
+/// Reads the `supervisor:` section of a session file.
+SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node);
+
+}  // namespace exoservo::control

@@ -1,0 +1,130 @@
+#include "exoservo/control/supervisor.hpp"
+
+#include <cmath>
+
+#include "exoservo/kinematics/dynamics.hpp"
+
+namespace exoservo::control {
+
+const char* to_string(SafetyEventKind kind) noexcept {
+  switch (kind) {
+    case SafetyEventKind::kWorkspace:
+      return "workspace";
+    case SafetyEventKind::kVelocity:
+      return "velocity";
+    case SafetyEventKind::kTorqueLimit:
+      return "torque_limit";
+    case SafetyEventKind::kNonFinite:
+      return "non_finite";
+    case SafetyEventKind::kControllerFault:
+      return "controller_fault";
+  }
+  return "unknown";
+}
+
+const char* to_string(SafetyState state) noexcept {
+  switch (state) {
+    case SafetyState::kRunning:
+      return "running";
+    case SafetyState::kHolding:
+      return "holding";
+    case SafetyState::kStopped:
+      return "stopped";
+  }
+  return "unknown";
+}
+
+SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits)
+    : nominal_(std::move(nominal)), limits_(limits) {
+  for (int j = 0; j < core::kDof; ++j) {
+    const auto& l = nominal_.joints[static_cast<std::size_t>(j)].limits;
+    max_torque_[j] = l.max_torque;
+    max_velocity_[j] = l.max_velocity * limits_.velocity_fraction;
+    lower_[j] = l.lower + limits_.workspace_margin;
+    upper_[j] = l.upper - limits_.workspace_margin;
+  }
+}
+
+void SafetySupervisor::trip(const SafetyEvent& event) noexcept {
+  if (events_recorded_ < kMaxEvents) {
+    events_[events_recorded_++] = event;
+  } else {
+    ++events_dropped_;
+  }
+  if (state_ == SafetyState::kRunning) {
+    state_ = SafetyState::kHolding;
+    hold_started_ = event.t;
+  }
+}
+
+// Saturation at the actuator limit, then at most torque_rate·dt of change per tick.
+Vector7 SafetySupervisor::limit(const Vector7& wanted) noexcept {
+  const Vector7 saturated = wanted.cwiseMax(-max_torque_).cwiseMin(max_torque_);
+  Vector7 out = saturated;
+  if (!first_) {
+    const double step = limits_.torque_rate * std::max(dt_, 0.0);
+    out = last_ + (saturated - last_).cwiseMax(Vector7::Constant(-step)).cwiseMin(Vector7::Constant(step));
+  }
+  if (out != wanted) {
+    ++saturated_ticks_;
+  }
+  return out;
+}
+
+Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& command, bool command_ok) noexcept {
+  const double dt = first_ ? 0.0 : s.t - last_tick_time_;
+  last_tick_time_ = s.t;
+  dt_ = dt;
+  const bool state_finite = s.q.allFinite() && s.dq.allFinite() && std::isfinite(s.t);
+
+  if (state_ == SafetyState::kRunning) {
+    if (!state_finite || !command.allFinite()) {
+      trip({s.t, SafetyEventKind::kNonFinite, -1, 0.0, 0.0});
+    } else if (!command_ok) {
+      trip({s.t, SafetyEventKind::kControllerFault, -1, 0.0, 0.0});
+    } else {
+      for (int j = 0; j < core::kDof && state_ == SafetyState::kRunning; ++j) {
+        if (s.q[j] < lower_[j] || s.q[j] > upper_[j]) {
+          trip({s.t, SafetyEventKind::kWorkspace, j, s.q[j], s.q[j] < lower_[j] ? lower_[j] : upper_[j]});
+        } else if (std::abs(s.dq[j]) > max_velocity_[j]) {
+          trip({s.t, SafetyEventKind::kVelocity, j, s.dq[j], max_velocity_[j]});
+        } else if (std::abs(command[j]) > limits_.torque_trip_factor * max_torque_[j]) {
+          trip({s.t, SafetyEventKind::kTorqueLimit, j, command[j], max_torque_[j]});
+        } else if (std::abs(command[j]) > max_torque_[j]) {
+          if (over_limit_since_[j] < 0.0) {
+            over_limit_since_[j] = s.t;
+          } else if (s.t - over_limit_since_[j] >= limits_.torque_trip_time) {
+            trip({s.t, SafetyEventKind::kTorqueLimit, j, command[j], max_torque_[j]});
+          }
+        } else {
+          over_limit_since_[j] = -1.0;
+        }
+      }
+    }
+  }
+
+  Vector7 wanted = Vector7::Zero();
+  if (state_ == SafetyState::kRunning) {
+    wanted = command;
+  } else if (state_ == SafetyState::kHolding && state_finite) {
+    // Hold: the nominal model carries the arm's weight while damping brings it to rest.
+    kinematics::forward_kinematics(nominal_, s.q, frames_);
+    wanted = kinematics::gravity_torque(nominal_, frames_) - limits_.hold_damping * s.dq;
+    if (s.t - hold_started_ >= limits_.hold_time) {
+      state_ = SafetyState::kStopped;
+      wanted.setZero();
+    }
+  }
+  if (!wanted.allFinite()) {
+    wanted.setZero();
+  }
+  Vector7 out = limit(wanted);
+  if (!out.allFinite()) {
+    out.setZero();
+  }
+  last_ = out;
+  first_ = false;
+  return out;
+}
+
+}  // namespace exoservo::control

@@ -1,0 +1,20 @@
+#include "exoservo/control/supervisor.hpp"
+#include "exoservo/core/config_node.hpp"
+
+namespace exoservo::control {
+
+SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node) {
+  node.allow_only({"workspace_margin_deg", "velocity_fraction", "torque_rate_nm_s", "torque_trip_factor",
+                   "torque_trip_s", "hold_damping_nms_per_rad", "hold_s"});
+  SupervisorLimits l;
+  l.workspace_margin = core::deg_to_rad(node.at("workspace_margin_deg").as_double_in(0.0, 20.0));
+  l.velocity_fraction = node.at("velocity_fraction").as_double_in(0.05, 1.0);
+  l.torque_rate = node.at("torque_rate_nm_s").as_double_in(1.0, 1e6);
+  l.torque_trip_factor = node.at("torque_trip_factor").as_double_in(1.0, 10.0);
+  l.torque_trip_time = node.at("torque_trip_s").as_double_in(0.0, 5.0);
+  l.hold_damping = node.at("hold_damping_nms_per_rad").as_double_in(0.0, 100.0);
+  l.hold_time = node.at("hold_s").as_double_in(0.0, 60.0);
+  return l;
+}
+
+}  // namespace exoservo::control

@@ -1,0 +1,49 @@
+// One sample per control tick, recorded by the loop and read by the report. Storage is reserved
+// before the loop starts so recording never allocates in the tick.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "exoservo/core/types.hpp"
+
+namespace exoservo::core {
+
+struct TickSample {
+  double t = 0.0;                    ///< s
+  Vector7 q_ref = Vector7::Zero();   ///< reference, rad
+  Vector7 dq_ref = Vector7::Zero();  ///< rad/s
+  Vector7 q = Vector7::Zero();       ///< measured (encoders), rad
+  Vector7 dq = Vector7::Zero();      ///< measured (filtered difference), rad/s
+  Vector7 q_true = Vector7::Zero();  ///< plant's true state (simulation only; else = q)
+  Vector7 dq_true = Vector7::Zero();
+  Vector7 tau_command = Vector7::Zero();  ///< the controller's output, N·m
+  Vector7 tau_sent = Vector7::Zero();     ///< after the safety supervisor, N·m
+  Vector7 tau_joint = Vector7::Zero();    ///< what acted on the joints (delay, lag, saturation), N·m
+  Vector3 x_ref = Vector3::Zero();        ///< tool position the reference puts it at (base), m
+  Vector3 x_true = Vector3::Zero();       ///< true tool position, m
+  Vector3 x_measured = Vector3::Zero();   ///< what the loop believes (camera or encoders), m
+  int safety_state = 0;                   ///< control::SafetyState as int (0 running)
+};
+
+class SessionLog {
+ public:
+  void reserve(std::size_t ticks) { samples_.reserve(ticks); }
+  /// Appends if there is reserved room; returns false (and drops the sample) otherwise.
+  bool push(const TickSample& s) noexcept {
+    if (samples_.size() == samples_.capacity()) {
+      ++dropped_;
+      return false;
+    }
+    samples_.push_back(s);
+    return true;
+  }
+  const std::vector<TickSample>& samples() const noexcept { return samples_; }
+  std::size_t dropped() const noexcept { return dropped_; }
+
+ private:
+  std::vector<TickSample> samples_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace exoservo::core

@@ -1,0 +1,67 @@
+// The figures a run is judged by (DESIGN.md, "What a run leaves behind"). RMS values follow
+// Brahmi et al. §4.3: sqrt(1/N Σ ‖e_k‖²) over every tick.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "exoservo/core/session_log.hpp"
+
+namespace exoservo::report {
+
+struct SafetyEventRecord {
+  double t = 0.0;
+  std::string kind;
+  int joint = -1;  ///< 1..7, 0 when not joint-specific
+  double value = 0.0;
+  double limit = 0.0;
+};
+
+struct RunInfo {
+  std::string controller;
+  std::string exercise;
+  std::string subject;
+  std::uint64_t seed = 0;
+  double dt = 0.0;
+  std::vector<std::string> joint_names;  ///< 7
+  std::vector<int> moving_joints;        ///< 0-based
+  bool stopped = false;
+  std::vector<SafetyEventRecord> events;
+  std::vector<double> tick_us;  ///< wall time per tick (not part of the log)
+  double wall_seconds = 0.0;
+  std::string measured_source = "encoders";  ///< what x_measured came from
+};
+
+struct Metrics {
+  double duration_s = 0.0;
+  long ticks = 0;
+  core::Vector7 rms_error_deg = core::Vector7::Zero();  ///< reference − true, per joint
+  core::Vector7 max_abs_error_deg = core::Vector7::Zero();
+  double cartesian_rms_m = 0.0;
+  double cartesian_max_m = 0.0;
+  double cartesian_rms_measured_m = 0.0;
+  double torque_rms_norm_nm = 0.0;  ///< RMS of ‖τ_sent‖
+  core::Vector7 torque_max_abs_nm = core::Vector7::Zero();
+  /// RMS over ticks of ‖τ_k − τ_{k−1}‖ (N·m per tick): high-frequency torque activity.
+  double chattering_nm = 0.0;
+  double tick_us_p50 = 0.0;
+  double tick_us_p99 = 0.0;
+  double tick_us_max = 0.0;
+  double real_time_factor = 0.0;  ///< simulated seconds per wall second
+  /// The largest max_abs_error_deg over the exercise's moving joints, and which joint (0-based).
+  double worst_moving_max_abs_error_deg = 0.0;
+  int worst_moving_joint = -1;
+};
+
+Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info);
+
+/// metrics.json text (schema exoservo.metrics/1).
+std::string metrics_json(const Metrics& metrics, const RunInfo& info);
+
+/// log.csv text: one row every `stride` ticks; the columns are documented in report/README.md.
+std::string log_csv(const core::SessionLog& log, int stride);
+
+/// Value of the p-th percentile (0..100) of `values` (nearest rank); 0 for an empty list.
+double percentile(std::vector<double> values, double p);
+
+}  // namespace exoservo::report

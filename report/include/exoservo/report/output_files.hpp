@@ -1,0 +1,15 @@
+// Writing a run's files so nothing is overwritten or left half-written.
+#pragma once
+
+#include <string>
+
+namespace exoservo::report {
+
+/// Creates `dir` (and parents). Throws InputError if it exists and is not empty, or cannot be made.
+void prepare_output_dir(const std::string& dir);
+
+/// Writes `content` to a temporary file beside `path`, then renames it over `path`: a reader sees
+/// the old file or the whole new one, never a part. Throws InputError on failure.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+}  // namespace exoservo::report

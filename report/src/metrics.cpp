@@ -1,0 +1,165 @@
+#include "exoservo/report/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace exoservo::report {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / core::kPi;
+
+nlohmann::json seven(const core::Vector7& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < core::kDof; ++i) {
+    a.push_back(v[i]);
+  }
+  return a;
+}
+
+}  // namespace
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  return values[index];
+}
+
+Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
+  Metrics m;
+  const auto& samples = log.samples();
+  m.ticks = static_cast<long>(samples.size());
+  if (samples.empty()) {
+    return m;
+  }
+  m.duration_s = samples.back().t - samples.front().t + info.dt;
+  core::Vector7 sum_sq = core::Vector7::Zero();
+  double cart_sq = 0.0;
+  double cart_meas_sq = 0.0;
+  double torque_sq = 0.0;
+  double change_sq = 0.0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const core::TickSample& s = samples[k];
+    const core::Vector7 e = s.q_ref - s.q_true;  // DESIGN.md: reference minus actual
+    sum_sq += e.cwiseAbs2();
+    m.max_abs_error_deg = m.max_abs_error_deg.cwiseMax(e.cwiseAbs() * kRadToDeg);
+    const double ex = (s.x_ref - s.x_true).norm();
+    cart_sq += ex * ex;
+    m.cartesian_max_m = std::max(m.cartesian_max_m, ex);
+    cart_meas_sq += (s.x_ref - s.x_measured).squaredNorm();
+    torque_sq += s.tau_sent.squaredNorm();
+    m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.tau_sent.cwiseAbs());
+    if (k > 0) {
+      change_sq += (s.tau_sent - samples[k - 1].tau_sent).squaredNorm();
+    }
+  }
+  const double n = static_cast<double>(samples.size());
+  m.rms_error_deg = (sum_sq / n).cwiseSqrt() * kRadToDeg;
+  m.cartesian_rms_m = std::sqrt(cart_sq / n);
+  m.cartesian_rms_measured_m = std::sqrt(cart_meas_sq / n);
+  m.torque_rms_norm_nm = std::sqrt(torque_sq / n);
+  m.chattering_nm = samples.size() > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
+  m.tick_us_p50 = percentile(info.tick_us, 50);
+  m.tick_us_p99 = percentile(info.tick_us, 99);
+  m.tick_us_max = info.tick_us.empty() ? 0.0 : *std::max_element(info.tick_us.begin(), info.tick_us.end());
+  m.real_time_factor = info.wall_seconds > 0.0 ? m.duration_s / info.wall_seconds : 0.0;
+  for (int j : info.moving_joints) {
+    if (m.max_abs_error_deg[j] >= m.worst_moving_max_abs_error_deg) {
+      m.worst_moving_max_abs_error_deg = m.max_abs_error_deg[j];
+      m.worst_moving_joint = j;
+    }
+  }
+  return m;
+}
+
+std::string metrics_json(const Metrics& m, const RunInfo& info) {
+  nlohmann::ordered_json j;
+  j["schema"] = "exoservo.metrics/1";
+  j["controller"] = info.controller;
+  j["exercise"] = info.exercise;
+  j["subject"] = info.subject;
+  j["seed"] = info.seed;
+  j["duration_s"] = m.duration_s;
+  j["ticks"] = m.ticks;
+  j["dt_s"] = info.dt;
+  nlohmann::ordered_json moving = nlohmann::ordered_json::array();
+  for (int joint : info.moving_joints) {
+    moving.push_back(joint + 1);
+  }
+  j["joint"] = {{"rms_error_deg", seven(m.rms_error_deg)},
+                {"max_abs_error_deg", seven(m.max_abs_error_deg)},
+                {"moving", moving},
+                {"worst_moving_max_abs_error_deg", m.worst_moving_max_abs_error_deg},
+                {"worst_moving_joint", m.worst_moving_joint + 1}};
+  j["cartesian"] = {{"rms_error_m", m.cartesian_rms_m},
+                    {"max_error_m", m.cartesian_max_m},
+                    {"rms_error_measured_m", m.cartesian_rms_measured_m},
+                    {"measured_by", info.measured_source}};
+  j["torque"] = {
+      {"rms_norm_nm", m.torque_rms_norm_nm},
+      {"max_abs_nm", seven(m.torque_max_abs_nm)},
+      {"chattering", m.chattering_nm},
+      {"chattering_definition", "RMS over ticks of the norm of the change of the sent torque, N·m per tick"}};
+  j["vision"] = {{"frames", 0}, {"detections", 0}, {"latency_ms_p50", 0.0}};
+  j["timing"] = {{"tick_us_p50", m.tick_us_p50},
+                 {"tick_us_p99", m.tick_us_p99},
+                 {"tick_us_max", m.tick_us_max},
+                 {"real_time_factor", m.real_time_factor},
+                 {"wall_s", info.wall_seconds}};
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const SafetyEventRecord& e : info.events) {
+    events.push_back({{"t_s", e.t}, {"kind", e.kind}, {"joint", e.joint}, {"value", e.value}, {"limit", e.limit}});
+  }
+  j["safety"] = {{"stopped", info.stopped}, {"events", events}};
+  return j.dump(2) + "\n";
+}
+
+std::string log_csv(const core::SessionLog& log, int stride) {
+  std::string out = "t_s";
+  const auto add_columns = [&out](const char* prefix, const char* unit) {
+    for (int j = 1; j <= core::kDof; ++j) {
+      out += std::string(",") + prefix + std::to_string(j) + "_" + unit;
+    }
+  };
+  add_columns("q_ref", "rad");
+  add_columns("q", "rad");
+  add_columns("q_true", "rad");
+  add_columns("dq_ref", "rad_s");
+  add_columns("dq", "rad_s");
+  add_columns("dq_true", "rad_s");
+  add_columns("tau_cmd", "nm");
+  add_columns("tau_sent", "nm");
+  add_columns("tau_joint", "nm");
+  out += ",x_ref_m,y_ref_m,z_ref_m,x_true_m,y_true_m,z_true_m,x_meas_m,y_meas_m,z_meas_m,safety\n";
+  char buf[32];
+  const auto put = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.9g", v);
+    out += buf;
+  };
+  const auto& samples = log.samples();
+  for (std::size_t k = 0; k < samples.size(); k += static_cast<std::size_t>(std::max(1, stride))) {
+    const core::TickSample& s = samples[k];
+    std::snprintf(buf, sizeof buf, "%.6f", s.t);
+    out += buf;
+    for (const core::Vector7* v :
+         {&s.q_ref, &s.q, &s.q_true, &s.dq_ref, &s.dq, &s.dq_true, &s.tau_command, &s.tau_sent, &s.tau_joint}) {
+      for (int j = 0; j < core::kDof; ++j) {
+        put((*v)[j]);
+      }
+    }
+    for (const core::Vector3* v : {&s.x_ref, &s.x_true, &s.x_measured}) {
+      for (int j = 0; j < 3; ++j) {
+        put((*v)[j]);
+      }
+    }
+    out += "," + std::to_string(s.safety_state) + "\n";
+  }
+  return out;
+}
+
+}  // namespace exoservo::report

@@ -1,0 +1,51 @@
+#include "exoservo/report/output_files.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "exoservo/core/error.hpp"
+
+namespace exoservo::report {
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError("--out " + dir + ": exists and is not a directory");
+    }
+    if (!fs::is_empty(dir, ec)) {
+      throw InputError("--out " + dir + ": exists and is not empty; nothing was overwritten (choose another folder)");
+    }
+    return;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw InputError("--out " + dir + ": cannot create the folder: " + ec.message());
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".partial-" + std::to_string(getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(temporary.c_str());
+      throw InputError(path + ": cannot write the file");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
+}  // namespace exoservo::report

@@ -1,0 +1,5 @@
+find_package(mujoco REQUIRED)
+exoservo_add_module(sim
+  SOURCES src/mjcf.cpp src/plant.cpp src/plant_config.cpp src/subject.cpp src/true_model.cpp src/simulation.cpp
+  PUBLIC_DEPS exoservo::control
+  PRIVATE_DEPS mujoco::mujoco)

@@ -1,0 +1,61 @@
+// The simulated ETS-MARSE with a subject in it: MuJoCo integrates the true rigid-body dynamics
+// (generated in memory from the same robot model the controllers load, plus the subject), and this
+// class adds what sits between a controller and the joints on real hardware: command delay with
+// zero-order hold, actuator lag, torque saturation, encoders, friction, the subject's passive
+// joints and spasticity, disturbances. MuJoCo stays behind this interface.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/kinematics/robot_model.hpp"
+#include "exoservo/sim/plant_config.hpp"
+#include "exoservo/sim/subject.hpp"
+
+namespace exoservo::sim {
+
+/// The robot the simulator integrates: `robot` (full or diagonal inertias), its links' masses and
+/// centres of mass perturbed as `config` says (seeded), with the subject's arm attached.
+kinematics::RobotModel make_true_model(const kinematics::RobotModel& robot, const Subject& subject,
+                                       const PlantConfig& config, std::uint64_t seed);
+
+/// MJCF text for `model`: one body per link, hinge joints along each frame's z, friction, the
+/// subject's passive joints and end stops from `config` and `subject`. Exposed for tests.
+std::string make_mjcf(const kinematics::RobotModel& model, const PlantConfig& config, const Subject& subject,
+                      double dt);
+
+class SimulatedExoskeleton final : public control::RobotDriver {
+ public:
+  /// `true_model` from make_true_model; starts at rest at q0. Throws InputError if MuJoCo rejects
+  /// the generated model.
+  SimulatedExoskeleton(const kinematics::RobotModel& true_model, const PlantConfig& config, const Subject& subject,
+                       double dt, const Vector7& q0, std::uint64_t seed);
+  ~SimulatedExoskeleton() override;
+  SimulatedExoskeleton(const SimulatedExoskeleton&) = delete;
+  SimulatedExoskeleton& operator=(const SimulatedExoskeleton&) = delete;
+
+  core::RobotState read() noexcept override;
+  void write(const Vector7& tau) noexcept override;
+  /// Integrates one tick (dt). Real-time safe.
+  void advance() noexcept;
+
+  double time() const noexcept;
+  Vector7 true_position() const noexcept;
+  Vector7 true_velocity() const noexcept;
+  /// Torque the actuators put on the joints during the last tick (after delay, lag, saturation).
+  const Vector7& joint_torque() const noexcept;
+
+  /// MuJoCo's joint-space inertia and bias force C q̇ + G at the current state (for tests).
+  core::Matrix7 mass_matrix() const;
+  Vector7 bias_force() const;
+  /// Puts the plant at (q, q̇) without advancing time (for tests).
+  void set_state(const Vector7& q, const Vector7& dq);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace exoservo::sim

@@ -1,0 +1,202 @@
+#include "exoservo/sim/plant.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "exoservo/core/error.hpp"
+
+namespace exoservo::sim {
+namespace {
+
+constexpr int kMaxDelay = 8;
+constexpr int kElbow = 3;
+
+}  // namespace
+
+struct SimulatedExoskeleton::Impl {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  PlantConfig config;
+  Spasticity spasticity;
+  double dt = 0.0;
+  Vector7 max_torque = Vector7::Zero();
+  // Command path: delay line, then the first-order actuator lag, then saturation.
+  std::array<Vector7, kMaxDelay + 1> delay_line{};
+  int head = 0;
+  Vector7 motor = Vector7::Zero();
+  double lag_alpha = 1.0;
+  Vector7 joint_torque = Vector7::Zero();
+  // Encoders and the velocity estimate.
+  Vector7 counts_per_rad = Vector7::Zero();
+  Vector7 q_measured = Vector7::Zero();
+  Vector7 dq_measured = Vector7::Zero();
+  double velocity_beta = 1.0;
+  // Spasticity activation and the disturbance filter.
+  double catch_activation = 0.0;
+  Vector7 disturbance = Vector7::Zero();
+  double disturbance_beta = 1.0;
+  double disturbance_scale = 0.0;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+
+  ~Impl() {
+    if (d != nullptr) {
+      mj_deleteData(d);
+    }
+    if (m != nullptr) {
+      mj_deleteModel(m);
+    }
+  }
+
+  Vector7 qpos() const noexcept { return Eigen::Map<const Vector7>(d->qpos); }
+  Vector7 qvel() const noexcept { return Eigen::Map<const Vector7>(d->qvel); }
+
+  Vector7 quantize(const Vector7& q) const noexcept {
+    Vector7 out = q;
+    for (int j = 0; j < core::kDof; ++j) {
+      if (counts_per_rad[j] > 0.0) {
+        out[j] = std::round(q[j] * counts_per_rad[j]) / counts_per_rad[j];
+      }
+    }
+    return out;
+  }
+
+  // Resistance to elbow extension (stretch): velocity-dependent part plus the catch.
+  double spastic_torque(double elbow_velocity) noexcept {
+    const double stretch = -elbow_velocity;
+    const double excess = std::max(0.0, stretch - spasticity.threshold_speed);
+    const double target = excess > 0.0 ? 1.0 : 0.0;
+    const double tau = target > catch_activation ? spasticity.onset_s : spasticity.release_s;
+    catch_activation += (1.0 - std::exp(-dt / tau)) * (target - catch_activation);
+    if (stretch <= 0.0) {
+      return 0.0;
+    }
+    return spasticity.gain * excess + spasticity.catch_torque * catch_activation;
+  }
+};
+
+SimulatedExoskeleton::SimulatedExoskeleton(const kinematics::RobotModel& true_model, const PlantConfig& config,
+                                           const Subject& subject, double dt, const Vector7& q0, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(dt > 0.0)) {
+    throw InputError("simulated exoskeleton: the tick must be positive");
+  }
+  if (config.command_delay_ticks < 0 || config.command_delay_ticks > kMaxDelay) {
+    throw InputError("simulated exoskeleton: command delay must be 0.." + std::to_string(kMaxDelay) + " ticks");
+  }
+  Impl& s = *impl_;
+  s.config = config;
+  s.spasticity = subject.spasticity;
+  s.spasticity.enabled = subject.spasticity.enabled && config.spasticity;
+  s.dt = dt;
+  s.rng.seed(seed ^ 0x9e3779b97f4a7c15ULL);
+
+  const std::string xml = make_mjcf(true_model, config, subject, dt);
+  // mjVFS is large (about 2 MB); it lives on the heap only while the model compiles.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "exoservo_plant.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw InputError("simulated exoskeleton: MuJoCo's virtual file system refused the model");
+  }
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1024] = "";
+  s.m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (s.m == nullptr) {
+    throw InputError(std::string("simulated exoskeleton: MuJoCo rejected the generated model: ") + error);
+  }
+  s.d = mj_makeData(s.m);
+
+  for (int j = 0; j < core::kDof; ++j) {
+    s.max_torque[j] = true_model.joints[static_cast<std::size_t>(j)].limits.max_torque;
+    s.counts_per_rad[j] = config.encoder_counts_per_rev[j] / (2.0 * core::kPi);
+  }
+  s.lag_alpha = config.actuator_time_constant > 0.0 ? 1.0 - std::exp(-dt / config.actuator_time_constant) : 1.0;
+  s.velocity_beta = 1.0 - std::exp(-2.0 * core::kPi * config.velocity_filter_hz * dt);
+  s.disturbance_beta = 1.0 - std::exp(-2.0 * core::kPi * config.disturbance_bandwidth_hz * dt);
+  // Input scaled so the filtered noise has the configured standard deviation: for
+  // y ← (1−β) y + β x, var y = β / (2 − β) var x.
+  s.disturbance_scale = std::sqrt((2.0 - s.disturbance_beta) / s.disturbance_beta);
+  set_state(q0, Vector7::Zero());
+}
+
+SimulatedExoskeleton::~SimulatedExoskeleton() = default;
+
+void SimulatedExoskeleton::set_state(const Vector7& q, const Vector7& dq) {
+  Impl& s = *impl_;
+  Eigen::Map<Vector7>(s.d->qpos) = q;
+  Eigen::Map<Vector7>(s.d->qvel) = dq;
+  mj_forward(s.m, s.d);
+  s.q_measured = s.quantize(q);
+  s.dq_measured = dq;
+}
+
+core::RobotState SimulatedExoskeleton::read() noexcept {
+  core::RobotState state;
+  state.t = impl_->d->time;
+  state.q = impl_->q_measured;
+  state.dq = impl_->dq_measured;
+  state.tau = impl_->joint_torque;
+  return state;
+}
+
+void SimulatedExoskeleton::write(const Vector7& tau) noexcept {
+  impl_->delay_line[static_cast<std::size_t>(impl_->head)] = tau;
+}
+
+void SimulatedExoskeleton::advance() noexcept {
+  Impl& s = *impl_;
+  // The command written `delay` ticks ago acts during this whole tick (zero-order hold).
+  const int delay = s.config.command_delay_ticks;
+  const int slot = (s.head - delay + kMaxDelay + 1) % (kMaxDelay + 1);
+  const Vector7 command = s.delay_line[static_cast<std::size_t>(slot)];
+  s.head = (s.head + 1) % (kMaxDelay + 1);
+  s.delay_line[static_cast<std::size_t>(s.head)] = command;  // held if nothing new is written
+
+  s.motor += s.lag_alpha * (command - s.motor);
+  s.joint_torque = s.config.torque_saturation ? s.motor.cwiseMax(-s.max_torque).cwiseMin(s.max_torque) : s.motor;
+
+  Vector7 external = Vector7::Zero();
+  if (s.spasticity.enabled) {
+    external[kElbow] = s.spastic_torque(s.d->qvel[kElbow]);
+  }
+  if (s.config.disturbance) {
+    for (int j = 0; j < core::kDof; ++j) {
+      const double x = s.config.disturbance_std[j] * s.disturbance_scale * s.normal(s.rng);
+      s.disturbance[j] += s.disturbance_beta * (x - s.disturbance[j]);
+    }
+    external += s.disturbance;
+  }
+  Eigen::Map<Vector7>(s.d->qfrc_applied) = s.joint_torque + external;
+  mj_step(s.m, s.d);
+
+  const Vector7 q_new = s.quantize(s.qpos());
+  const Vector7 raw_velocity = (q_new - s.q_measured) / s.dt;
+  s.dq_measured += s.velocity_beta * (raw_velocity - s.dq_measured);
+  if (s.config.ideal_velocity) {
+    s.dq_measured = s.qvel();
+  }
+  s.q_measured = q_new;
+}
+
+double SimulatedExoskeleton::time() const noexcept { return impl_->d->time; }
+Vector7 SimulatedExoskeleton::true_position() const noexcept { return impl_->qpos(); }
+Vector7 SimulatedExoskeleton::true_velocity() const noexcept { return impl_->qvel(); }
+const Vector7& SimulatedExoskeleton::joint_torque() const noexcept { return impl_->joint_torque; }
+
+core::Matrix7 SimulatedExoskeleton::mass_matrix() const {
+  const Impl& s = *impl_;
+  Eigen::Matrix<double, core::kDof, core::kDof, Eigen::RowMajor> M;
+  mj_fullM(s.m, M.data(), s.d->qM);
+  return M;
+}
+
+Vector7 SimulatedExoskeleton::bias_force() const { return Eigen::Map<const Vector7>(impl_->d->qfrc_bias); }
+
+}  // namespace exoservo::sim
