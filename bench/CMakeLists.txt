@@ -2,7 +2,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_kinematics kinematics_bench.cpp)
 target_link_libraries(bench_kinematics PRIVATE exoservo::kinematics exoservo_test_support benchmark::benchmark)
-target_compile_definitions(bench_kinematics PRIVATE EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(bench_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 exoservo_warnings(bench_kinematics)
 
@@ -11,4 +10,11 @@ exoservo_warnings(bench_kinematics)
 if(EXOSERVO_BUILD_TESTS)
   add_test(NAME bench.kinematics_runs
            COMMAND bench_kinematics --benchmark_min_time=0.01 --benchmark_filter=Tick)
+endif()
+
+add_executable(bench_sim sim_bench.cpp)
+target_link_libraries(bench_sim PRIVATE exoservo::sim exoservo_test_support benchmark::benchmark)
+exoservo_warnings(bench_sim)
+if(EXOSERVO_BUILD_TESTS)
+  add_test(NAME bench.sim_runs COMMAND bench_sim --benchmark_min_time=0.01)
 endif()

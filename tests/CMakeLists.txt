@@ -7,7 +7,6 @@ function(exoservo_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   exoservo_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
@@ -28,6 +27,20 @@ exoservo_add_test(kinematics_test
     kinematics/robot_model_test.cpp
   LIBS exoservo::kinematics exoservo_test_support)
 
+exoservo_add_test(control_test
+  SOURCES control/controllers_test.cpp control/exercise_test.cpp control/supervisor_test.cpp
+          control/trajectory_test.cpp
+  LIBS exoservo::control exoservo_test_support)
+
+exoservo_add_test(sim_test
+  SOURCES sim/plant_test.cpp sim/session_test.cpp
+  LIBS exoservo::sim exoservo_test_support)
+
+find_package(nlohmann_json 3 REQUIRED)
+exoservo_add_test(report_test
+  SOURCES report/report_test.cpp
+  LIBS exoservo::report nlohmann_json::nlohmann_json)
+
 # The real-time test owns the process's malloc (support/alloc_counter.cpp), so it is its own binary.
 if(EXOSERVO_SANITIZERS)
   set(alloc_counter support/alloc_counter_unavailable.cpp)
@@ -35,10 +48,9 @@ else()
   set(alloc_counter support/alloc_counter.cpp)
 endif()
 exoservo_add_test(realtime_test
-  SOURCES kinematics/realtime_test.cpp ${alloc_counter}
-  LIBS exoservo::kinematics exoservo_test_support)
+  SOURCES kinematics/realtime_test.cpp control/realtime_test.cpp ${alloc_counter}
+  LIBS exoservo::sim exoservo_test_support)
 
-find_package(nlohmann_json 3 REQUIRED)
 exoservo_add_test(cli_test
   SOURCES apps/cli_test.cpp
   LIBS exoservo::kinematics exoservo_test_support nlohmann_json::nlohmann_json)

@@ -179,7 +179,7 @@ int run_compare(const CompareOptions& o) {
   report::write_file_atomically(o.out_dir + "/comparison.md", markdown);
   report::write_file_atomically(o.out_dir + "/comparison.json", json_table(runs));
   report::write_file_atomically(o.out_dir + "/report.html", combined_html(runs, exercises, subjects, markdown));
-  fmt::print("{}\nwritten: {0}/comparison.md, comparison.json, report.html\n", markdown, o.out_dir);
+  fmt::print("{}\nwritten: {}/comparison.md, comparison.json, report.html\n", markdown, o.out_dir);
   return kExitOk;
 }
 

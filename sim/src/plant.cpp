@@ -156,8 +156,9 @@ void SimulatedExoskeleton::advance() noexcept {
   const int delay = s.config.command_delay_ticks;
   const int slot = (s.head - delay + kMaxDelay + 1) % (kMaxDelay + 1);
   const Vector7 command = s.delay_line[static_cast<std::size_t>(slot)];
+  const Vector7 latest = s.delay_line[static_cast<std::size_t>(s.head)];
   s.head = (s.head + 1) % (kMaxDelay + 1);
-  s.delay_line[static_cast<std::size_t>(s.head)] = command;  // held if nothing new is written
+  s.delay_line[static_cast<std::size_t>(s.head)] = latest;  // the last command is held until a new one
 
   s.motor += s.lag_alpha * (command - s.motor);
   s.joint_torque = s.config.torque_saturation ? s.motor.cwiseMax(-s.max_torque).cwiseMin(s.max_torque) : s.motor;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -130,6 +131,98 @@ TEST(Cli, ABrokenRobotFileIsNamedInTheError) {
   const CliRun r = run("model --robot " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+}
+
+std::string fresh_dir(const std::string& stem) {
+  const std::string dir = ::testing::TempDir() + "/" + stem + "_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(Cli, ListsWhatIsShipped) {
+  const CliRun exercises = run("exercises");
+  ASSERT_EQ(exercises.exit_code, 0) << exercises.err;
+  for (const char* name : {"elbow-flexion-slow", "elbow-flexion-fast", "elbow-forearm", "shoulder-vertical-flexion",
+                           "shoulder-horizontal-flexion", "shoulder-rotation", "forearm-pronation-supination",
+                           "wrist-flexion-extension", "wrist-deviation"}) {
+    EXPECT_NE(exercises.out.find(name), std::string::npos) << name;
+  }
+  const CliRun controllers = run("controllers");
+  ASSERT_EQ(controllers.exit_code, 0);
+  for (const char* name : {"pid", "ctc", "smc"}) {
+    EXPECT_NE(controllers.out.find(name), std::string::npos) << name;
+  }
+  const CliRun subjects = run("subjects");
+  ASSERT_EQ(subjects.exit_code, 0);
+  for (const char* name : {"s1 ", "s2 ", "s3 ", "s1-spastic"}) {
+    EXPECT_NE(subjects.out.find(name), std::string::npos) << name;
+  }
+}
+
+TEST(Cli, SimWritesMetricsLogAndReport) {
+  const std::string dir = fresh_dir("sim_run");
+  const CliRun r = run("sim --exercise wrist-deviation --controller ctc --subject s2 --seed 3 --quiet --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrist-deviation · ctc · s2 (seed 3)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 wrist_deviation"), std::string::npos) << r.out;
+  const nlohmann::json m = nlohmann::json::parse(slurp(dir + "/metrics.json"));
+  EXPECT_EQ(m["schema"], "exoservo.metrics/1");
+  EXPECT_EQ(m["controller"], "ctc");
+  EXPECT_EQ(m["exercise"], "wrist-deviation");
+  EXPECT_EQ(m["subject"], "s2");
+  EXPECT_EQ(m["seed"], 3);
+  EXPECT_EQ(m["dt_s"], 0.0005);
+  EXPECT_GT(m["ticks"].get<long>(), 20000);
+  EXPECT_GT(m["joint"]["max_abs_error_deg"][5].get<double>(), 0.0);
+  const std::string csv = slurp(dir + "/log.csv");
+  EXPECT_EQ(csv.rfind("t_s,q_ref1_rad", 0), 0u);
+  // 500 rows per simulated second (the default log rate).
+  const double rows = static_cast<double>(std::count(csv.begin(), csv.end(), '\n') - 1);
+  EXPECT_NEAR(rows / m["duration_s"].get<double>(), 500.0, 5.0);
+  const std::string html = slurp(dir + "/report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("wrist_deviation"), std::string::npos);
+}
+
+TEST(Cli, SimRefusesAFolderThatIsNotEmptyAndLeavesItAlone) {
+  const std::string dir = fresh_dir("sim_full");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/metrics.json") << "precious\n";
+  const CliRun r = run("sim --exercise wrist-deviation --quiet --out " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir + "/metrics.json"), "precious\n");
+}
+
+TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
+  const std::string dir = fresh_dir("sim_bad");
+  const std::string bad_exercise = testing::write_temp_file("bad_ex", "name: x\nspace: joint\n");
+  for (const std::string& args :
+       std::vector<std::string>{"--controller lqr", "--subject nobody", "--exercise " + bad_exercise,
+                                "--config /nonexistent/session.yaml"}) {
+    const CliRun r = run("sim --quiet --out " + dir + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << args;
+  }
+  const CliRun r = run("sim --quiet --out " + dir + " --exercise " + bad_exercise);
+  EXPECT_NE(r.err.find(bad_exercise), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing key"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CompareRunsTheGridAndWritesTablesAndACombinedReport) {
+  const std::string dir = fresh_dir("compare");
+  const CliRun r =
+      run("compare --exercises wrist-deviation --controllers pid,smc --subjects s1,s3 --quiet --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(dir + "/comparison.md");
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + 4);  // header, rule, four runs
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/comparison.json"));
+  ASSERT_EQ(j["runs"].size(), 4u);
+  EXPECT_EQ(j["runs"][0]["controller"], "pid");
+  EXPECT_EQ(j["runs"][3]["subject"], "s3");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/wrist-deviation--smc--s3/report.html"));
+  EXPECT_NE(slurp(dir + "/report.html").find("<svg"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,140 @@
+#include "exoservo/control/supervisor.hpp"
+
+#include <gtest/gtest.h>
+
+#include "models.hpp"
+
+namespace exoservo::control {
+namespace {
+
+constexpr double kDt = 0.0005;
+
+class Supervisor : public ::testing::Test {
+ protected:
+  kinematics::RobotModel model_ = testing::robot_with_subject();
+  SupervisorLimits limits_;
+  core::RobotState state_at(double t) const {
+    core::RobotState s;
+    s.t = t;
+    s.q << 0.5, 0.5, 0.0, 1.5, 0.0, 0.0, 0.0;
+    return s;
+  }
+};
+
+TEST_F(Supervisor, PassesACommandWithinTheLimits) {
+  SafetySupervisor sup(model_, limits_);
+  Vector7 command;
+  command << 5, -5, 2, 3, 1, 0.5, -0.5;
+  EXPECT_EQ(sup.filter(state_at(0), command, true), command);
+  EXPECT_EQ(sup.filter(state_at(kDt), command, true), command);
+  EXPECT_EQ(sup.state(), SafetyState::kRunning);
+  EXPECT_EQ(sup.event_count(), 0u);
+}
+
+TEST_F(Supervisor, RateLimitsTheTorque) {
+  SafetySupervisor sup(model_, limits_);
+  sup.filter(state_at(0), Vector7::Zero(), true);
+  const Vector7 out = sup.filter(state_at(kDt), Vector7::Constant(3.0), true);
+  EXPECT_NEAR(out[0], limits_.torque_rate * kDt, 1e-12);  // 1 N·m per tick
+  EXPECT_GT(sup.saturated_ticks(), 0u);
+}
+
+TEST_F(Supervisor, ClipsABriefExcessAndStopsOnASustainedOne) {
+  SafetySupervisor sup(model_, limits_);
+  Vector7 command = Vector7::Zero();
+  command[3] = 20.0;  // elbow limit 15 N·m
+  double t = 0;
+  for (; t < 0.02; t += kDt) {
+    const Vector7 out = sup.filter(state_at(t), command, true);
+    EXPECT_LE(std::abs(out[3]), 15.0);
+  }
+  EXPECT_EQ(sup.state(), SafetyState::kRunning);  // 20 ms above the limit: clipped, not stopped
+  for (; t < 0.1; t += kDt) {
+    sup.filter(state_at(t), command, true);
+  }
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kTorqueLimit);
+  EXPECT_EQ(sup.event(0).joint, 3);
+  EXPECT_NEAR(sup.event(0).t, limits_.torque_trip_time, 2 * kDt);
+}
+
+TEST_F(Supervisor, StopsAtOnceOnATorqueFarAboveTheLimit) {
+  SafetySupervisor sup(model_, limits_);
+  Vector7 command = Vector7::Zero();
+  command[6] = -100.0;
+  sup.filter(state_at(0), command, true);
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kTorqueLimit);
+  EXPECT_EQ(sup.event(0).joint, 6);
+  EXPECT_TRUE(sup.stopped());
+}
+
+TEST_F(Supervisor, StopsOnAWorkspaceLimitHoldsThenGoesToZeroTorque) {
+  SafetySupervisor sup(model_, limits_);
+  core::RobotState s = state_at(0);
+  s.q[3] = model_.joints[3].limits.upper - 0.5 * limits_.workspace_margin;  // inside the margin
+  sup.filter(s, Vector7::Zero(), true);
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kWorkspace);
+  EXPECT_EQ(sup.event(0).joint, 3);
+  EXPECT_EQ(sup.state(), SafetyState::kHolding);
+  // While holding it carries the arm (nonzero gravity torque on the shoulder), rate-limited.
+  Vector7 out = Vector7::Zero();
+  double t = 0;
+  for (; t < 0.5; t += kDt) {
+    s.t = t;
+    out = sup.filter(s, Vector7::Constant(5.0), true);
+  }
+  EXPECT_GT(std::abs(out[1]), 1.0);
+  for (; t < limits_.hold_time + 0.1; t += kDt) {
+    s.t = t;
+    out = sup.filter(s, Vector7::Constant(5.0), true);
+  }
+  EXPECT_EQ(sup.state(), SafetyState::kStopped);
+  for (int k = 0; k < 200; ++k) {  // rate-limited down to zero
+    t += kDt;
+    s.t = t;
+    out = sup.filter(s, Vector7::Constant(5.0), true);
+  }
+  EXPECT_EQ(out, Vector7::Zero());
+}
+
+TEST_F(Supervisor, StopsOnAVelocityLimit) {
+  SafetySupervisor sup(model_, limits_);
+  core::RobotState s = state_at(0);
+  s.dq[4] = model_.joints[4].limits.max_velocity * 1.01;
+  sup.filter(s, Vector7::Zero(), true);
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kVelocity);
+  EXPECT_EQ(sup.event(0).joint, 4);
+}
+
+TEST_F(Supervisor, NaNInTheStateOrTheCommandNeverLeavesAndStops) {
+  for (bool in_state : {true, false}) {
+    SafetySupervisor sup(model_, limits_);
+    core::RobotState s = state_at(0);
+    Vector7 command = Vector7::Constant(1.0);
+    if (in_state) {
+      s.q[2] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      command[5] = std::numeric_limits<double>::infinity();
+    }
+    const Vector7 out = sup.filter(s, command, true);
+    EXPECT_TRUE(out.allFinite());
+    ASSERT_EQ(sup.event_count(), 1u);
+    EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kNonFinite);
+    // Later ticks with NaN still give finite torque.
+    s.t = kDt;
+    EXPECT_TRUE(sup.filter(s, command, true).allFinite());
+  }
+}
+
+TEST_F(Supervisor, AControllerFaultStops) {
+  SafetySupervisor sup(model_, limits_);
+  sup.filter(state_at(0), Vector7::Zero(), false);
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kControllerFault);
+}
+
+}  // namespace
+}  // namespace exoservo::control

@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/report/html_report.hpp"
+#include "exoservo/report/metrics.hpp"
+#include "exoservo/report/output_files.hpp"
+#include "exoservo/report/svg_plot.hpp"
+
+namespace exoservo::report {
+namespace {
+
+core::SessionLog synthetic_log(int n) {
+  core::SessionLog log;
+  log.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    core::TickSample s;
+    s.t = k * 0.001;
+    s.q_ref[3] = 0.01 * (k % 2 == 0 ? 1 : -1);   // ±0.01 rad error on joint 4
+    s.x_ref = core::Vector3(0.003, 0.004, 0.0);  // 5 mm from the origin
+    s.tau_sent[0] = k % 2 == 0 ? 1.0 : 3.0;      // alternating: change of 2 N·m every tick
+    log.push(s);
+  }
+  return log;
+}
+
+RunInfo info() {
+  RunInfo i;
+  i.controller = "ctc";
+  i.exercise = "test";
+  i.subject = "s1";
+  i.dt = 0.001;
+  i.joint_names = {"a", "b", "c", "d", "e", "f", "g"};
+  i.moving_joints = {3};
+  i.tick_us = {1, 2, 3, 4, 100};
+  return i;
+}
+
+TEST(Metrics, FollowTheDefinitionsOfBrahmiSection43) {
+  const Metrics m = compute_metrics(synthetic_log(1000), info());
+  EXPECT_EQ(m.ticks, 1000);
+  EXPECT_NEAR(m.rms_error_deg[3], core::rad_to_deg(0.01), 1e-12);
+  EXPECT_NEAR(m.max_abs_error_deg[3], core::rad_to_deg(0.01), 1e-12);
+  EXPECT_EQ(m.rms_error_deg[0], 0.0);
+  EXPECT_NEAR(m.cartesian_rms_m, 0.005, 1e-15);
+  EXPECT_NEAR(m.torque_rms_norm_nm, std::sqrt((1.0 + 9.0) / 2.0), 1e-12);
+  EXPECT_NEAR(m.chattering_nm, 2.0, 1e-12);
+  EXPECT_EQ(m.worst_moving_joint, 3);
+  EXPECT_EQ(m.tick_us_p50, 3.0);
+  EXPECT_EQ(m.tick_us_max, 100.0);
+}
+
+TEST(Metrics, JsonHasTheDesignSchema) {
+  const RunInfo i = info();
+  const nlohmann::json j = nlohmann::json::parse(metrics_json(compute_metrics(synthetic_log(10), i), i));
+  EXPECT_EQ(j["schema"], "exoservo.metrics/1");
+  for (const char* key : {"controller", "exercise", "subject", "seed", "duration_s", "ticks", "dt_s", "joint",
+                          "cartesian", "torque", "vision", "timing", "safety"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["joint"]["rms_error_deg"].size(), 7u);
+  EXPECT_EQ(j["joint"]["max_abs_error_deg"].size(), 7u);
+  EXPECT_TRUE(j["cartesian"].contains("rms_error_measured_m"));
+  EXPECT_TRUE(j["torque"].contains("chattering"));
+  EXPECT_TRUE(j["timing"].contains("tick_us_p99"));
+  EXPECT_EQ(j["safety"]["stopped"], false);
+}
+
+TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
+  const std::string csv = log_csv(synthetic_log(100), 4);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 25);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.rfind("t_s,q_ref1_rad", 0), 0u);
+  EXPECT_NE(header.find("tau_joint7_nm"), std::string::npos);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1);
+}
+
+TEST(Svg, TicksAreRoundAndCoverTheRange) {
+  EXPECT_EQ(nice_ticks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  EXPECT_EQ(nice_ticks(-0.3, 0.3, 3), (std::vector<double>{-0.2, 0, 0.2}));
+  const std::string svg = line_plot({{"a<b", {0, 1, 2}, {0, 1, 0}, "red", false}}, {"T", "x", "y"});
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  EXPECT_NE(svg.find("a&lt;b"), std::string::npos);
+}
+
+TEST(Svg, DecimationKeepsThePeak) {
+  std::vector<double> x, y;
+  for (int k = 0; k < 100000; ++k) {
+    x.push_back(k);
+    y.push_back(k == 54321 ? 7.0 : 0.0);
+  }
+  const std::string svg = line_plot({{"s", x, y, "red", false}}, {"T", "x", "y", 760, 240, 500});
+  // The spike survives: the y axis is scaled to reach it (a tick labelled 6).
+  EXPECT_NE(svg.find(">6<"), std::string::npos);
+}
+
+TEST(Html, ReportIsSelfContained) {
+  const RunInfo i = info();
+  const core::SessionLog log = synthetic_log(50);
+  const std::string html = html_report(log, i, compute_metrics(log, i));
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+TEST(OutputFiles, AnExistingNonEmptyFolderIsRefusedAndLeftAlone) {
+  const std::string dir = ::testing::TempDir() + "/out_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  prepare_output_dir(dir);  // new: created
+  prepare_output_dir(dir);  // empty: fine
+  write_file_atomically(dir + "/metrics.json", "{}\n");
+  EXPECT_THROW(prepare_output_dir(dir), InputError);
+  std::ifstream in(dir + "/metrics.json");
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "{}\n");
+  // No temporary file is left beside it.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(write_file_atomically("/nonexistent/dir/x.json", "x"), InputError);
+}
+
+}  // namespace
+}  // namespace exoservo::report

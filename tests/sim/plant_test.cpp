@@ -1,0 +1,169 @@
+#include "exoservo/sim/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include "exoservo/kinematics/dynamics.hpp"
+#include "models.hpp"
+#include "random_state.hpp"
+
+namespace exoservo::sim {
+namespace {
+
+constexpr double kDt = 0.0005;
+
+// A plant with every difference switched off, for checks against the model.
+PlantConfig ideal_plant() {
+  PlantConfig c;
+  c.full_inertia = true;
+  c.mass_perturbation = 0.0;
+  c.com_perturbation_m = 0.0;
+  c.subject_arm = false;
+  c.torque_saturation = false;
+  c.command_delay_ticks = 0;
+  c.actuator_time_constant = 0.0;
+  c.human_passive = false;
+  c.spasticity = false;
+  c.ideal_velocity = true;
+  return c;
+}
+
+Subject subject_s1() { return load_subject(testing::shipped_file("subjects", "s1")); }
+
+TEST(Plant, MuJoCoMassMatrixAndBiasForceEqualTheKinematicsModel) {
+  // Same parameters on both sides: the generated MJCF is the robot model.
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  SimulatedExoskeleton plant(model, ideal_plant(), subject_s1(), kDt, Vector7::Zero(), 1);
+  testing::RandomState rnd(71);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vector7 q = rnd.configuration(model);
+    const Vector7 dq = rnd.vector(2.0);
+    plant.set_state(q, dq);
+    kinematics::Frames f;
+    kinematics::forward_kinematics(model, q, f);
+    const core::Matrix7 M = kinematics::mass_matrix(model, f);
+    const Vector7 bias = kinematics::coriolis_torque(model, f, dq) + kinematics::gravity_torque(model, f);
+    EXPECT_LT((plant.mass_matrix() - M).cwiseAbs().maxCoeff(), 1e-9 * (1 + M.norm()));
+    EXPECT_LT((plant.bias_force() - bias).cwiseAbs().maxCoeff(), 1e-9 * (1 + bias.norm()));
+  }
+}
+
+TEST(Plant, TheGeneratedModelCarriesTheRobotFile) {
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  const std::string xml = make_mjcf(model, PlantConfig{}, subject_s1(), kDt);
+  for (const auto& j : model.joints) {
+    EXPECT_NE(xml.find("name=\"" + j.name + "\""), std::string::npos) << j.name;
+  }
+  EXPECT_NE(xml.find("gravity=\"0 0 9.8100000000000005\""), std::string::npos);
+  EXPECT_NE(xml.find("armature=\"4.4100000000000001\""), std::string::npos);
+  EXPECT_NE(xml.find("timestep=\"0.00050000000000000001\""), std::string::npos);
+}
+
+TEST(Plant, TheCommandActsOneTickLateAndIsHeld) {
+  PlantConfig c = ideal_plant();
+  c.command_delay_ticks = 1;
+  SimulatedExoskeleton plant(testing::robot_with_subject(), c, subject_s1(), kDt, Vector7::Zero(), 1);
+  const Vector7 tau = Vector7::Constant(0.7);
+  plant.write(tau);
+  plant.advance();
+  EXPECT_EQ(plant.joint_torque(), Vector7::Zero());  // tick 0 still runs on the previous (zero) command
+  plant.advance();                                   // nothing new written: tick 1 applies tick 0's command
+  EXPECT_EQ(plant.joint_torque(), tau);
+  plant.advance();  // and keeps holding it
+  EXPECT_EQ(plant.joint_torque(), tau);
+}
+
+TEST(Plant, TheActuatorLagIsFirstOrder) {
+  PlantConfig c = ideal_plant();
+  c.actuator_time_constant = 0.002;
+  SimulatedExoskeleton plant(testing::robot_with_subject(), c, subject_s1(), kDt, Vector7::Zero(), 1);
+  for (int n = 1; n <= 8; ++n) {
+    plant.write(Vector7::Constant(1.0));
+    plant.advance();
+    EXPECT_NEAR(plant.joint_torque()[0], 1.0 - std::exp(-n * kDt / 0.002), 1e-12) << n;
+  }
+}
+
+TEST(Plant, TorqueSaturatesAtTheJointLimit) {
+  PlantConfig c = ideal_plant();
+  c.torque_saturation = true;
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  SimulatedExoskeleton plant(model, c, subject_s1(), kDt, Vector7::Zero(), 1);
+  plant.write(Vector7::Constant(-1000.0));
+  plant.advance();
+  for (int j = 0; j < core::kDof; ++j) {
+    EXPECT_EQ(plant.joint_torque()[j], -model.joints[static_cast<std::size_t>(j)].limits.max_torque);
+  }
+}
+
+TEST(Plant, EncodersQuantizeAndVelocityIsAFilteredDifference) {
+  PlantConfig c = ideal_plant();
+  c.encoder_counts_per_rev = Vector7::Constant(4096);
+  c.ideal_velocity = false;
+  c.velocity_filter_hz = 20;
+  Vector7 q0 = Vector7::Constant(0.3);
+  SimulatedExoskeleton plant(testing::robot_with_subject(), c, subject_s1(), kDt, q0, 1);
+  for (int k = 0; k < 100; ++k) {
+    plant.advance();  // falling under gravity, no torque
+    const core::RobotState s = plant.read();
+    const Vector7 counts = s.q * 4096 / (2 * core::kPi);
+    EXPECT_LT((counts - counts.array().round().matrix()).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LE((s.q - plant.true_position()).cwiseAbs().maxCoeff(), core::kPi / 4096 + 1e-12);
+  }
+  // The estimate lags the truth (low-pass) but follows it.
+  const core::RobotState s = plant.read();
+  EXPECT_GT(plant.true_velocity().norm(), 0.05);
+  EXPECT_LT((s.dq - plant.true_velocity()).norm(), 0.5 * plant.true_velocity().norm());
+  EXPECT_GT((s.dq - plant.true_velocity()).norm(), 1e-4);
+}
+
+TEST(Plant, SpasticityResistsFastExtensionOnly) {
+  PlantConfig c = ideal_plant();
+  c.spasticity = true;
+  const Subject spastic = load_subject(testing::shipped_file("subjects", "s1-spastic"));
+  const Subject healthy = subject_s1();
+  ASSERT_TRUE(spastic.spasticity.enabled);
+  Vector7 q0 = Vector7::Constant(0.3);
+  q0[3] = 1.5;
+  const auto elbow_velocity_after = [&](const Subject& s, double v0) {
+    SimulatedExoskeleton plant(testing::robot_with_subject(), c, s, kDt, q0, 1);
+    Vector7 dq0 = Vector7::Zero();
+    dq0[3] = v0;
+    plant.set_state(q0, dq0);
+    for (int k = 0; k < 100; ++k) {
+      plant.advance();
+    }
+    return plant.true_velocity()[3];
+  };
+  // Extending at 2 rad/s (far above the 30°/s threshold): the spastic elbow is braked.
+  EXPECT_GT(elbow_velocity_after(spastic, -2.0), elbow_velocity_after(healthy, -2.0) + 0.05);
+  // Flexing: no difference.
+  EXPECT_NEAR(elbow_velocity_after(spastic, 2.0), elbow_velocity_after(healthy, 2.0), 1e-12);
+}
+
+TEST(TrueModel, LinkMassesArePerturbedWithinTheConfiguredRangeAndBySeed) {
+  const kinematics::RobotModel robot = testing::shipped_robot();
+  PlantConfig c;
+  c.subject_arm = false;
+  const kinematics::RobotModel a = make_true_model(robot, subject_s1(), c, 1);
+  const kinematics::RobotModel b = make_true_model(robot, subject_s1(), c, 1);
+  const kinematics::RobotModel other = make_true_model(robot, subject_s1(), c, 2);
+  bool differs = false;
+  for (std::size_t i = 0; i < 7; ++i) {
+    const double m = robot.joints[i].link.mass;
+    EXPECT_EQ(a.joints[i].link.mass, b.joints[i].link.mass);
+    EXPECT_LE(std::abs(a.joints[i].link.mass - m), c.mass_perturbation * m + 1e-12);
+    EXPECT_LE((a.joints[i].link.com - robot.joints[i].link.com).cwiseAbs().maxCoeff(), c.com_perturbation_m + 1e-12);
+    differs = differs || a.joints[i].link.mass != other.joints[i].link.mass;
+  }
+  EXPECT_TRUE(differs);
+  c.subject_arm = true;  // the subject's arm adds 5 % of their body mass
+  const kinematics::RobotModel worn = make_true_model(robot, subject_s1(), c, 1);
+  double added = 0.0;
+  for (std::size_t i = 0; i < 7; ++i) {
+    added += worn.joints[i].link.mass - a.joints[i].link.mass;
+  }
+  EXPECT_NEAR(added, 0.05 * 83.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace exoservo::sim

@@ -1,0 +1,206 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "exoservo/control/controller_file.hpp"
+#include "exoservo/control/joint_controllers.hpp"
+#include "exoservo/control/therapy_tick.hpp"
+#include "exoservo/kinematics/anthropometrics.hpp"
+#include "exoservo/sim/plant.hpp"
+#include "exoservo/sim/simulation.hpp"
+#include "models.hpp"
+
+namespace exoservo::sim {
+namespace {
+
+constexpr double kDt = 0.0005;
+
+Subject subject(const std::string& name) { return load_subject(testing::shipped_file("subjects", name)); }
+
+// The nominal model of config/sim/default.yaml: diagonal inertias, no rotor inertia, an average arm.
+control::NominalModel default_nominal(const kinematics::RobotModel& robot) {
+  control::NominalModel n;
+  n.model = kinematics::with_subject_arm(kinematics::with_diagonal_inertias(robot), kinematics::arm_segments(1.77, 81));
+  for (auto& j : n.model.joints) {
+    j.armature = 0.0;
+  }
+  n.coulomb << 1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15;
+  return n;
+}
+
+PlantConfig default_plant() {
+  PlantConfig c;
+  c.coulomb << 1.5, 1.5, 0.8, 0.8, 0.4, 0.2, 0.2;
+  c.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
+  c.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
+  c.velocity_filter_hz = 20;
+  return c;
+}
+
+SessionSetup setup_for(const std::string& exercise, const std::string& subject_name) {
+  SessionSetup s;
+  s.robot = testing::shipped_robot();
+  s.subject = subject(subject_name);
+  s.plant = default_plant();
+  s.nominal_model = default_nominal(s.robot).model;
+  s.exercise = control::load_exercise(testing::shipped_file("exercises", exercise), s.robot);
+  s.settle_time = 0.5;
+  return s;
+}
+
+TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts) {
+  // Plant = model, no friction, no delay, ideal sensors: E satisfies Ë + Kv Ė + Kp E + Ki ∫E = 0.
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  PlantConfig c;
+  c.mass_perturbation = 0;
+  c.com_perturbation_m = 0;
+  c.subject_arm = false;
+  c.torque_saturation = false;
+  c.command_delay_ticks = 0;
+  c.actuator_time_constant = 0;
+  c.human_passive = false;
+  c.spasticity = false;
+  c.ideal_velocity = true;
+  c.end_stop_margin = 1.0;
+  const Vector7 q_ref = (Vector7() << 0.6, 0.5, 0.0, 1.2, 0.0, 0.0, 0.0).finished();
+  const Vector7 e0 = Vector7::Constant(0.05);
+  SimulatedExoskeleton plant(model, c, subject("s1"), kDt, q_ref - e0, 1);
+  control::NominalModel nominal;
+  nominal.model = model;
+  const double kp = 100;
+  const double kv = 20;
+  const double ki = 200;
+  control::ComputedTorqueController ctc({Vector7::Constant(kp), Vector7::Constant(kv), Vector7::Constant(ki)}, nominal);
+  // The linear error dynamics, integrated finely: state (∫E, E, Ė), E(0) = e0, Ė(0) = 0.
+  double integral = 0;
+  double E = 0.05;
+  double E_dot = 0;
+  double max_deviation = 0;
+  for (int k = 0; k < 4000; ++k) {
+    control::ControlInput in;
+    in.state = plant.read();
+    in.reference.q = q_ref;
+    in.dt = kDt;
+    Vector7 tau;
+    ctc.update(in, tau);
+    plant.write(tau);
+    plant.advance();
+    for (int s = 0; s < 50; ++s) {
+      const double h = kDt / 50;
+      const double E_ddot = -kv * E_dot - kp * E - ki * integral;
+      integral += h * E;
+      E += h * E_dot;
+      E_dot += h * E_ddot;
+    }
+    const Vector7 plant_error = q_ref - plant.true_position();
+    max_deviation = std::max(max_deviation, (plant_error - Vector7::Constant(E)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(max_deviation, 0.02 * 0.05);  // within 2 % of the initial error, all along
+  EXPECT_LT(std::abs(E), 0.1 * 0.05);     // and the prediction itself has decayed by 90 %
+}
+
+TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
+  SessionSetup s = setup_for("elbow-flexion-slow", "s1");
+  const control::NominalModel nominal = default_nominal(s.robot);
+  auto law = control::load_controller(testing::shipped_file("controllers", "smc"), nominal);
+  auto* smc = dynamic_cast<control::SlidingModeController*>(law.get());
+  ASSERT_NE(smc, nullptr);
+  const control::SmcGains gains{(Vector7() << 15, 15, 15, 15, 15, 10, 10).finished(),
+                                (Vector7() << 350, 300, 330, 550, 2200, 3000, 3700).finished(),
+                                (Vector7() << 1.75, 1.5, 1.65, 2.75, 11, 15, 18.5).finished()};
+  // Start 20° off on the elbow: Σ = 15 · 0.35 rad/s, outside the 2.75 rad/s layer.
+  Vector7 q0 = s.exercise.rest;
+  q0[3] -= core::deg_to_rad(20);
+  const kinematics::RobotModel true_model = make_true_model(s.robot, s.subject, s.plant, 1);
+  SimulatedExoskeleton plant(true_model, s.plant, s.subject, kDt, q0, 1);
+  const control::JointTrajectory reference = control::exercise_trajectory(s.exercise);
+  // Reaching: Σ starts outside; from some time on it never leaves again (the boundary layer is
+  // invariant once reached, Slotine & Li §7.2). The delay and lag allow a brief overshoot at
+  // the edge on the way in, so "reached" is the last time Σ was outside.
+  double last_outside = -1;
+  bool started_outside = false;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k * kDt;
+    control::ControlInput in;
+    in.state = plant.read();
+    in.state.t = t;
+    in.reference = reference.sample(t);
+    in.dt = kDt;
+    Vector7 tau;
+    smc->update(in, tau);
+    plant.write(tau);
+    plant.advance();
+    const bool inside = (smc->sliding_surface().cwiseAbs().array() <= gains.phi.array()).all();
+    if (k == 0) {
+      started_outside = !inside;
+    }
+    if (!inside) {
+      last_outside = t;
+    }
+  }
+  EXPECT_TRUE(started_outside);
+  EXPECT_LT(last_outside, 0.5);  // in the layer within half a second, then for the remaining 9.5 s
+}
+
+TEST(Session, TheSameSeedGivesABitIdenticalLogAndAnotherSeedDoesNot) {
+  const auto run = [](std::uint64_t seed) {
+    SessionSetup s = setup_for("wrist-deviation", "s2");
+    s.seed = seed;
+    const control::NominalModel nominal = default_nominal(s.robot);
+    return run_joint_session(s, control::load_controller(testing::shipped_file("controllers", "ctc"), nominal));
+  };
+  const SessionResult a = run(7);
+  const SessionResult b = run(7);
+  const SessionResult c = run(8);
+  ASSERT_EQ(a.log.samples().size(), b.log.samples().size());
+  ASSERT_GT(a.log.samples().size(), 1000u);
+  bool identical = true;
+  bool differs = false;
+  for (std::size_t k = 0; k < a.log.samples().size(); ++k) {
+    const core::TickSample& x = a.log.samples()[k];
+    const core::TickSample& y = b.log.samples()[k];
+    identical = identical && x.t == y.t && x.q == y.q && x.q_true == y.q_true && x.dq == y.dq &&
+                x.tau_sent == y.tau_sent && x.tau_joint == y.tau_joint && x.x_true == y.x_true;
+    differs = differs || x.q_true != c.log.samples()[k].q_true;
+  }
+  EXPECT_TRUE(identical);
+  EXPECT_TRUE(differs);
+}
+
+class DefaultPlant : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DefaultPlant, EachSeed000ControllerCompletesTheSlowElbowExerciseWithoutAStop) {
+  SessionSetup s = setup_for("elbow-flexion-slow", "s1");
+  const control::NominalModel nominal = default_nominal(s.robot);
+  const SessionResult r =
+      run_joint_session(s, control::load_controller(testing::shipped_file("controllers", GetParam()), nominal));
+  EXPECT_FALSE(r.stopped);
+  EXPECT_TRUE(r.events.empty());
+  double max_error = 0;
+  for (const core::TickSample& sample : r.log.samples()) {
+    max_error = std::max(max_error, std::abs(sample.q_ref[3] - sample.q_true[3]));
+  }
+  EXPECT_LT(core::rad_to_deg(max_error), 2.0) << GetParam();  // seed 000: ≤ 1° for all three
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed000, DefaultPlant, ::testing::Values("pid", "ctc", "smc"));
+
+TEST(Session, ADisturbanceBeyondTheActuatorsStopsTheExerciseSafely) {
+  SessionSetup s = setup_for("elbow-flexion-slow", "s1");
+  s.plant.disturbance = true;
+  s.plant.disturbance_std = Vector7::Constant(40.0);  // far more than any joint can resist
+  s.plant.disturbance_bandwidth_hz = 5.0;
+  const control::NominalModel nominal = default_nominal(s.robot);
+  const SessionResult r =
+      run_joint_session(s, control::load_controller(testing::shipped_file("controllers", "pid"), nominal));
+  EXPECT_TRUE(r.stopped);
+  ASSERT_FALSE(r.events.empty());
+  // After the stop the supervisor's torque is finite and ends at zero.
+  for (const core::TickSample& sample : r.log.samples()) {
+    ASSERT_TRUE(sample.tau_sent.allFinite());
+  }
+  EXPECT_EQ(r.log.samples().back().tau_sent, Vector7::Zero());
+}
+
+}  // namespace
+}  // namespace exoservo::sim
