@@ -21,9 +21,12 @@ include(cmake/ExoservoModule.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# apriltag's exported targets cannot be imported twice in one build: found once, here.
+find_package(apriltag REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(kinematics)
+add_subdirectory(vision)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(report)

@@ -66,3 +66,10 @@ add_test(NAME install.consumer_project_links_kinematics
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
 set_tests_properties(install.consumer_project_links_kinematics PROPERTIES TIMEOUT 600)
+
+find_package(OpenCV REQUIRED COMPONENTS core calib3d videoio)
+exoservo_add_test(vision_test
+  SOURCES vision/camera_file_test.cpp vision/camera_model_test.cpp vision/frame_source_test.cpp
+          vision/simulated_camera_test.cpp vision/tracker_accuracy_test.cpp vision/tracker_test.cpp
+  LIBS exoservo::vision exoservo::report exoservo_test_support apriltag::apriltag ${OpenCV_LIBS})
+target_include_directories(vision_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -10,6 +10,7 @@ namespace exoservo::core {
 /// Joints of the ETS-MARSE (seed 001, Table 1). The whole code base is specialised to it.
 inline constexpr int kDof = 7;
 
+using Vector2 = Eigen::Vector2d;
 using Vector3 = Eigen::Vector3d;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Vector7 = Eigen::Matrix<double, kDof, 1>;

@@ -1,0 +1,158 @@
+#include "exoservo/vision/camera_file.hpp"
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <sstream>
+
+#include "exoservo/core/config_node.hpp"
+#include "exoservo/core/error.hpp"
+
+namespace exoservo::vision {
+namespace {
+
+[[noreturn]] void field_error(const std::string& path, const std::string& field, const std::string& problem) {
+  throw ConfigError(path, 0, field, "", problem);
+}
+
+std::string head_of(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw ConfigError(path, 0, "", "", "cannot open the file for reading");
+  }
+  std::string head(64, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+// OpenCV FileStorage (YAML with %YAML:1.0 and !!opencv-matrix, or XML): cv::FileStorage reads it.
+CameraModel load_opencv(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ)) {
+      throw ConfigError(path, 0, "", "", "OpenCV cannot parse the file");
+    }
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path, 0, "", "", std::string("OpenCV cannot parse the file: ") + e.err);
+  }
+  CameraModel c;
+  const auto read_matrix = [&](const char* name, int min_elements, int max_elements) {
+    const cv::FileNode node = fs[name];
+    if (node.empty()) {
+      field_error(path, name, "missing field");
+    }
+    cv::Mat m;
+    try {
+      node >> m;
+    } catch (const cv::Exception&) {
+      field_error(path, name, "is not a matrix");
+    }
+    if (m.empty() || static_cast<int>(m.total()) < min_elements || static_cast<int>(m.total()) > max_elements) {
+      field_error(path, name,
+                  "has " + std::to_string(m.total()) + " elements, expected " + std::to_string(min_elements) +
+                      (max_elements != min_elements ? " to " + std::to_string(max_elements) : ""));
+    }
+    m.convertTo(m, CV_64F);
+    return m.reshape(1, 1);
+  };
+  const auto read_int = [&](const char* name) {
+    const cv::FileNode node = fs[name];
+    if (node.empty() || !node.isInt()) {
+      field_error(path, name, node.empty() ? "missing field" : "expected an integer");
+    }
+    return static_cast<int>(node);
+  };
+  const cv::Mat K = read_matrix("camera_matrix", 9, 9);
+  const cv::Mat D = read_matrix("distortion_coefficients", 4, 14);
+  c.width = read_int("image_width");
+  c.height = read_int("image_height");
+  c.fx = K.at<double>(0);
+  c.cx = K.at<double>(2);
+  c.fy = K.at<double>(4);
+  c.cy = K.at<double>(5);
+  c.k1 = D.at<double>(0);
+  c.k2 = D.at<double>(1);
+  c.p1 = D.at<double>(2);
+  c.p2 = D.at<double>(3);
+  c.k3 = D.total() > 4 ? D.at<double>(4) : 0.0;
+  for (std::size_t i = 5; i < D.total(); ++i) {
+    if (D.at<double>(static_cast<int>(i)) != 0.0) {
+      field_error(path, "distortion_coefficients", "only the five-coefficient radial–tangential model is supported");
+    }
+  }
+  if (!fs["frame_rate_hz"].empty()) {
+    c.rate_hz = static_cast<double>(fs["frame_rate_hz"]);
+  }
+  return c;
+}
+
+// ROS camera_info YAML.
+CameraModel load_ros(const std::string& path) {
+  const core::ConfigNode root = core::ConfigNode::load_file(path);
+  root.allow_only({"image_width", "image_height", "camera_name", "camera_matrix", "distortion_model",
+                   "distortion_coefficients", "rectification_matrix", "projection_matrix", "frame_rate_hz"});
+  CameraModel c;
+  c.width = root.at("image_width").as_int_in(1, 20000);
+  c.height = root.at("image_height").as_int_in(1, 20000);
+  if (const auto name = root.find("camera_name")) {
+    c.name = name->as_string();
+  }
+  const core::ConfigNode K = root.at("camera_matrix").at("data");
+  const std::vector<double> k = K.as_doubles(9);
+  c.fx = k[0];
+  c.cx = k[2];
+  c.fy = k[4];
+  c.cy = k[5];
+  if (const auto model = root.find("distortion_model")) {
+    const std::string m = model->as_string();
+    if (m != "plumb_bob" && m != "rational_polynomial") {
+      model->fail("only plumb_bob (radial–tangential) distortion is supported");
+    }
+  }
+  const core::ConfigNode Dnode = root.at("distortion_coefficients").at("data");
+  const std::size_t n = Dnode.size();
+  if (n != 4 && n != 5) {
+    Dnode.fail("expected 4 or 5 distortion coefficients (k1, k2, p1, p2[, k3])");
+  }
+  const std::vector<double> d = Dnode.as_doubles(n);
+  c.k1 = d[0];
+  c.k2 = d[1];
+  c.p1 = d[2];
+  c.p2 = d[3];
+  c.k3 = n == 5 ? d[4] : 0.0;
+  if (const auto rate = root.find("frame_rate_hz")) {
+    c.rate_hz = rate->as_double_in(0.1, 1000.0);
+  }
+  return c;
+}
+
+}  // namespace
+
+CameraModel load_camera(const std::string& path) {
+  const std::string head = head_of(path);
+  const bool opencv = head.rfind("%YAML:1.0", 0) == 0 || head.rfind("<?xml", 0) == 0 ||
+                      head.find("opencv_storage") != std::string::npos;
+  CameraModel c = opencv ? load_opencv(path) : load_ros(path);
+  const CameraModel::Problem problem = c.problem();
+  if (!problem.message.empty()) {
+    throw ConfigError(path, 0, problem.field, "", problem.message);
+  }
+  if (c.name.empty()) {
+    c.name = path;
+  }
+  return c;
+}
+
+void save_camera_opencv(const std::string& path, const CameraModel& c) {
+  c.validate(path);
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) {
+    throw InputError(path + ": cannot write the file");
+  }
+  fs << "image_width" << c.width << "image_height" << c.height;
+  const cv::Mat K = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+  const cv::Mat D = (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
+  fs << "camera_matrix" << K << "distortion_coefficients" << D << "frame_rate_hz" << c.rate_hz;
+}
+
+}  // namespace exoservo::vision

@@ -1,0 +1,86 @@
+#include "exoservo/vision/camera_model.hpp"
+
+#include <cmath>
+
+#include "exoservo/core/error.hpp"
+
+namespace exoservo::vision {
+
+Vector2 CameraModel::distort(const Vector2& n) const noexcept {
+  const double x = n.x();
+  const double y = n.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
+          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+}
+
+Vector2 CameraModel::undistort_normalized(const Vector2& d) const noexcept {
+  // Fixed point x = (d − tangential(x)) / radial(x), as cv::undistortPoints does.
+  Vector2 n = d;
+  for (int i = 0; i < 20; ++i) {
+    const double x = n.x();
+    const double y = n.y();
+    const double r2 = x * x + y * y;
+    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double dx = 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x);
+    const double dy = p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
+    const Vector2 next((d.x() - dx) / radial, (d.y() - dy) / radial);
+    if ((next - n).squaredNorm() < 1e-24) {
+      return next;
+    }
+    n = next;
+  }
+  return n;
+}
+
+Vector2 CameraModel::project(const Vector3& p) const noexcept {
+  const Vector2 d = distort(Vector2(p.x() / p.z(), p.y() / p.z()));
+  return {fx * d.x() + cx, fy * d.y() + cy};
+}
+
+Vector3 CameraModel::unproject(const Vector2& pixel) const noexcept {
+  const Vector2 n = undistort_normalized(Vector2((pixel.x() - cx) / fx, (pixel.y() - cy) / fy));
+  return {n.x(), n.y(), 1.0};
+}
+
+Vector2 CameraModel::undistort_pixel(const Vector2& pixel) const noexcept {
+  const Vector3 ray = unproject(pixel);
+  return {fx * ray.x() + cx, fy * ray.y() + cy};
+}
+
+CameraModel::Problem CameraModel::problem() const {
+  for (double v : {fx, fy, cx, cy}) {
+    if (!std::isfinite(v)) {
+      return {"camera_matrix", "must hold finite numbers"};
+    }
+  }
+  for (double v : {k1, k2, p1, p2, k3}) {
+    if (!std::isfinite(v)) {
+      return {"distortion_coefficients", "must be finite numbers"};
+    }
+  }
+  if (!(fx > 0.0) || !(fy > 0.0)) {
+    return {"camera_matrix",
+            "focal lengths must be positive (fx = " + std::to_string(fx) + ", fy = " + std::to_string(fy) + ")"};
+  }
+  if (width <= 0 || height <= 0 || width > 20000 || height > 20000) {
+    return {"image_width", "image size " + std::to_string(width) + "×" + std::to_string(height) + " is not plausible"};
+  }
+  if (cx < 0.0 || cx > width || cy < 0.0 || cy > height) {
+    return {"camera_matrix", "the principal point lies outside the image"};
+  }
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
+    return {"frame_rate_hz", "frame rate must be positive"};
+  }
+  return {};
+}
+
+void CameraModel::validate(const std::string& where) const {
+  const Problem p = problem();
+  if (!p.message.empty()) {
+    throw InputError(where + ": " + p.field + ": " + p.message);
+  }
+}
+
+}  // namespace exoservo::vision
