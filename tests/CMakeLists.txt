@@ -33,7 +33,7 @@ exoservo_add_test(control_test
   LIBS exoservo::control exoservo_test_support)
 
 exoservo_add_test(sim_test
-  SOURCES sim/plant_test.cpp sim/session_test.cpp
+  SOURCES sim/camera_rig_test.cpp sim/plant_test.cpp sim/session_test.cpp
   LIBS exoservo::sim exoservo_test_support)
 
 find_package(nlohmann_json 3 REQUIRED)
@@ -53,7 +53,7 @@ exoservo_add_test(realtime_test
 
 exoservo_add_test(cli_test
   SOURCES apps/cli_test.cpp
-  LIBS exoservo::kinematics exoservo_test_support nlohmann_json::nlohmann_json)
+  LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
 add_dependencies(cli_test exoservo)
 

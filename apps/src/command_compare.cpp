@@ -25,6 +25,7 @@ struct CompareOptions {
   std::string out_dir;
   std::string config;
   std::uint64_t seed = 1;
+  std::string camera;
   bool quiet = false;
 };
 
@@ -162,6 +163,7 @@ int run_compare(const CompareOptions& o) {
         request.subject = subject;
         request.seed = o.seed;
         request.config = o.config;
+        request.camera = o.camera;
         request.show_progress = !o.quiet;
         const auto stem = [](const std::string& s) {
           const std::string base = s.substr(s.find_last_of('/') + 1);
@@ -194,6 +196,7 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--out", o->out_dir, "Output folder, new or empty")->required();
   sub->add_option("--seed", o->seed, "Seed for every run")->capture_default_str();
   sub->add_option("--config", o->config, "Session file (default: the shipped sim/default.yaml)");
+  sub->add_option("--camera", o->camera, "Simulated camera: sim (rendered), ideal or off (default: the session file)");
   sub->add_flag("--quiet", o->quiet, "No progress output");
   return {sub, [o]() { return run_compare(*o); }};
 }

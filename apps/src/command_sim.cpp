@@ -23,6 +23,8 @@ Command add_sim_command(CLI::App& app) {
   sub->add_option("--seed", request->seed, "Seed of the plant's perturbations and noise")->capture_default_str();
   sub->add_option("--config", request->config, "Session file (default: the shipped sim/default.yaml)");
   sub->add_option("--robot", request->robot, "Robot name or file")->capture_default_str();
+  sub->add_option("--camera", request->camera,
+                  "Simulated camera: sim (rendered), ideal or off (default: the session file)");
   sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [request, quiet]() {

@@ -21,6 +21,7 @@ struct Command {
 Command add_model_command(CLI::App& app);
 Command add_fk_command(CLI::App& app);
 Command add_sim_command(CLI::App& app);
+Command add_detect_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_exercises_command(CLI::App& app);
 Command add_controllers_command(CLI::App& app);

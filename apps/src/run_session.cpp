@@ -33,8 +33,11 @@ std::string fresh_run_dir(const std::string& parent) {
 RunOutcome run_session(const RunRequest& request) {
   // Everything is read and validated before the output folder is touched.
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
-  const SessionConfig config =
+  SessionConfig config =
       load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+  if (!request.camera.empty()) {
+    config.camera.mode = parse_camera_mode("--camera", request.camera);
+  }
   const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
 
   sim::SessionSetup setup;
@@ -47,6 +50,8 @@ RunOutcome run_session(const RunRequest& request) {
   setup.seed = request.seed;
   setup.dt = config.dt;
   setup.settle_time = config.settle_s;
+  setup.camera = config.camera;
+  setup.T_base_cam_nominal = config.T_base_cam_nominal;
   auto controller = control::load_controller(resolve_config_file("controllers", request.controller), nominal);
   const std::string controller_name = controller->name();
   report::prepare_output_dir(request.out_dir);
@@ -74,6 +79,16 @@ RunOutcome run_session(const RunRequest& request) {
     info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
   }
   info.tick_us = result.tick_us;
+  info.camera_frames = result.camera_frames;
+  info.camera_detections = result.camera_detections;
+  info.camera_latency_ms = result.camera_latency_ms;
+  for (std::size_t i = 0; i < result.camera_status_counts.size(); ++i) {
+    if (result.camera_status_counts[i] > 0) {
+      info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)),
+                                        result.camera_status_counts[i]);
+    }
+  }
+  info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
   info.wall_seconds = result.wall_seconds;
   out.metrics = report::compute_metrics(result.log, info);
   out.moving_error_deg.resize(info.moving_joints.size());
@@ -104,6 +119,11 @@ std::string summary_table(const RunOutcome& o) {
   }
   s += fmt::format("  tool error RMS {:.2f} mm (max {:.2f}); RMS ‖τ‖ {:.2f} N·m; chattering {:.4f} N·m/tick\n",
                    m.cartesian_rms_m * 1000, m.cartesian_max_m * 1000, m.torque_rms_norm_nm, m.chattering_nm);
+  if (o.info.camera_frames > 0) {
+    s += fmt::format("  camera: {} frames, {} poses ({:.0f} %), tool error as measured RMS {:.2f} mm\n",
+                     o.info.camera_frames, o.info.camera_detections,
+                     100.0 * o.info.camera_detections / o.info.camera_frames, m.cartesian_rms_measured_m * 1000);
+  }
   s += fmt::format("  {:.1f} s simulated in {:.2f} s ({:.0f}× real time); tick {:.2f} µs median, {:.2f} µs p99\n",
                    m.duration_s, o.info.wall_seconds, m.real_time_factor, m.tick_us_p50, m.tick_us_p99);
   if (o.info.events.empty()) {

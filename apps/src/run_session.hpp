@@ -18,6 +18,7 @@ struct RunRequest {
   std::string config;  ///< session file; empty: the shipped sim/default.yaml
   std::uint64_t seed = 1;
   std::string out_dir;  ///< must not exist or be empty
+  std::string camera;   ///< "", or sim/rendered, ideal, off: overrides the session file
   bool show_progress = true;
 };
 

@@ -1,7 +1,10 @@
 #include "session_config.hpp"
 
+#include "config_paths.hpp"
 #include "exoservo/core/config_node.hpp"
+#include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/anthropometrics.hpp"
+#include "exoservo/vision/camera_file.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -35,11 +38,49 @@ NominalSpec parse_nominal(const ConfigNode& node) {
   return spec;
 }
 
+sim::CameraRigConfig parse_camera(const ConfigNode& node) {
+  node.allow_only({"mode", "intrinsics", "bundle", "simulated", "detector", "position_m", "look_at_m", "image_up_m"});
+  sim::CameraRigConfig c;
+  const ConfigNode mode = node.at("mode");
+  try {
+    c.mode = parse_camera_mode("camera.mode", mode.as_string());
+  } catch (const InputError& e) {
+    mode.fail("expected rendered, ideal or off");
+  }
+  c.camera = vision::load_camera(resolve_config_file("cameras", node.at("intrinsics").as_string()));
+  c.bundle = vision::load_bundle(resolve_config_file("bundles", node.at("bundle").as_string()));
+  const ConfigNode simulated = ConfigNode::load_file(resolve_config_file("vision", node.at("simulated").as_string()));
+  simulated.allow_only({"simulated_camera"});
+  c.simulated = vision::parse_simulated_camera_config(simulated.at("simulated_camera"));
+  c.detector = vision::load_detector_config(resolve_config_file("vision", node.at("detector").as_string()));
+  const ConfigNode position = node.at("position_m");
+  try {
+    c.T_base_cam =
+        sim::look_at(position.as_vector3(), node.at("look_at_m").as_vector3(), node.at("image_up_m").as_vector3());
+  } catch (const InputError& e) {
+    position.fail(e.what());
+  }
+  return c;
+}
+
 }  // namespace
+
+sim::CameraMode parse_camera_mode(const std::string& option, const std::string& text) {
+  if (text == "rendered" || text == "sim") {
+    return sim::CameraMode::kRendered;
+  }
+  if (text == "ideal") {
+    return sim::CameraMode::kIdeal;
+  }
+  if (text == "off") {
+    return sim::CameraMode::kOff;
+  }
+  throw InputError(option + ": expected sim (rendered), ideal or off, got '" + text + "'");
+}
 
 SessionConfig load_session_config(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
-  root.allow_only({"loop", "plant", "nominal", "supervisor"});
+  root.allow_only({"loop", "plant", "nominal", "supervisor", "camera"});
   SessionConfig c;
   c.source = path;
   const ConfigNode loop = root.at("loop");
@@ -51,6 +92,8 @@ SessionConfig load_session_config(const std::string& path) {
   c.plant = sim::parse_plant_config(root.at("plant"));
   c.nominal = parse_nominal(root.at("nominal"));
   c.supervisor = control::parse_supervisor_limits(root.at("supervisor"));
+  c.camera = parse_camera(root.at("camera"));
+  c.T_base_cam_nominal = c.camera.T_base_cam;  // calibration errors come with the adaptive issue
   return c;
 }
 

@@ -6,6 +6,7 @@
 
 #include "exoservo/control/controller.hpp"
 #include "exoservo/control/supervisor.hpp"
+#include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/sim/plant_config.hpp"
 
 namespace exoservo::apps {
@@ -28,7 +29,12 @@ struct SessionConfig {
   sim::PlantConfig plant;
   NominalSpec nominal;
   control::SupervisorLimits supervisor;
+  sim::CameraRigConfig camera;  ///< the true placement; the loop's calibration is camera_nominal
+  core::Isometry3 T_base_cam_nominal = core::Isometry3::Identity();
 };
+
+/// "rendered", "ideal" or "off"; throws InputError otherwise (naming the option).
+sim::CameraMode parse_camera_mode(const std::string& option, const std::string& text);
 
 SessionConfig load_session_config(const std::string& path);
 

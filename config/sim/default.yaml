@@ -51,3 +51,16 @@ supervisor:
   torque_trip_factor: 3.0      # ... and above 3 × the limit, stop at once
   hold_damping_nms_per_rad: 2.0
   hold_s: 1.0
+
+camera:
+  mode: rendered               # rendered (images through the tag tracker), ideal (pose + noise), off
+  intrinsics: kinect-v1        # config/cameras/
+  bundle: hand-cuff            # config/bundles/
+  simulated: simulated-kinect  # config/vision/ (simulated_camera:)
+  detector: default            # config/vision/ (detector:)
+  # A Kinect above the hand, a little in front, looking down at it (z0 points down, so negative
+  # z is above the shoulder); the image's up is the patient's forward, +x0. Placed so that over
+  # the elbow and elbow-forearm exercises one cuff tag always faces it within 52° (docs/vision.md).
+  position_m: [0.45, 0.25, -0.55]
+  look_at_m: [0.30, 0.17, 0.40]
+  image_up_m: [1.0, 0.0, 0.0]

@@ -105,7 +105,14 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
       {"max_abs_nm", seven(m.torque_max_abs_nm)},
       {"chattering", m.chattering_nm},
       {"chattering_definition", "RMS over ticks of the norm of the change of the sent torque, N·m per tick"}};
-  j["vision"] = {{"frames", 0}, {"detections", 0}, {"latency_ms_p50", 0.0}};
+  nlohmann::ordered_json statuses = nlohmann::ordered_json::object();
+  for (const auto& [status, count] : info.camera_statuses) {
+    statuses[status] = count;
+  }
+  j["vision"] = {{"frames", info.camera_frames},
+                 {"detections", info.camera_detections},
+                 {"latency_ms_p50", percentile(info.camera_latency_ms, 50)},
+                 {"by_status", statuses}};
   j["timing"] = {{"tick_us_p50", m.tick_us_p50},
                  {"tick_us_p99", m.tick_us_p99},
                  {"tick_us_max", m.tick_us_max},

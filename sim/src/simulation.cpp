@@ -24,6 +24,11 @@ SessionResult run_joint_session(const SessionSetup& setup, std::unique_ptr<contr
   result.tick_us.reserve(static_cast<std::size_t>(ticks));
   const std::int64_t report_every = std::max<std::int64_t>(1, ticks / 200);
 
+  CameraRig camera(setup.camera, setup.seed);
+  const bool has_camera = setup.camera.mode != CameraMode::kOff;
+  const core::Isometry3 T_cam_base_nominal = setup.T_base_cam_nominal.inverse();
+  core::Vector3 x_camera = core::Vector3::Zero();  // the camera's last word on the tool position
+  bool camera_seen = false;
   core::VirtualClock clock(setup.dt);
   const auto wall_start = std::chrono::steady_clock::now();
   core::TickSample sample;
@@ -47,7 +52,21 @@ SessionResult run_joint_session(const SessionSetup& setup, std::unique_ptr<contr
     // loop believes it is (nominal model at the measured joints).
     sample.x_ref = tool(result.true_model, sample.q_ref);
     sample.x_true = tool(result.true_model, q_true);
-    sample.x_measured = tool(setup.nominal_model, sample.q);
+    const core::Vector3 x_encoders = tool(setup.nominal_model, sample.q);
+    if (has_camera) {
+      // The camera exposes at the true pose; the tracker's prior is the loop's own prediction
+      // (nominal model at the measured joints, seen through the nominal calibration).
+      const core::Isometry3 predicted = T_cam_base_nominal * frames.T_base_tool;
+      kinematics::forward_kinematics(result.true_model, q_true, frames);
+      camera.tick(t, frames.T_base_tool, predicted);
+      if (const auto m = camera.take_arrived(t); m && m->valid()) {
+        x_camera = (setup.T_base_cam_nominal * m->T_cam_tag).translation();
+        camera_seen = true;
+      }
+      sample.x_measured = camera_seen ? x_camera : x_encoders;
+    } else {
+      sample.x_measured = x_encoders;
+    }
     result.log.push(sample);
     result.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     clock.advance();
@@ -59,6 +78,10 @@ SessionResult run_joint_session(const SessionSetup& setup, std::unique_ptr<contr
   if (progress) {
     progress(1.0);
   }
+  result.camera_frames = camera.frames();
+  result.camera_detections = camera.detections();
+  result.camera_latency_ms = camera.latencies_ms();
+  result.camera_status_counts = camera.status_counts();
   const control::SafetySupervisor& supervisor = tick.supervisor();
   result.stopped = supervisor.stopped();
   for (std::size_t i = 0; i < supervisor.event_count(); ++i) {

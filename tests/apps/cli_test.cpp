@@ -12,6 +12,9 @@
 
 #include "exoservo/kinematics/dynamics.hpp"
 #include "exoservo/kinematics/jacobian.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "exoservo/vision/image.hpp"
+#include "exoservo/vision/simulated_camera.hpp"
 #include "models.hpp"
 
 namespace exoservo {
@@ -174,6 +177,11 @@ TEST(Cli, SimWritesMetricsLogAndReport) {
   EXPECT_EQ(m["dt_s"], 0.0005);
   EXPECT_GT(m["ticks"].get<long>(), 20000);
   EXPECT_GT(m["joint"]["max_abs_error_deg"][5].get<double>(), 0.0);
+  // The default session has the rendered camera on: frames were exposed and tracked.
+  EXPECT_GT(m["vision"]["frames"].get<int>(), 400);
+  EXPECT_GT(m["vision"]["detections"].get<int>(), 300);
+  EXPECT_NEAR(m["vision"]["latency_ms_p50"].get<double>(), 75.0, 1.0);
+  EXPECT_EQ(m["cartesian"]["measured_by"], "camera");
   const std::string csv = slurp(dir + "/log.csv");
   EXPECT_EQ(csv.rfind("t_s,q_ref1_rad", 0), 0u);
   // 500 rows per simulated second (the default log rate).
@@ -212,8 +220,8 @@ TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
 
 TEST(Cli, CompareRunsTheGridAndWritesTablesAndACombinedReport) {
   const std::string dir = fresh_dir("compare");
-  const CliRun r =
-      run("compare --exercises wrist-deviation --controllers pid,smc --subjects s1,s3 --quiet --out " + dir);
+  const CliRun r = run(
+      "compare --exercises wrist-deviation --controllers pid,smc --subjects s1,s3 --camera ideal --quiet --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = slurp(dir + "/comparison.md");
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + 4);  // header, rule, four runs
@@ -223,6 +231,95 @@ TEST(Cli, CompareRunsTheGridAndWritesTablesAndACombinedReport) {
   EXPECT_EQ(j["runs"][3]["subject"], "s3");
   EXPECT_TRUE(std::filesystem::exists(dir + "/wrist-deviation--smc--s3/report.html"));
   EXPECT_NE(slurp(dir + "/report.html").find("<svg"), std::string::npos);
+}
+
+// A rendered frame of the hand cuff 0.9 m in front of a Kinect, saved as an image file.
+core::Isometry3 cuff_pose() {
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.translation() = core::Vector3(0.05, 0.0, 0.9);
+  T.linear() = (Eigen::AngleAxisd(0.3, core::Vector3::UnitX()) * Eigen::AngleAxisd(core::kPi, core::Vector3::UnitX()))
+                   .toRotationMatrix();
+  return T;
+}
+
+std::string render_to(const std::string& path, std::uint64_t seed) {
+  const vision::CameraModel cam = vision::load_camera(testing::shipped_file("cameras", "kinect-v1"));
+  vision::SimulatedCamera sim(cam, vision::load_bundle(testing::shipped_file("bundles", "hand-cuff")),
+                              vision::SimulatedCameraConfig{}, seed);
+  vision::save_image(path, sim.render(cuff_pose(), 0.0)->image);
+  return path;
+}
+
+TEST(Cli, DetectFindsTheTagsAndTheBundleInAnImage) {
+  const std::string dir = fresh_dir("detect_one");
+  std::filesystem::create_directories(dir);
+  const std::string image = render_to(dir + "/cuff.png", 1);
+  const std::string intrinsics = testing::shipped_file("cameras", "kinect-v1");
+  const CliRun r =
+      run("detect " + image + " --intrinsics " + intrinsics + " --tag-size 0.035 --bundle hand-cuff --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frame"], 0);
+  ASSERT_GE(j["tags"].size(), 2u);
+  for (const auto& tag : j["tags"]) {
+    EXPECT_EQ(tag["corners"].size(), 4u);
+    EXPECT_EQ(tag["T_cam_tag"]["quaternion"].size(), 4u);
+    EXPECT_GT(tag["decision_margin"].get<double>(), 20.0);
+    EXPECT_LT(tag["reprojection_error_px"].get<double>(), 1.0);
+  }
+  ASSERT_TRUE(j["bundle"].is_object());
+  EXPECT_TRUE(j["bundle"]["valid"].get<bool>());
+  const auto& t = j["bundle"]["T_cam_bundle"]["translation"];
+  EXPECT_NEAR(t[0].get<double>(), 0.05, 0.01);
+  EXPECT_NEAR(t[2].get<double>(), 0.9, 0.01);
+  // Text output too.
+  const CliRun text = run("detect " + image + " --intrinsics " + intrinsics + " --tag-size 0.035 --bundle hand-cuff");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("bundle hand-cuff: valid"), std::string::npos) << text.out;
+  // Without a bundle, "bundle" is null.
+  const CliRun plain = run("detect " + image + " --intrinsics " + intrinsics + " --tag-size 0.035 --json");
+  EXPECT_TRUE(nlohmann::json::parse(plain.out)["bundle"].is_null());
+}
+
+TEST(Cli, DetectReadsAFolderFrameByFrame) {
+  const std::string dir = fresh_dir("detect_folder");
+  std::filesystem::create_directories(dir);
+  for (int i = 0; i < 3; ++i) {
+    render_to(dir + "/frame" + std::to_string(i) + ".png", static_cast<std::uint64_t>(10 + i));
+  }
+  const CliRun r = run("detect " + dir + " --intrinsics " + testing::shipped_file("cameras", "kinect-v1") +
+                       " --tag-size 0.035 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
+  EXPECT_NE(r.out.find("\"frame\":2"), std::string::npos);
+}
+
+TEST(Cli, DetectRejectsBadInputWithoutCrashing) {
+  const std::string dir = fresh_dir("detect_bad");
+  std::filesystem::create_directories(dir);
+  const std::string intrinsics = testing::shipped_file("cameras", "kinect-v1");
+  std::ofstream(dir + "/corrupt.png") << "\x89PNG\r\n\x1a\n not a png at all";
+  std::ofstream(dir + "/empty.png");
+  vision::save_image(dir + "/small.png", vision::Image{320, 240, 1, std::vector<std::uint8_t>(320 * 240, 128)});
+  const std::string negative = dir + "/negative.yaml";
+  std::ofstream(negative)
+      << "image_width: 640\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, data: [-500, 0, 320, 0, 500, "
+         "240, 0, 0, 1]}\ndistortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n";
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  for (const Case& c :
+       {Case{dir + "/corrupt.png --intrinsics " + intrinsics + " --tag-size 0.035", "corrupt.png"},
+        Case{dir + "/empty.png --intrinsics " + intrinsics + " --tag-size 0.035", "empty.png"},
+        Case{dir + "/small.png --intrinsics " + intrinsics + " --tag-size 0.035", "320×240"},
+        Case{dir + "/nothing-here --intrinsics " + intrinsics + " --tag-size 0.035", "no such file"},
+        Case{dir + "/small.png --intrinsics " + negative + " --tag-size 0.035", "focal lengths must be positive"},
+        Case{dir + "/small.png --intrinsics " + intrinsics + " --tag-size -1", "--tag-size"}}) {
+    const CliRun r = run("detect " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;
+  }
 }
 
 }  // namespace

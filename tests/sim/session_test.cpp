@@ -145,6 +145,8 @@ TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
 TEST(Session, TheSameSeedGivesABitIdenticalLogAndAnotherSeedDoesNot) {
   const auto run = [](std::uint64_t seed) {
     SessionSetup s = setup_for("wrist-deviation", "s2");
+    s.exercise.repetitions = 1;  // a short session: determinism does not need length
+    s.exercise.waypoints.resize(1);
     s.seed = seed;
     const control::NominalModel nominal = default_nominal(s.robot);
     return run_joint_session(s, control::load_controller(testing::shipped_file("controllers", "ctc"), nominal));

@@ -26,7 +26,7 @@ Vector2 CameraModel::undistort_normalized(const Vector2& d) const noexcept {
     const double dx = 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x);
     const double dy = p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
     const Vector2 next((d.x() - dx) / radial, (d.y() - dy) / radial);
-    if ((next - n).squaredNorm() < 1e-24) {
+    if ((next - n).squaredNorm() < 1e-20) {  // 1e-10 in normalized units: about 5e-8 px
       return next;
     }
     n = next;

@@ -71,6 +71,7 @@ struct SimulatedCamera::Impl {
   std::vector<TagTexture> textures;  // per bundle tag
   cv::Mat background;                // CV_32F
   cv::Mat rays;                      // CV_64FC2: undistorted normalized (x, y) of each pixel centre
+  cv::Mat noise;                     // CV_32F, twice the frame each way: a frame's noise is a window of it
   std::mt19937_64 rng;
   std::uint64_t sequence = 0;
 };
@@ -118,6 +119,12 @@ SimulatedCamera::SimulatedCamera(CameraModel camera, TagBundle bundle, Simulated
   cv_rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
   cv::resize(coarse, impl_->background, cv::Size(camera_.width, camera_.height), 0, 0, cv::INTER_CUBIC);
   impl_->background = impl_->background * config_.background_contrast + config_.background_mean;
+  // Pixel noise: drawing 300 000 Gaussians per frame costs more than the rest of the frame, so
+  // one large field is drawn once and each frame takes a window of it at a random offset.
+  if (config_.noise_std > 0.0) {
+    impl_->noise.create(2 * camera_.height, 2 * camera_.width, CV_32F);
+    cv_rng.fill(impl_->noise, cv::RNG::NORMAL, 0.0, config_.noise_std);
+  }
   // The ray through every pixel centre, distortion removed once.
   impl_->rays.create(camera_.height, camera_.width, CV_64FC2);
   for (int v = 0; v < camera_.height; ++v) {
@@ -204,28 +211,46 @@ std::optional<Frame> SimulatedCamera::render(const Isometry3& T_cam_ee, double t
       continue;
     }
     footprints.emplace_back(x0, y0, x1 - x0, y1 - y0);
-    const double denominator_sign = 1.0;
     for (int v = y0; v < y1; ++v) {
       float* row = radiance.ptr<float>(v);
       for (int u = x0; u < x1; ++u) {
+        // The cell (or −1: off the tag) a sub-pixel sample lands in.
+        const auto cell_at = [&](double su, double sv) {
+          const Vector3 ray = ray_at(su, sv);
+          const double lambda = normal.dot(origin) / normal.dot(ray);
+          if (!(lambda > 0.0)) {
+            return -1;
+          }
+          const Vector3 p = T_tag_cam * (lambda * ray);
+          const int cx = static_cast<int>(std::floor(p.x() / cell + 0.5 * tex.total_width));
+          const int cy = static_cast<int>(std::floor(p.y() / cell + 0.5 * tex.total_width));
+          if (cx < 0 || cy < 0 || cx >= tex.total_width || cy >= tex.total_width) {
+            return -1;
+          }
+          return cy * tex.total_width + cx;
+        };
+        const auto level = [&](int c) {
+          return tex.cells[static_cast<std::size_t>(c)] ? config_.white_level : config_.black_level;
+        };
+        // A pixel whose four outer samples fall in one cell lies inside it (cells are wider than
+        // a pixel wherever a tag is detectable): the other samples would agree.
+        const double lo = 0.5 / S - 0.5;
+        const double hi = 0.5 - 0.5 / S;
+        const int c00 = cell_at(u + lo, v + lo);
+        if (c00 >= 0 && c00 == cell_at(u + hi, v + lo) && c00 == cell_at(u + lo, v + hi) &&
+            c00 == cell_at(u + hi, v + hi)) {
+          row[u] = static_cast<float>(level(c00));
+          continue;
+        }
         double sum = 0.0;
         int hits = 0;
         for (int j = 0; j < S; ++j) {
           for (int i2 = 0; i2 < S; ++i2) {
-            const Vector3 ray = ray_at(u + (i2 + 0.5) / S - 0.5, v + (j + 0.5) / S - 0.5);
-            const double lambda = normal.dot(origin) / (denominator_sign * normal.dot(ray));
-            if (!(lambda > 0.0)) {
-              continue;
+            const int c = cell_at(u + (i2 + 0.5) / S - 0.5, v + (j + 0.5) / S - 0.5);
+            if (c >= 0) {
+              sum += level(c);
+              ++hits;
             }
-            const Vector3 p = T_tag_cam * (lambda * ray);
-            const int cx = static_cast<int>(std::floor(p.x() / cell + 0.5 * tex.total_width));
-            const int cy = static_cast<int>(std::floor(p.y() / cell + 0.5 * tex.total_width));
-            if (cx < 0 || cy < 0 || cx >= tex.total_width || cy >= tex.total_width) {
-              continue;
-            }
-            sum += tex.cells[static_cast<std::size_t>(cy * tex.total_width + cx)] ? config_.white_level
-                                                                                  : config_.black_level;
-            ++hits;
           }
         }
         if (hits > 0) {
@@ -245,15 +270,23 @@ std::optional<Frame> SimulatedCamera::render(const Isometry3& T_cam_ee, double t
     const int y = f.y + static_cast<int>(uniform(s.rng) * std::max(1, f.height - h));
     radiance(cv::Rect(x, y, w, h) & cv::Rect(0, 0, camera_.width, camera_.height)).setTo(150.0);
   }
-  radiance = radiance * config_.exposure_gain + config_.exposure_offset;
+  // Blur where there are edges to blur: around the tags (the background is smooth already).
   if (config_.blur_sigma_px > 0.0) {
-    cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), config_.blur_sigma_px);
+    const int pad = static_cast<int>(std::ceil(4.0 * config_.blur_sigma_px)) + 1;
+    const cv::Rect frame_rect(0, 0, camera_.width, camera_.height);
+    for (const cv::Rect& f : footprints) {
+      const cv::Rect r = cv::Rect(f.x - 2 * pad, f.y - 2 * pad, f.width + 4 * pad, f.height + 4 * pad) & frame_rect;
+      cv::Mat blurred;
+      cv::GaussianBlur(radiance(r), blurred, cv::Size(0, 0), config_.blur_sigma_px, 0.0, cv::BORDER_REPLICATE);
+      const cv::Rect inner = cv::Rect(f.x - pad, f.y - pad, f.width + 2 * pad, f.height + 2 * pad) & frame_rect;
+      blurred(cv::Rect(inner.x - r.x, inner.y - r.y, inner.width, inner.height)).copyTo(radiance(inner));
+    }
   }
+  radiance = radiance * config_.exposure_gain + config_.exposure_offset;
   if (config_.noise_std > 0.0) {
-    cv::Mat noise(radiance.size(), CV_32F);
-    cv::RNG cv_rng(s.rng());
-    cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, config_.noise_std);
-    radiance += noise;
+    const int ox = static_cast<int>(uniform(s.rng) * camera_.width);
+    const int oy = static_cast<int>(uniform(s.rng) * camera_.height);
+    radiance += s.noise(cv::Rect(ox, oy, camera_.width, camera_.height));
   }
   cv::Mat gray;
   radiance.convertTo(gray, CV_8U);  // saturates to 0–255 (exposure clipping)

@@ -98,6 +98,17 @@ struct Candidate {
   double error_px = 0.0;
 };
 
+// Gray view of a well-formed image (no copy when it is gray already).
+cv::Mat gray_of(const Image& image) {
+  const cv::Mat input = as_mat(image);
+  if (image.channels == 1) {
+    return input;
+  }
+  cv::Mat gray;
+  cv::cvtColor(input, gray, image.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  return gray;
+}
+
 }  // namespace
 
 struct TagTracker::Impl {
@@ -113,17 +124,59 @@ struct TagTracker::Impl {
   bool has_last = false;
   Isometry3 last_pose = Isometry3::Identity();
   double last_time = 0.0;
+
+  // Runs the detector on the rectangle; keeps the bundle's tags (or all of the family's), in
+  // full-image pixels, corners refined and undistorted.
+  std::vector<Detection> detect_in(const cv::Mat& gray, const cv::Rect& rect, float decimate, const TagBundle& bundle,
+                                   bool only_bundle, const CameraModel& camera) {
+    std::vector<Detection> found;
+    detector.setAprilTagQuadDecimate(decimate);
+    const cv::Mat roi = gray(rect);
+    visp_image.resize(static_cast<unsigned int>(rect.height), static_cast<unsigned int>(rect.width));
+    for (int y = 0; y < rect.height; ++y) {
+      std::memcpy(visp_image[static_cast<unsigned int>(y)], roi.ptr<std::uint8_t>(y),
+                  static_cast<std::size_t>(rect.width));
+    }
+    detector.detect(visp_image);
+    const std::vector<int> ids = detector.getTagsId();
+    const std::vector<std::vector<vpImagePoint>> corners = detector.getTagsCorners();
+    for (std::size_t i = 0; i < ids.size() && i < corners.size(); ++i) {
+      const int index = bundle.find(ids[i]);
+      if ((only_bundle && index < 0) || corners[i].size() != 4 ||
+          std::any_of(found.begin(), found.end(), [&](const Detection& d) { return d.id == ids[i]; })) {
+        continue;  // not ours, malformed, or a second copy of an id (ignored, never averaged in)
+      }
+      Detection d;
+      d.bundle_index = index;
+      d.id = ids[i];
+      for (int k = 0; k < 4; ++k) {
+        // apriltag (and the copy inside ViSP) puts pixel centres at (0.5, 0.5), OpenCV and this
+        // camera model at (0, 0) (AprilRobotics/apriltag#121): shift by half a pixel.
+        const vpImagePoint& c = corners[i][static_cast<std::size_t>(k)];
+        d.corners[static_cast<std::size_t>(k)] = core::Vector2(c.get_u() - 0.5 + rect.x, c.get_v() - 0.5 + rect.y);
+        d.undistorted[static_cast<std::size_t>(k)] = camera.undistort_pixel(d.corners[static_cast<std::size_t>(k)]);
+      }
+      const RefinedCorners refined = refine_corners(gray, d.corners, apriltag_family->width_at_border, camera);
+      if (refined.ok) {
+        d.corners = refined.distorted;
+        d.undistorted = refined.undistorted;
+      }
+      found.push_back(d);
+    }
+    return found;
+  }
 };
 
 DetectorConfig load_detector_config(const std::string& path) {
   const core::ConfigNode root = core::ConfigNode::load_file(path);
   root.allow_only({"detector"});
   const core::ConfigNode d = root.at("detector");
-  d.allow_only({"decimate", "threads", "sharpening", "roi_tracking", "roi_margin", "roi_min_margin_px",
+  d.allow_only({"decimate", "roi_decimate", "threads", "sharpening", "roi_tracking", "roi_margin", "roi_min_margin_px",
                 "temporal_window_s", "max_rotation_rate_deg_s", "ambiguity_factor", "ambiguity_slack_px",
                 "max_reprojection_px"});
   DetectorConfig c;
   c.decimate = static_cast<float>(d.at("decimate").as_double_in(1.0, 8.0));
+  c.roi_decimate = static_cast<float>(d.at("roi_decimate").as_double_in(1.0, 8.0));
   c.threads = d.at("threads").as_int_in(1, 64);
   c.sharpening = d.at("sharpening").as_double_in(0.0, 1.0);
   c.roi_tracking = d.at("roi_tracking").as_bool();
@@ -147,7 +200,6 @@ TagTracker::TagTracker(CameraModel camera, TagBundle bundle, DetectorConfig conf
     throw InputError("unknown tag family '" + bundle_.family + "'");
   }
   impl_ = std::make_unique<Impl>(bundle_.family);
-  impl_->detector.setAprilTagQuadDecimate(config_.decimate);
   impl_->detector.setAprilTagNbThreads(config_.threads);
   impl_->detector.setAprilTagDecodeSharpening(config_.sharpening);
   impl_->detector.setAprilTagRefineEdges(true);
@@ -260,13 +312,7 @@ core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<
     m.status = MeasurementStatus::kBadFrame;
     return m;
   }
-  cv::Mat gray;
-  const cv::Mat input = as_mat(frame.image);
-  if (frame.image.channels == 1) {
-    gray = input;
-  } else {
-    cv::cvtColor(input, gray, frame.image.channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
-  }
+  const cv::Mat gray = gray_of(frame.image);
 
   // The pose to predict from: the caller's prior, else the last good pose if recent.
   std::optional<Isometry3> reference = prior;
@@ -274,44 +320,6 @@ core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<
       frame.t_capture >= impl_->last_time) {
     reference = impl_->last_pose;
   }
-
-  // Runs the detector on the rectangle, keeps the bundle's tags, in full-image pixels.
-  const auto detect_in = [&](const cv::Rect& rect) {
-    std::vector<Detection> found;
-    const cv::Mat roi = gray(rect);
-    impl_->visp_image.resize(static_cast<unsigned int>(rect.height), static_cast<unsigned int>(rect.width));
-    for (int y = 0; y < rect.height; ++y) {
-      std::memcpy(impl_->visp_image[static_cast<unsigned int>(y)], roi.ptr<std::uint8_t>(y),
-                  static_cast<std::size_t>(rect.width));
-    }
-    impl_->detector.detect(impl_->visp_image);
-    const std::vector<int> ids = impl_->detector.getTagsId();
-    const std::vector<std::vector<vpImagePoint>> corners = impl_->detector.getTagsCorners();
-    for (std::size_t i = 0; i < ids.size() && i < corners.size(); ++i) {
-      const int index = bundle_.find(ids[i]);
-      if (index < 0 || corners[i].size() != 4 ||
-          std::any_of(found.begin(), found.end(), [&](const Detection& d) { return d.id == ids[i]; })) {
-        continue;  // not ours, malformed, or a second copy of an id (ignored, never averaged in)
-      }
-      Detection d;
-      d.bundle_index = index;
-      d.id = ids[i];
-      for (int k = 0; k < 4; ++k) {
-        // apriltag (and the copy inside ViSP) puts pixel centres at (0.5, 0.5), OpenCV and this
-        // camera model at (0, 0) (AprilRobotics/apriltag#121): shift by half a pixel.
-        const vpImagePoint& c = corners[i][static_cast<std::size_t>(k)];
-        d.corners[static_cast<std::size_t>(k)] = core::Vector2(c.get_u() - 0.5 + rect.x, c.get_v() - 0.5 + rect.y);
-        d.undistorted[static_cast<std::size_t>(k)] = camera_.undistort_pixel(d.corners[static_cast<std::size_t>(k)]);
-      }
-      const RefinedCorners refined = refine_corners(gray, d.corners, impl_->apriltag_family->width_at_border, camera_);
-      if (refined.ok) {
-        d.corners = refined.distorted;
-        d.undistorted = refined.undistorted;
-      }
-      found.push_back(d);
-    }
-    return found;
-  };
 
   std::vector<Detection> detections;
   if (config_.roi_tracking && reference) {
@@ -340,13 +348,15 @@ core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<
       const int x1 = std::clamp(static_cast<int>(std::ceil(u1 + margin)), 0, camera_.width);
       const int y1 = std::clamp(static_cast<int>(std::ceil(v1 + margin)), 0, camera_.height);
       if (x1 - x0 >= 16 && y1 - y0 >= 16 && (x1 - x0) * (y1 - y0) < camera_.width * camera_.height / 2) {
-        detections = detect_in(cv::Rect(x0, y0, x1 - x0, y1 - y0));
+        detections =
+            impl_->detect_in(gray, cv::Rect(x0, y0, x1 - x0, y1 - y0), config_.roi_decimate, bundle_, true, camera_);
         m.used_roi = !detections.empty();
       }
     }
   }
   if (detections.empty()) {
-    detections = detect_in(cv::Rect(0, 0, camera_.width, camera_.height));
+    detections =
+        impl_->detect_in(gray, cv::Rect(0, 0, camera_.width, camera_.height), config_.decimate, bundle_, true, camera_);
   }
   if (detections.empty()) {
     m.status = MeasurementStatus::kNoTags;
@@ -484,6 +494,65 @@ core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<
     impl_->last_time = frame.t_capture;
   }
   return m;
+}
+
+std::vector<core::TagObservation> TagTracker::detect_all(const Frame& frame, double tag_size) {
+  const std::string problem = frame.image.problem();
+  if (!problem.empty()) {
+    throw InputError("frame " + std::to_string(frame.sequence) + ": " + problem);
+  }
+  if (frame.image.width != camera_.width || frame.image.height != camera_.height) {
+    throw InputError("frame " + std::to_string(frame.sequence) + " is " + std::to_string(frame.image.width) + "×" +
+                     std::to_string(frame.image.height) + ", the intrinsics are for " + std::to_string(camera_.width) +
+                     "×" + std::to_string(camera_.height));
+  }
+  if (!(tag_size > 0.0)) {
+    throw InputError("tag size must be positive");
+  }
+  const cv::Mat gray = gray_of(frame.image);
+  const std::vector<Detection> detections =
+      impl_->detect_in(gray, cv::Rect(0, 0, camera_.width, camera_.height), config_.decimate, bundle_, false, camera_);
+  const cv::Mat K = (cv::Mat_<double>(3, 3) << camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+  std::vector<core::TagObservation> out;
+  for (const Detection& d : detections) {
+    BundleTag tag;
+    tag.id = d.id;
+    tag.size = d.bundle_index >= 0 ? bundle_.tags[static_cast<std::size_t>(d.bundle_index)].size : tag_size;
+    std::vector<cv::Point3d> obj;
+    std::vector<cv::Point2d> img;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const core::Vector3 c = tag.corners_tag()[k];
+      obj.emplace_back(c.x(), c.y(), c.z());
+      img.emplace_back(d.undistorted[k].x(), d.undistorted[k].y());
+    }
+    std::vector<cv::Mat> rvecs;
+    std::vector<cv::Mat> tvecs;
+    try {
+      cv::solvePnPGeneric(obj, img, K, cv::Mat(), rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+    } catch (const cv::Exception&) {
+      continue;
+    }
+    core::TagObservation o;
+    o.id = d.id;
+    o.corners = d.corners;
+    o.reprojection_error_px = 1e9;
+    for (std::size_t i = 0; i < rvecs.size(); ++i) {
+      cv::solvePnPRefineLM(obj, img, K, cv::Mat(), rvecs[i], tvecs[i]);
+      const Isometry3 T = to_isometry(rvecs[i], tvecs[i]);
+      double sum = 0.0;
+      for (std::size_t k = 0; k < 4; ++k) {
+        sum += (camera_.project(T * tag.corners_tag()[k]) - d.corners[k]).squaredNorm();
+      }
+      const double error = std::sqrt(sum / 4.0);
+      if (error < o.reprojection_error_px) {
+        o.reprojection_error_px = error;
+        o.T_cam_tag = T;
+      }
+    }
+    o.decision_margin = decision_margin(gray, d.corners, *impl_->apriltag_family, config_.sharpening);
+    out.push_back(o);
+  }
+  return out;
 }
 
 }  // namespace exoservo::vision

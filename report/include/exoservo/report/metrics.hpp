@@ -30,6 +30,10 @@ struct RunInfo {
   std::vector<double> tick_us;  ///< wall time per tick (not part of the log)
   double wall_seconds = 0.0;
   std::string measured_source = "encoders";  ///< what x_measured came from
+  int camera_frames = 0;
+  int camera_detections = 0;
+  std::vector<double> camera_latency_ms;
+  std::vector<std::pair<std::string, int>> camera_statuses;  ///< measurements by status
 };
 
 struct Metrics {

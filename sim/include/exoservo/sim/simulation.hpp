@@ -12,6 +12,7 @@
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/core/session_log.hpp"
+#include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/sim/plant_config.hpp"
 #include "exoservo/sim/subject.hpp"
 
@@ -27,6 +28,9 @@ struct SessionSetup {
   std::uint64_t seed = 1;
   double dt = 0.0005;        ///< 2 kHz (Rahman et al. §IV: torque updated every 0.5 ms)
   double settle_time = 1.0;  ///< s simulated after the reference ends
+  CameraRigConfig camera;    ///< mode kOff: no camera
+  /// Where the loop believes the camera is (the calibration); the rig's T_base_cam is the truth.
+  core::Isometry3 T_base_cam_nominal = core::Isometry3::Identity();
 };
 
 struct SessionResult {
@@ -36,6 +40,10 @@ struct SessionResult {
   bool stopped = false;
   std::vector<double> tick_us;  ///< wall time of each tick's controller and supervisor, µs
   double wall_seconds = 0.0;    ///< whole loop, plant included
+  int camera_frames = 0;        ///< frames exposed (dropped ones included)
+  int camera_detections = 0;    ///< valid pose measurements
+  std::vector<double> camera_latency_ms;
+  std::array<int, 7> camera_status_counts{};  ///< index: core::MeasurementStatus
 };
 
 /// Called now and then with the fraction done (0..1).

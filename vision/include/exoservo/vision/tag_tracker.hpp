@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "exoservo/core/pose_measurement.hpp"
 #include "exoservo/vision/camera_model.hpp"
@@ -16,7 +17,10 @@
 namespace exoservo::vision {
 
 struct DetectorConfig {
-  float decimate = 1.0f;  ///< apriltag quad_decimate (1: full resolution quad detection)
+  /// apriltag quad_decimate for full-frame searches. 1.5 keeps the whole frame under 6 ms on one
+  /// core and still finds 99 % of 6 cm tags out to 1.5 m (decoding and corners use full resolution).
+  float decimate = 1.5f;
+  float roi_decimate = 1.0f;  ///< the same inside a region of interest (small: full resolution)
   int threads = 1;
   double sharpening = 0.25;  ///< apriltag decode_sharpening
   bool roi_tracking = true;
@@ -47,6 +51,11 @@ class TagTracker {
   /// steers the ROI and decides the planar ambiguity. A malformed frame gives kBadFrame; the
   /// detector never sees it.
   core::PoseMeasurement track(const Frame& frame, const std::optional<core::Isometry3>& prior = std::nullopt);
+
+  /// Every tag of the bundle's family in the frame, bundle member or not, each with its own pose
+  /// for a tag of `tag_size` (m; bundle members use their own size), the better-fitting planar
+  /// solution. Full frame, no history. Throws InputError on a malformed frame.
+  std::vector<core::TagObservation> detect_all(const Frame& frame, double tag_size);
 
   /// Forget the last pose (the next frame is searched in full and decided without history).
   void reset();

@@ -1,0 +1,69 @@
+// The simulated camera hooked to the plant: it exposes a frame of the hand at the camera's rate
+// from the plant's true tool pose, the tracker measures it (with the loop's prediction as the
+// pose prior), and the measurement reaches the loop the camera's latency later.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "exoservo/core/pose_measurement.hpp"
+#include "exoservo/vision/simulated_camera.hpp"
+#include "exoservo/vision/tag_tracker.hpp"
+
+namespace exoservo::sim {
+
+enum class CameraMode { kOff, kRendered, kIdeal };
+
+struct CameraRigConfig {
+  CameraMode mode = CameraMode::kOff;
+  vision::CameraModel camera;
+  vision::TagBundle bundle;
+  vision::SimulatedCameraConfig simulated;
+  vision::DetectorConfig detector;
+  core::Isometry3 T_base_cam = core::Isometry3::Identity();  ///< where the camera really is
+};
+
+/// A camera pose in the base frame from where it is, what it looks at and which base direction
+/// shows as "up" in the image (camera frame: z along the optical axis, y down in the image).
+core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& target, const core::Vector3& image_up);
+
+class CameraRig {
+ public:
+  CameraRig(CameraRigConfig config, std::uint64_t seed);
+
+  /// Call every tick with the true tool (end-effector) pose in the base frame and, if the loop has
+  /// one, its predicted T_cam_ee (the tracker's prior). Exposes a frame when one is due.
+  void tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& predicted_T_cam_ee);
+  /// The newest measurement that has arrived by t (older arrivals are superseded), once.
+  std::optional<core::PoseMeasurement> take_arrived(double t);
+
+  const CameraRigConfig& config() const noexcept { return config_; }
+  int frames() const noexcept { return frames_; }
+  int detections() const noexcept { return detections_; }
+  /// Measurements by status (index: core::MeasurementStatus), dropped frames included.
+  const std::array<int, 7>& status_counts() const noexcept { return status_counts_; }
+  /// Capture-to-arrival time of each measurement delivered, ms.
+  const std::vector<double>& latencies_ms() const noexcept { return latencies_ms_; }
+
+ private:
+  struct InFlight {
+    double arrival;
+    core::PoseMeasurement measurement;
+  };
+  CameraRigConfig config_;
+  std::unique_ptr<vision::SimulatedCamera> camera_;
+  std::unique_ptr<vision::TagTracker> tracker_;
+  double next_capture_ = 0.0;
+  double period_;
+  std::deque<InFlight> in_flight_;
+  int frames_ = 0;
+  int detections_ = 0;
+  std::array<int, 7> status_counts_{};
+  std::vector<double> latencies_ms_;
+};
+
+}  // namespace exoservo::sim

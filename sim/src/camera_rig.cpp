@@ -1,0 +1,67 @@
+#include "exoservo/sim/camera_rig.hpp"
+
+#include "exoservo/core/error.hpp"
+
+namespace exoservo::sim {
+
+core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& target, const core::Vector3& image_up) {
+  const core::Vector3 z = (target - position).normalized();
+  const core::Vector3 y = (-image_up + image_up.dot(z) * z).normalized();  // image down
+  if (!z.allFinite() || !y.allFinite() || y.norm() < 0.5) {
+    throw InputError("camera placement: the view direction and the image's up direction must not be parallel");
+  }
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.linear().col(0) = y.cross(z);
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = position;
+  return T;
+}
+
+CameraRig::CameraRig(CameraRigConfig config, std::uint64_t seed)
+    : config_(std::move(config)), period_(1.0 / config_.camera.rate_hz) {
+  if (config_.mode == CameraMode::kOff) {
+    return;
+  }
+  camera_ =
+      std::make_unique<vision::SimulatedCamera>(config_.camera, config_.bundle, config_.simulated, seed ^ 0xca3e7aULL);
+  if (config_.mode == CameraMode::kRendered) {
+    tracker_ = std::make_unique<vision::TagTracker>(config_.camera, config_.bundle, config_.detector);
+  }
+}
+
+void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& prior) {
+  if (config_.mode == CameraMode::kOff || t + 1e-12 < next_capture_) {
+    return;
+  }
+  next_capture_ += period_;
+  ++frames_;
+  const core::Isometry3 T_cam_ee = config_.T_base_cam.inverse() * T_base_ee;
+  core::PoseMeasurement m;
+  if (config_.mode == CameraMode::kIdeal) {
+    m = camera_->ideal(T_cam_ee, t);
+  } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {
+    m = tracker_->track(*frame, prior);
+  } else {
+    m.t_capture = t;
+    m.status = core::MeasurementStatus::kDropped;
+  }
+  ++status_counts_[static_cast<std::size_t>(m.status)];
+  if (m.status == core::MeasurementStatus::kDropped) {
+    return;  // nothing arrives
+  }
+  detections_ += m.valid() ? 1 : 0;
+  in_flight_.push_back({t + config_.simulated.latency_s, m});
+}
+
+std::optional<core::PoseMeasurement> CameraRig::take_arrived(double t) {
+  std::optional<core::PoseMeasurement> newest;
+  while (!in_flight_.empty() && in_flight_.front().arrival <= t + 1e-12) {
+    latencies_ms_.push_back((t - in_flight_.front().measurement.t_capture) * 1000.0);
+    newest = in_flight_.front().measurement;
+    in_flight_.pop_front();
+  }
+  return newest;
+}
+
+}  // namespace exoservo::sim

@@ -1,0 +1,91 @@
+#include "exoservo/sim/camera_rig.hpp"
+
+#include <gtest/gtest.h>
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "models.hpp"
+
+namespace exoservo::sim {
+namespace {
+
+using core::Isometry3;
+using core::Vector3;
+
+CameraRigConfig rig(CameraMode mode) {
+  CameraRigConfig c;
+  c.mode = mode;
+  c.camera = vision::load_camera(testing::shipped_file("cameras", "kinect-v1"));
+  c.bundle = vision::load_bundle(testing::shipped_file("bundles", "hand-cuff"));
+  c.simulated.drop_probability = 0.0;
+  c.T_base_cam = look_at(Vector3(0.0, 0.0, -1.0), Vector3::Zero(), Vector3::UnitX());
+  return c;
+}
+
+// The cuff at the base origin, its dorsal face (+z of the end effector) toward the camera above,
+// turned 30° about the hand's axis so two of its tags face the camera at 30°.
+Isometry3 hand() {
+  Isometry3 T = Isometry3::Identity();
+  T.linear() =
+      (Eigen::AngleAxisd(core::kPi, Vector3::UnitY()) * Eigen::AngleAxisd(core::deg_to_rad(30), Vector3::UnitX()))
+          .toRotationMatrix();
+  return T;
+}
+
+TEST(CameraRig, LookAtPutsTheTargetOnTheOpticalAxisWithTheRequestedUp) {
+  const Isometry3 T = look_at(Vector3(1, 2, 3), Vector3(1, 2, 5), Vector3::UnitX());
+  EXPECT_TRUE(T.linear().isUnitary(1e-12));
+  EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
+  EXPECT_LT((T.linear().col(2) - Vector3::UnitZ()).norm(), 1e-12);  // looks along +z
+  EXPECT_LT((T.linear().col(1) + Vector3::UnitX()).norm(), 1e-12);  // image down = −up
+  EXPECT_THROW(look_at(Vector3::Zero(), Vector3::UnitX(), Vector3::UnitX()), InputError);
+}
+
+TEST(CameraRig, FramesComeAtTheCameraRateAndArriveAfterTheLatency) {
+  CameraRig camera(rig(CameraMode::kIdeal), 1);
+  const double dt = 0.0005;
+  int arrivals = 0;
+  for (int k = 0; k <= 2000; ++k) {  // one second
+    const double t = k * dt;
+    camera.tick(t, hand(), std::nullopt);
+    if (const auto m = camera.take_arrived(t)) {
+      ++arrivals;
+      EXPECT_NEAR(t - m->t_capture, 0.075, dt);  // Kinect latency of the default config
+      EXPECT_TRUE(m->valid());
+      // Ideal mode: the truth (the hand seen from the camera) plus millimetre noise.
+      const Isometry3 truth = camera.config().T_base_cam.inverse() * hand();
+      EXPECT_LT((m->T_cam_tag.translation() - truth.translation()).norm(), 0.01);
+    }
+  }
+  EXPECT_EQ(camera.frames(), 31);  // t = 0, 1/30, ..., 1 s
+  EXPECT_EQ(arrivals, 28);         // the last ones are still in flight
+  EXPECT_EQ(camera.latencies_ms().size(), 28u);
+}
+
+TEST(CameraRig, RenderedFramesAreTrackedFromThePlantsPose) {
+  CameraRig camera(rig(CameraMode::kRendered), 2);
+  const double dt = 0.0005;
+  int valid = 0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = k * dt;
+    camera.tick(t, hand(), std::nullopt);
+    if (const auto m = camera.take_arrived(t); m && m->valid()) {
+      ++valid;
+      const Isometry3 truth = camera.config().T_base_cam.inverse() * hand();
+      EXPECT_LT((m->T_cam_tag.translation() - truth.translation()).norm(), 0.01);
+      EXPECT_LT(Eigen::AngleAxisd(m->T_cam_tag.linear().transpose() * truth.linear()).angle(), core::deg_to_rad(3));
+    }
+  }
+  EXPECT_GE(valid, 12);
+  EXPECT_EQ(camera.status_counts()[0], camera.detections());
+}
+
+TEST(CameraRig, OffMeansNoFrames) {
+  CameraRig camera(rig(CameraMode::kOff), 3);
+  camera.tick(0.0, hand(), std::nullopt);
+  EXPECT_EQ(camera.frames(), 0);
+  EXPECT_FALSE(camera.take_arrived(1.0).has_value());
+}
+
+}  // namespace
+}  // namespace exoservo::sim
