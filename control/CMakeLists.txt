@@ -1,6 +1,9 @@
 find_package(fmt REQUIRED)
 exoservo_add_module(control
   SOURCES
+    src/adaptive_tde_controller.cpp
+    src/cartesian_exercise.cpp
+    src/cartesian_tick.cpp
     src/controller_file.cpp
     src/exercise.cpp
     src/joint_controllers.cpp
@@ -8,5 +11,5 @@ exoservo_add_module(control
     src/supervisor_file.cpp
     src/therapy_tick.cpp
     src/trajectory.cpp
-  PUBLIC_DEPS exoservo::kinematics
+  PUBLIC_DEPS exoservo::kinematics exoservo::adaptive
   PRIVATE_DEPS fmt::fmt)

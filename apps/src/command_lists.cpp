@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "config_paths.hpp"
+#include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
@@ -32,12 +33,23 @@ int list_exercises() {
   fmt::print("{:<30} {:>9} {:>5} {:>8}  {}\n", "exercise", "max deg/s", "reps", "length s",
              "moving joints — description");
   for (const std::string& file : shipped("exercises")) {
+    if (control::exercise_space(file) == "cartesian") {
+      const control::CartesianExercise ex = control::load_cartesian_exercise(file, robot);
+      std::string targets;
+      for (const control::CartesianTarget& t : ex.targets) {
+        targets += (targets.empty() ? "" : ", ") + t.name;
+      }
+      fmt::print("{:<30} {:>5.2f} m/s {:>5} {:>8.1f}  hand {} through {} — {}\n", ex.name, ex.max_speed, ex.repetitions,
+                 control::cartesian_path(ex).duration(),
+                 ex.task == control::CartesianTask::kPosition ? "position (3-D)" : "pose (6-D)", targets, ex.description);
+      continue;
+    }
     const control::Exercise ex = control::load_exercise(file, robot);
     std::string joints;
     for (int j : control::moving_joints(ex)) {
       joints += (joints.empty() ? "" : ", ") + robot.joints[static_cast<std::size_t>(j)].name;
     }
-    fmt::print("{:<30} {:>9.0f} {:>5} {:>8.1f}  {} — {}\n", ex.name, core::rad_to_deg(ex.max_speed), ex.repetitions,
+    fmt::print("{:<30} {:>5.0f} °/s {:>5} {:>8.1f}  {} — {}\n", ex.name, core::rad_to_deg(ex.max_speed), ex.repetitions,
                control::exercise_trajectory(ex).duration(), joints, ex.description);
   }
   return kExitOk;

@@ -7,7 +7,11 @@
 
 #include "config_paths.hpp"
 #include "exoservo/control/controller_file.hpp"
+#include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/exercise.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/regressor.hpp"
+#include "exoservo/sim/cartesian_session.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
@@ -30,6 +34,175 @@ std::string fresh_run_dir(const std::string& parent) {
   return dir;
 }
 
+namespace {
+
+// What both kinds of session share once they have run: the info, the metrics, the three files.
+void finish(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
+            const core::SessionLog& log, RunOutcome& out) {
+  report::RunInfo& info = out.info;
+  info.seed = request.seed;
+  info.dt = config.dt;
+  for (const auto& joint : robot.joints) {
+    info.joint_names.push_back(joint.name);
+  }
+  out.metrics = report::compute_metrics(log, info);
+  out.moving_error_deg.resize(info.moving_joints.size());
+  for (const core::TickSample& sample : log.samples()) {
+    out.t.push_back(sample.t);
+    for (std::size_t i = 0; i < info.moving_joints.size(); ++i) {
+      const int j = info.moving_joints[i];
+      out.moving_error_deg[i].push_back(core::rad_to_deg(sample.q_ref[j] - sample.q_true[j]));
+    }
+    out.cartesian_error_mm.push_back(1000.0 * (sample.x_ref - sample.x_true).norm());
+  }
+  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
+  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(log, info, out.metrics));
+  report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, info));
+}
+
+void record_camera(const std::array<int, 7>& counts, int frames, int detections, const std::vector<double>& latency,
+                   report::RunInfo& info) {
+  info.camera_frames = frames;
+  info.camera_detections = detections;
+  info.camera_latency_ms = latency;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] > 0) {
+      info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)), counts[i]);
+    }
+  }
+}
+
+RunOutcome run_joint(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
+                     const control::NominalModel& nominal, const std::string& exercise_path,
+                     const std::string& controller_path) {
+  sim::SessionSetup setup;
+  setup.robot = robot;
+  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
+  setup.exercise = control::load_exercise(exercise_path, robot);
+  setup.plant = config.plant;
+  setup.supervisor = config.supervisor;
+  setup.nominal_model = nominal.model;
+  setup.seed = request.seed;
+  setup.dt = config.dt;
+  setup.settle_time = config.settle_s;
+  setup.camera = config.camera;
+  setup.T_base_cam_nominal = config.T_base_cam_nominal;
+  auto controller = control::load_controller(controller_path, nominal);
+  const std::string controller_name = controller->name();
+  report::prepare_output_dir(request.out_dir);
+
+  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, controller_name, setup.subject.name),
+                  request.show_progress);
+  const sim::SessionResult result = sim::run_joint_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
+  bar.finish();
+
+  RunOutcome out;
+  out.out_dir = request.out_dir;
+  report::RunInfo& info = out.info;
+  info.controller = controller_name;
+  info.exercise = setup.exercise.name;
+  info.subject = setup.subject.name;
+  info.moving_joints = control::moving_joints(setup.exercise);
+  info.stopped = result.stopped;
+  for (const control::SafetyEvent& e : result.events) {
+    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+  }
+  info.tick_us = result.tick_us;
+  info.wall_seconds = result.wall_seconds;
+  record_camera(result.camera_status_counts, result.camera_frames, result.camera_detections, result.camera_latency_ms,
+                info);
+  info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
+  finish(request, config, robot, result.log, out);
+  return out;
+}
+
+RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
+                         const control::NominalModel& nominal, const std::string& exercise_path,
+                         const std::string& controller_path) {
+  sim::CartesianSessionSetup setup;
+  setup.robot = robot;
+  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
+  setup.exercise = control::load_cartesian_exercise(exercise_path, robot);
+  setup.plant = config.plant;
+  setup.uncertainty = config.uncertainty;
+  setup.supervisor = config.supervisor;
+  setup.nominal_model = nominal.model;
+  setup.camera = config.camera;
+  if (setup.camera.mode == sim::CameraMode::kOff) {
+    throw InputError("a Cartesian exercise needs the camera: --camera sim or ideal");
+  }
+  setup.fusion = config.fusion;
+  setup.tick.settle_time = config.cartesian_settle_s;
+  setup.seed = request.seed;
+  setup.dt = config.dt;
+  const control::AdaptiveTdeFile file = control::load_adaptive_tde_file(controller_path);
+  control::AdaptiveTdeConfig controller_config;
+  controller_config.name = file.name;
+  controller_config.gains = file.gains;
+  controller_config.task = setup.exercise.task;
+  const core::Isometry3 T_base_cam_nominal = sim::miscalibrate(setup.camera.T_base_cam, config.uncertainty, request.seed);
+  controller_config.T_cam_base = T_base_cam_nominal.inverse();
+  const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
+  controller_config.gamma_lower = gamma0;
+  controller_config.gamma_upper = gamma0;
+  for (int i = 0; i < 2; ++i) {
+    controller_config.gamma_lower[i] *= 1.0 - file.length_bound_fraction;
+    controller_config.gamma_upper[i] *= 1.0 + file.length_bound_fraction;
+  }
+  for (int i = 2; i < 5; ++i) {
+    controller_config.gamma_lower[i] -= file.tool_bound_m;
+    controller_config.gamma_upper[i] += file.tool_bound_m;
+  }
+  controller_config.q_posture = setup.exercise.rest;
+  for (int j = 0; j < core::kDof; ++j) {
+    controller_config.armature[j] = robot.joints[static_cast<std::size_t>(j)].armature;
+  }
+  controller_config.dt = config.dt;
+  auto controller = std::make_unique<control::AdaptiveTdeController>(nominal, controller_config);
+  report::prepare_output_dir(request.out_dir);
+
+  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, file.name, setup.subject.name), request.show_progress);
+  const sim::CartesianSessionResult result =
+      sim::run_cartesian_session(setup, std::move(controller), T_base_cam_nominal, [&bar](double f) { bar.update(f); });
+  bar.finish();
+
+  RunOutcome out;
+  out.out_dir = request.out_dir;
+  report::RunInfo& info = out.info;
+  info.controller = file.name;
+  info.exercise = setup.exercise.name;
+  info.subject = setup.subject.name;
+  info.cartesian = true;
+  info.task = setup.exercise.task == control::CartesianTask::kPosition ? "position" : "pose";
+  info.moves = result.moves;
+  const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
+  info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
+  info.camera_scale = config.uncertainty.camera_scale;
+  info.stopped = result.stopped || result.camera_lost;
+  for (const control::SafetyEvent& e : result.events) {
+    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+  }
+  for (const adaptive::FusionEvent& e : result.fusion_events) {
+    info.notes.push_back(fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
+  }
+  if (result.exercise_start >= 0.0) {
+    info.notes.push_back(fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
+  }
+  if (!result.finished) {
+    info.notes.push_back(result.camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
+  }
+  info.tick_us = result.tick_us;
+  info.wall_seconds = result.wall_seconds;
+  record_camera(result.camera_status_counts, result.camera_frames, result.camera_detections, result.camera_latency_ms,
+                info);
+  info.measured_source = "camera (fused with the encoders)";
+  finish(request, config, robot, result.log, out);
+  return out;
+}
+
+}  // namespace
+
 RunOutcome run_session(const RunRequest& request) {
   // Everything is read and validated before the output folder is touched.
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
@@ -39,72 +212,16 @@ RunOutcome run_session(const RunRequest& request) {
     config.camera.mode = parse_camera_mode("--camera", request.camera);
   }
   const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
-
-  sim::SessionSetup setup;
-  setup.robot = robot;
-  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
-  setup.exercise = control::load_exercise(resolve_config_file("exercises", request.exercise), robot);
-  setup.plant = config.plant;
-  setup.supervisor = config.supervisor;
-  setup.nominal_model = nominal.model;
-  setup.seed = request.seed;
-  setup.dt = config.dt;
-  setup.settle_time = config.settle_s;
-  setup.camera = config.camera;
-  setup.T_base_cam_nominal = config.T_base_cam_nominal;
-  auto controller = control::load_controller(resolve_config_file("controllers", request.controller), nominal);
-  const std::string controller_name = controller->name();
-  report::prepare_output_dir(request.out_dir);
-
-  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, controller_name, setup.subject.name),
-                  request.show_progress);
-  const sim::SessionResult result =
-      sim::run_joint_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
-  bar.finish();
-
-  RunOutcome out;
-  out.out_dir = request.out_dir;
-  report::RunInfo& info = out.info;
-  info.controller = controller_name;
-  info.exercise = setup.exercise.name;
-  info.subject = setup.subject.name;
-  info.seed = request.seed;
-  info.dt = config.dt;
-  for (const auto& joint : robot.joints) {
-    info.joint_names.push_back(joint.name);
+  const std::string exercise_path = resolve_config_file("exercises", request.exercise);
+  const std::string controller_path = resolve_config_file("controllers", request.controller);
+  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
+  if (cartesian != control::is_cartesian_controller(controller_path)) {
+    throw InputError("controller '" + request.controller + "' is a " + (cartesian ? "joint-space" : "Cartesian") +
+                     " law and exercise '" + request.exercise + "' is a " + (cartesian ? "Cartesian" : "joint-space") +
+                     " exercise: use " + (cartesian ? "adaptive-tde or adaptive-tde-norec" : "pid, ctc or smc"));
   }
-  info.moving_joints = control::moving_joints(setup.exercise);
-  info.stopped = result.stopped;
-  for (const control::SafetyEvent& e : result.events) {
-    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
-  }
-  info.tick_us = result.tick_us;
-  info.camera_frames = result.camera_frames;
-  info.camera_detections = result.camera_detections;
-  info.camera_latency_ms = result.camera_latency_ms;
-  for (std::size_t i = 0; i < result.camera_status_counts.size(); ++i) {
-    if (result.camera_status_counts[i] > 0) {
-      info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)),
-                                        result.camera_status_counts[i]);
-    }
-  }
-  info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
-  info.wall_seconds = result.wall_seconds;
-  out.metrics = report::compute_metrics(result.log, info);
-  out.moving_error_deg.resize(info.moving_joints.size());
-  for (const core::TickSample& sample : result.log.samples()) {
-    out.t.push_back(sample.t);
-    for (std::size_t i = 0; i < info.moving_joints.size(); ++i) {
-      const int j = info.moving_joints[i];
-      out.moving_error_deg[i].push_back(core::rad_to_deg(sample.q_ref[j] - sample.q_true[j]));
-    }
-  }
-
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
-  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(result.log, stride));
-  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(result.log, info, out.metrics));
-  report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, info));
-  return out;
+  return cartesian ? run_cartesian(request, config, robot, nominal, exercise_path, controller_path)
+                   : run_joint(request, config, robot, nominal, exercise_path, controller_path);
 }
 
 std::string summary_table(const RunOutcome& o) {

@@ -29,6 +29,7 @@ struct RunOutcome {
   /// Time and reference − true error (deg) of each moving joint, every tick, for combined plots.
   std::vector<double> t;
   std::vector<std::vector<double>> moving_error_deg;
+  std::vector<double> cartesian_error_mm;  ///< ‖x_ref − x_true‖ every tick
 };
 
 /// Loads everything first (so a bad file fails before any simulation), runs, writes the files.

@@ -80,7 +80,7 @@ sim::CameraMode parse_camera_mode(const std::string& option, const std::string& 
 
 SessionConfig load_session_config(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
-  root.allow_only({"loop", "plant", "nominal", "supervisor", "camera"});
+  root.allow_only({"loop", "plant", "nominal", "supervisor", "camera", "uncertainty", "fusion", "cartesian"});
   SessionConfig c;
   c.source = path;
   const ConfigNode loop = root.at("loop");
@@ -93,7 +93,16 @@ SessionConfig load_session_config(const std::string& path) {
   c.nominal = parse_nominal(root.at("nominal"));
   c.supervisor = control::parse_supervisor_limits(root.at("supervisor"));
   c.camera = parse_camera(root.at("camera"));
-  c.T_base_cam_nominal = c.camera.T_base_cam;  // calibration errors come with the adaptive issue
+  c.T_base_cam_nominal = c.camera.T_base_cam;  // joint sessions: the calibration is exact
+  c.uncertainty = sim::parse_uncertainty(root.at("uncertainty"));
+  const ConfigNode fusion = root.at("fusion");
+  fusion.allow_only({"max_age_s", "loss_timeout_s", "encoder_only_s"});
+  c.fusion.max_age = fusion.at("max_age_s").as_double_in(0.01, 5.0);
+  c.fusion.loss_timeout = fusion.at("loss_timeout_s").as_double_in(0.01, 10.0);
+  c.fusion.encoder_only_time = fusion.at("encoder_only_s").as_double_in(0.0, 60.0);
+  const ConfigNode cartesian = root.at("cartesian");
+  cartesian.allow_only({"settle_s"});
+  c.cartesian_settle_s = cartesian.at("settle_s").as_double_in(0.0, 30.0);
   return c;
 }
 

@@ -6,7 +6,9 @@
 
 #include "exoservo/control/controller.hpp"
 #include "exoservo/control/supervisor.hpp"
+#include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/sim/cartesian_session.hpp"
 #include "exoservo/sim/plant_config.hpp"
 
 namespace exoservo::apps {
@@ -31,6 +33,9 @@ struct SessionConfig {
   control::SupervisorLimits supervisor;
   sim::CameraRigConfig camera;  ///< the true placement; the loop's calibration is camera_nominal
   core::Isometry3 T_base_cam_nominal = core::Isometry3::Identity();
+  sim::KinematicUncertainty uncertainty;
+  adaptive::FusionConfig fusion;
+  double cartesian_settle_s = 1.0;
 };
 
 /// "rendered", "ideal" or "off"; throws InputError otherwise (naming the option).

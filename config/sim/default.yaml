@@ -64,3 +64,21 @@ camera:
   position_m: [0.45, 0.25, -0.55]
   look_at_m: [0.30, 0.17, 0.40]
   image_up_m: [1.0, 0.0, 0.0]
+
+# What the adaptation must handle in Cartesian sessions (seed 001; issue 5), drawn per seed.
+uncertainty:
+  length_fraction: 0.10        # true upper-arm and forearm lengths within ±10 % of the robot file
+  tool_fraction: 0.10          # true tool (tag) offset: each component ±10 % of its length
+  camera_rotation_deg: 1.5     # camera-to-base calibration error, about a random axis
+  camera_translation_m: 0.005  # ... and a few millimetres
+  camera_scale: 0.005          # the true focal length is 0.5 % longer than the intrinsics file says
+
+# Camera/encoder fusion (adaptive::CameraFusion).
+fusion:
+  max_age_s: 0.25              # a measurement older than this on arrival is not used
+  loss_timeout_s: 0.3          # silent this long: continue on the encoders alone ...
+  encoder_only_s: 2.0          # ... for at most this long, then hold the posture
+
+# Cartesian sessions: settle at the start position before the path begins.
+cartesian:
+  settle_s: 1.0

@@ -53,7 +53,56 @@ std::unique_ptr<JointController> parse_controller(const ConfigNode& root, const 
     g.phi = read_gains(gains, "phi", 1e-6, 1e3);  // a zero layer would be the discontinuous sign
     return std::make_unique<SlidingModeController>(g, nominal);
   }
-  kind.fail("unknown controller law (known: pid, ctc, smc)");
+  if (law == "adaptive-tde") {
+    kind.fail("adaptive-tde is a Cartesian law: it runs Cartesian exercises only");
+  }
+  kind.fail("unknown controller law (known: pid, ctc, smc, adaptive-tde)");
+}
+
+bool is_cartesian_controller(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  const ConfigNode kind = root.at("controller");
+  const std::string law = kind.as_string();
+  if (law == "pid" || law == "ctc" || law == "smc") {
+    return false;
+  }
+  if (law == "adaptive-tde") {
+    return true;
+  }
+  kind.fail("unknown controller law (known: pid, ctc, smc, adaptive-tde)");
+}
+
+AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  root.allow_only({"controller", "name", "description", "source", "gains", "adaptation_bounds"});
+  const ConfigNode kind = root.at("controller");
+  if (kind.as_string() != "adaptive-tde") {
+    kind.fail("expected an adaptive-tde controller");
+  }
+  AdaptiveTdeFile file;
+  file.name = root.at("name").as_string();
+  const ConfigNode g = root.at("gains");
+  g.allow_only({"k1", "k2", "k3", "beta", "k4", "k_f", "lambda", "tde_cutoff_hz", "null_space_gain", "armature_fraction"});
+  AdaptiveTdeGains& gains = file.gains;
+  gains.k1 = g.at("k1").as_double_in(1e-6, kMaxGain);
+  gains.k2 = g.at("k2").as_double_in(1e-6, kMaxGain);
+  gains.k3 = g.at("k3").as_double_in(0.0, kMaxGain);
+  gains.beta = g.at("beta").as_double_in(1e-6, 1e4);
+  gains.k4 = g.at("k4").as_double_in(0.0, 100.0);
+  const ConfigNode k_f = g.at("k_f");
+  k_f.expect_size(5);
+  for (int i = 0; i < 5; ++i) {
+    gains.k_f[i] = k_f[static_cast<std::size_t>(i)].as_double_in(1e-9, kMaxGain);
+  }
+  gains.lambda = g.at("lambda").as_double_in(0.01, 1000.0);
+  gains.tde_cutoff_hz = g.at("tde_cutoff_hz").as_double_in(0.1, 1000.0);
+  gains.null_space_gain = g.at("null_space_gain").as_double_in(0.0, 1000.0);
+  gains.armature_fraction = g.at("armature_fraction").as_double_in(0.0, 1.5);
+  const ConfigNode b = root.at("adaptation_bounds");
+  b.allow_only({"length_fraction", "tool_m"});
+  file.length_bound_fraction = b.at("length_fraction").as_double_in(0.0, 0.9);
+  file.tool_bound_m = b.at("tool_m").as_double_in(0.0, 0.5);
+  return file;
 }
 
 std::unique_ptr<JointController> load_controller(const std::string& path, const NominalModel& nominal) {

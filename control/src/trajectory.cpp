@@ -8,11 +8,12 @@
 namespace exoservo::control {
 namespace {
 
-using Coefficients = Eigen::Matrix<double, core::kDof, 6>;
-
 // Cubic Hermite segment: q(0) = q0, q(T) = q1, q̇(0) = v0, q̇(T) = v1.
-Coefficients hermite(const Vector7& q0, const Vector7& q1, const Vector7& v0, const Vector7& v1, double T) {
-  Coefficients c = Coefficients::Zero();
+template <int N>
+Eigen::Matrix<double, N, 6> hermite(const Eigen::Matrix<double, N, 1>& q0, const Eigen::Matrix<double, N, 1>& q1,
+                                    const Eigen::Matrix<double, N, 1>& v0, const Eigen::Matrix<double, N, 1>& v1,
+                                    double T) {
+  Eigen::Matrix<double, N, 6> c = Eigen::Matrix<double, N, 6>::Zero();
   c.col(0) = q0;
   c.col(1) = v0;
   c.col(2) = (3.0 * (q1 - q0) / T - 2.0 * v0 - v1) / T;
@@ -21,9 +22,11 @@ Coefficients hermite(const Vector7& q0, const Vector7& q1, const Vector7& v0, co
 }
 
 // Minimum-jerk rest-to-rest: q = q0 + Δ (10 s³ − 15 s⁴ + 6 s⁵), s = τ / T.
-Coefficients minimum_jerk(const Vector7& q0, const Vector7& q1, double T) {
-  Coefficients c = Coefficients::Zero();
-  const Vector7 d = q1 - q0;
+template <int N>
+Eigen::Matrix<double, N, 6> minimum_jerk(const Eigen::Matrix<double, N, 1>& q0, const Eigen::Matrix<double, N, 1>& q1,
+                                         double T) {
+  Eigen::Matrix<double, N, 6> c = Eigen::Matrix<double, N, 6>::Zero();
+  const Eigen::Matrix<double, N, 1> d = q1 - q0;
   c.col(0) = q0;
   c.col(3) = 10.0 * d / std::pow(T, 3);
   c.col(4) = -15.0 * d / std::pow(T, 4);
@@ -35,10 +38,12 @@ Coefficients minimum_jerk(const Vector7& q0, const Vector7& q1, double T) {
 // h_k v_{k-1} + 2 (h_{k-1} + h_k) v_k + h_{k-1} v_{k+1}
 //   = 3 [h_{k-1}/h_k (q_{k+1} − q_k) + h_k/h_{k-1} (q_k − q_{k-1})]   (Thomas algorithm).
 // Knots flagged as rests keep zero velocity (they split the spline).
-std::vector<Vector7> spline_velocities(const std::vector<Vector7>& q, const std::vector<double>& h,
-                                       const std::vector<bool>& rest) {
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> spline_velocities(const std::vector<Eigen::Matrix<double, N, 1>>& q,
+                                                           const std::vector<double>& h, const std::vector<bool>& rest) {
+  using Vector = Eigen::Matrix<double, N, 1>;
   const std::size_t n = q.size();
-  std::vector<Vector7> v(n, Vector7::Zero());
+  std::vector<Vector> v(n, Vector::Zero());
   std::size_t begin = 0;
   while (begin + 1 < n) {
     std::size_t end = begin + 1;
@@ -49,7 +54,7 @@ std::vector<Vector7> spline_velocities(const std::vector<Vector7>& q, const std:
     const std::size_t m = end - begin - 1;
     if (m > 0) {
       std::vector<double> diag(m), upper(m), lower(m);
-      std::vector<Vector7> rhs(m);
+      std::vector<Vector> rhs(m);
       for (std::size_t i = 0; i < m; ++i) {
         const std::size_t k = begin + 1 + i;
         lower[i] = h[k];
@@ -74,8 +79,10 @@ std::vector<Vector7> spline_velocities(const std::vector<Vector7>& q, const std:
 
 }  // namespace
 
-JointTrajectory::JointTrajectory(const Vector7& start, const std::vector<ViaPoint>& via, double max_speed,
-                                 Profile profile) {
+template <int N>
+PolynomialTrajectory<N>::PolynomialTrajectory(const Vector& start, const std::vector<PathPoint<N>>& via, double max_speed,
+                                              Profile profile, SpeedNorm norm)
+    : norm_(norm) {
   if (via.empty()) {
     throw InputError("trajectory: at least one via point is needed");
   }
@@ -85,7 +92,7 @@ JointTrajectory::JointTrajectory(const Vector7& start, const std::vector<ViaPoin
   if (!start.allFinite()) {
     throw InputError("trajectory: start posture is not finite");
   }
-  for (const ViaPoint& p : via) {
+  for (const PathPoint<N>& p : via) {
     if (!p.q.allFinite() || !(p.dwell >= 0.0) || !std::isfinite(p.dwell)) {
       throw InputError("trajectory: a via point is not finite or has a negative dwell");
     }
@@ -93,9 +100,9 @@ JointTrajectory::JointTrajectory(const Vector7& start, const std::vector<ViaPoin
   // First guess: each move takes the time a rest-to-rest profile needs at max_speed.
   const double shape = profile == Profile::kQuintic ? 1.875 : 1.5;  // peak / mean speed
   std::vector<double> lengths;
-  Vector7 from = start;
-  for (const ViaPoint& p : via) {
-    const double excursion = (p.q - from).cwiseAbs().maxCoeff();
+  Vector from = start;
+  for (const PathPoint<N>& p : via) {
+    const double excursion = speed(p.q - from);
     lengths.push_back(std::max(shape * excursion / max_speed, 1e-3));
     from = p.q;
   }
@@ -111,25 +118,32 @@ JointTrajectory::JointTrajectory(const Vector7& start, const std::vector<ViaPoin
   }
 }
 
-void JointTrajectory::build(const Vector7& start, const std::vector<ViaPoint>& via, const std::vector<double>& lengths,
-                            Profile profile) {
-  std::vector<Vector7> knots{start};
+template <int N>
+double PolynomialTrajectory<N>::speed(const Vector& v) const noexcept {
+  return norm_ == SpeedNorm::kEuclidean ? v.norm() : v.cwiseAbs().maxCoeff();
+}
+
+template <int N>
+void PolynomialTrajectory<N>::build(const Vector& start, const std::vector<PathPoint<N>>& via,
+                                    const std::vector<double>& lengths, Profile profile) {
+  using Coefficients = Eigen::Matrix<double, N, 6>;
+  std::vector<Vector> knots{start};
   std::vector<bool> rest{true};
-  for (const ViaPoint& p : via) {
+  for (const PathPoint<N>& p : via) {
     knots.push_back(p.q);
     rest.push_back(p.dwell > 0.0);
   }
   rest.back() = true;
-  const std::vector<Vector7> v = profile == Profile::kCubic ? spline_velocities(knots, lengths, rest)
-                                                            : std::vector<Vector7>(knots.size(), Vector7::Zero());
+  const std::vector<Vector> v = profile == Profile::kCubic ? spline_velocities<N>(knots, lengths, rest)
+                                                           : std::vector<Vector>(knots.size(), Vector::Zero());
   segments_.clear();
   double t = 0.0;
   for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
     Segment s;
     s.t0 = t;
     s.length = lengths[k];
-    s.coefficients = profile == Profile::kCubic ? hermite(knots[k], knots[k + 1], v[k], v[k + 1], s.length)
-                                                : minimum_jerk(knots[k], knots[k + 1], s.length);
+    s.coefficients = profile == Profile::kCubic ? hermite<N>(knots[k], knots[k + 1], v[k], v[k + 1], s.length)
+                                                : minimum_jerk<N>(knots[k], knots[k + 1], s.length);
     segments_.push_back(s);
     t += s.length;
     const double dwell = via[k].dwell;
@@ -137,6 +151,7 @@ void JointTrajectory::build(const Vector7& start, const std::vector<ViaPoint>& v
       Segment hold;
       hold.t0 = t;
       hold.length = dwell;
+      hold.rest = true;
       hold.coefficients = Coefficients::Zero();
       hold.coefficients.col(0) = knots[k + 1];
       segments_.push_back(hold);
@@ -146,8 +161,9 @@ void JointTrajectory::build(const Vector7& start, const std::vector<ViaPoint>& v
   duration_ = t;
 }
 
-TrajectorySample JointTrajectory::sample(double t) const noexcept {
-  TrajectorySample out;
+template <int N>
+PathSample<N> PolynomialTrajectory<N>::sample(double t) const noexcept {
+  PathSample<N> out;
   // Segments are few (tens); a linear scan from the back is cheaper than bookkeeping.
   std::size_t k = segments_.size() - 1;
   while (k > 0 && t < segments_[k].t0) {
@@ -166,15 +182,30 @@ TrajectorySample JointTrajectory::sample(double t) const noexcept {
   return out;
 }
 
-double JointTrajectory::peak_speed() const {
+template <int N>
+double PolynomialTrajectory<N>::peak_speed() const {
   double peak = 0.0;
   for (const Segment& s : segments_) {
     constexpr int kSamples = 400;
     for (int i = 0; i <= kSamples; ++i) {
-      peak = std::max(peak, sample(s.t0 + s.length * i / kSamples).dq.cwiseAbs().maxCoeff());
+      peak = std::max(peak, speed(sample(s.t0 + s.length * i / kSamples).dq));
     }
   }
   return peak;
 }
+
+template <int N>
+std::vector<std::pair<double, double>> PolynomialTrajectory<N>::moves() const {
+  std::vector<std::pair<double, double>> out;
+  for (const Segment& s : segments_) {
+    if (!s.rest) {
+      out.emplace_back(s.t0, s.t0 + s.length);
+    }
+  }
+  return out;
+}
+
+template class PolynomialTrajectory<3>;
+template class PolynomialTrajectory<core::kDof>;
 
 }  // namespace exoservo::control

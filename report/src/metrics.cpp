@@ -43,8 +43,13 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   double cart_meas_sq = 0.0;
   double torque_sq = 0.0;
   double change_sq = 0.0;
+  long counted = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const core::TickSample& s = samples[k];
+    if (info.cartesian && s.phase == 0) {
+      continue;  // waiting for the camera: no reference yet
+    }
+    ++counted;
     const core::Vector7 e = s.q_ref - s.q_true;  // DESIGN.md: reference minus actual
     sum_sq += e.cwiseAbs2();
     m.max_abs_error_deg = m.max_abs_error_deg.cwiseMax(e.cwiseAbs() * kRadToDeg);
@@ -54,16 +59,37 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
     cart_meas_sq += (s.x_ref - s.x_measured).squaredNorm();
     torque_sq += s.tau_sent.squaredNorm();
     m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.tau_sent.cwiseAbs());
-    if (k > 0) {
+    if (counted > 1) {
       change_sq += (s.tau_sent - samples[k - 1].tau_sent).squaredNorm();
     }
   }
-  const double n = static_cast<double>(samples.size());
+  m.cartesian_ticks = counted;
+  const double n = static_cast<double>(std::max<long>(counted, 1));
   m.rms_error_deg = (sum_sq / n).cwiseSqrt() * kRadToDeg;
   m.cartesian_rms_m = std::sqrt(cart_sq / n);
   m.cartesian_rms_measured_m = std::sqrt(cart_meas_sq / n);
   m.torque_rms_norm_nm = std::sqrt(torque_sq / n);
-  m.chattering_nm = samples.size() > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
+  m.chattering_nm = counted > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
+  if (info.cartesian) {
+    const auto mean_over = [&](double a, double b) {
+      double sum = 0.0;
+      int count = 0;
+      for (const core::TickSample& s : samples) {
+        if (s.t >= a && s.t <= b) {
+          sum += s.prediction_error;
+          ++count;
+        }
+      }
+      return count > 0 ? sum / count : 0.0;
+    };
+    if (!info.moves.empty()) {
+      m.prediction_error_first_move = mean_over(info.moves.front().first, info.moves.front().second);
+      m.prediction_error_last_move = mean_over(info.moves.back().first, info.moves.back().second);
+    }
+    for (int i = 0; i < 5; ++i) {
+      m.gamma_hat_final.push_back(samples.back().gamma_hat[i]);
+    }
+  }
   m.tick_us_p50 = percentile(info.tick_us, 50);
   m.tick_us_p99 = percentile(info.tick_us, 99);
   m.tick_us_max = info.tick_us.empty() ? 0.0 : *std::max_element(info.tick_us.begin(), info.tick_us.end());
@@ -123,6 +149,23 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
     events.push_back({{"t_s", e.t}, {"kind", e.kind}, {"joint", e.joint}, {"value", e.value}, {"limit", e.limit}});
   }
   j["safety"] = {{"stopped", info.stopped}, {"events", events}};
+  if (info.cartesian) {
+    nlohmann::ordered_json notes = nlohmann::ordered_json::array();
+    for (const std::string& n : info.notes) {
+      notes.push_back(n);
+    }
+    j["adaptive"] = {{"task", info.task},
+                     {"parameters", {"d_e_m", "d_w_m", "tool_x_m", "tool_y_m", "tool_z_m"}},
+                     {"gamma_hat_final", m.gamma_hat_final},
+                     {"gamma_true", info.gamma_true},
+                     {"camera_scale_error", info.camera_scale},
+                     {"prediction_error_first_move_m_s", m.prediction_error_first_move},
+                     {"prediction_error_last_move_m_s", m.prediction_error_last_move},
+                     {"prediction_error_ratio",
+                      m.prediction_error_last_move > 0 ? m.prediction_error_first_move / m.prediction_error_last_move : 0.0},
+                     {"ticks_measured", m.cartesian_ticks},
+                     {"events", notes}};
+  }
   return j.dump(2) + "\n";
 }
 

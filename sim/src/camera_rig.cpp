@@ -30,6 +30,12 @@ CameraRig::CameraRig(CameraRigConfig config, std::uint64_t seed)
   }
 }
 
+void CameraRig::use_tracker_intrinsics(const vision::CameraModel& camera) {
+  if (config_.mode == CameraMode::kRendered) {
+    tracker_ = std::make_unique<vision::TagTracker>(camera, config_.bundle, config_.detector);
+  }
+}
+
 void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& prior) {
   if (config_.mode == CameraMode::kOff || t + 1e-12 < next_capture_) {
     return;
@@ -40,6 +46,7 @@ void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::opti
   core::PoseMeasurement m;
   if (config_.mode == CameraMode::kIdeal) {
     m = camera_->ideal(T_cam_ee, t);
+    m.T_cam_tag.translation() *= ideal_scale_;
   } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {
     m = tracker_->track(*frame, prior);
   } else {

@@ -1,3 +1,4 @@
+#include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/exercise.hpp"
 
 #include <gtest/gtest.h>
@@ -32,6 +33,7 @@ TEST(Exercise, EveryShippedExerciseStaysInsideTheWorkspaceWithContinuousVelocity
   int count = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(EXOSERVO_SOURCE_DIR) + "/config/exercises")) {
+    if (exercise_space(entry.path().string()) != "joint") continue;  // tests/control/cartesian_exercise_test.cpp
     const Exercise ex = load_exercise(entry.path().string(), model);
     const JointTrajectory traj = exercise_trajectory(ex);
     ++count;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "exoservo/control/adaptive_tde_controller.hpp"
 #include "exoservo/control/controller.hpp"
 
 namespace exoservo::core {
@@ -16,5 +17,19 @@ namespace exoservo::control {
 /// or a negative value is a ConfigError naming the file, key and value.
 std::unique_ptr<JointController> load_controller(const std::string& path, const NominalModel& nominal);
 std::unique_ptr<JointController> parse_controller(const core::ConfigNode& root, const NominalModel& nominal);
+
+/// Whether a controller file holds a joint-space law (pid, ctc, smc) or a Cartesian one
+/// (adaptive-tde); throws ConfigError on an unknown law.
+bool is_cartesian_controller(const std::string& path);
+
+/// An adaptive-tde controller file: its name, gains and the adaptation bounds (fractions of the
+/// nominal lengths, metres around the nominal tool offset).
+struct AdaptiveTdeFile {
+  std::string name;
+  AdaptiveTdeGains gains;
+  double length_bound_fraction = 0.3;
+  double tool_bound_m = 0.05;
+};
+AdaptiveTdeFile load_adaptive_tde_file(const std::string& path);
 
 }  // namespace exoservo::control

@@ -34,6 +34,14 @@ struct RunInfo {
   int camera_detections = 0;
   std::vector<double> camera_latency_ms;
   std::vector<std::pair<std::string, int>> camera_statuses;  ///< measurements by status
+  // Cartesian sessions: positions in the log are camera-frame; metrics use the ticks from the
+  // settling phase on (before it the loop waits for the camera and the reference is undefined).
+  bool cartesian = false;
+  std::string task;                                   ///< "position" or "pose"
+  std::vector<std::pair<double, double>> moves;       ///< the path's moves, loop time, s
+  std::vector<double> gamma_true;                     ///< the plant's d_e, d_w, tool offset
+  double camera_scale = 0.0;                          ///< the true focal length over the file's, − 1
+  std::vector<std::string> notes;                     ///< fusion and phase events, as text
 };
 
 struct Metrics {
@@ -55,6 +63,11 @@ struct Metrics {
   /// The largest max_abs_error_deg over the exercise's moving joints, and which joint (0-based).
   double worst_moving_max_abs_error_deg = 0.0;
   int worst_moving_joint = -1;
+  // Cartesian sessions.
+  std::vector<double> gamma_hat_final;
+  double prediction_error_first_move = 0.0;  ///< mean ‖φ γ̂ − z‖ over the first move, m/s
+  double prediction_error_last_move = 0.0;   ///< ... over the last move
+  long cartesian_ticks = 0;                  ///< ticks the Cartesian figures are computed over
 };
 
 Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info);

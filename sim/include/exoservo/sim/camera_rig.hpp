@@ -38,6 +38,10 @@ class CameraRig {
   /// Call every tick with the true tool (end-effector) pose in the base frame and, if the loop has
   /// one, its predicted T_cam_ee (the tracker's prior). Exposes a frame when one is due.
   void tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& predicted_T_cam_ee);
+  /// Renders with the rig's (true) intrinsics but measures with these (the calibration file's).
+  void use_tracker_intrinsics(const vision::CameraModel& camera);
+  /// Ideal mode: measured positions are the truth times this factor (a camera scale error).
+  void set_ideal_scale(double scale) noexcept { ideal_scale_ = scale; }
   /// The newest measurement that has arrived by t (older arrivals are superseded), once.
   std::optional<core::PoseMeasurement> take_arrived(double t);
 
@@ -58,6 +62,7 @@ class CameraRig {
   std::unique_ptr<vision::SimulatedCamera> camera_;
   std::unique_ptr<vision::TagTracker> tracker_;
   double next_capture_ = 0.0;
+  double ideal_scale_ = 1.0;
   double period_;
   std::deque<InFlight> in_flight_;
   int frames_ = 0;

@@ -1,0 +1,93 @@
+// Adaptive visual tracking with time delay estimation (Brahmi et al. 2018, eqs. 10–27):
+//   ẋ_r = ẋ_d − β e_x (10), ẍ_r = ẍ_d − β ė̂_x (11), ŝ_x = Ĵ q̇ − ẋ_r (13, 21)
+//   η̇_r = Ĵ⁺ ẋ_r + N ν (15, plus the null-space posture term), η̈_r its derivative (16)
+//   s = q̇ − η̇_r (17)
+//   U = −Ĵᵀ (k1 e_x + k2 ė̂_x + k3 ŝ_x) + η̈_r − f − Ĥ − ε̂ (23), τ = M0 U (27)
+//   Ĥ by TDE (24), ε̂ recursive (25, sign corrected), γ̂ adapted (22, sign corrected)
+// with Ĵ the Jacobian of the estimated kinematics expressed in the camera frame through the
+// calibrated camera rotation.
+//
+// Dimensions. k1, k2, k3 act on task-space vectors (e_x, ė̂_x, ŝ_x), so they are m×m with m the
+// task's dimension (3 for the hand position, 6 for its pose). §4.1's "k3 = 18 I_{7×7}" cannot
+// multiply the 6-D ŝ_x of eq. (23); it is read as 18 I_m, which is also what the Lyapunov
+// derivation (33: −ŝ_xᵀ k3 ŝ_x) uses. The joint-space damping it may have meant is provided by
+// the null-space term below and by k4's recursive action on s.
+//
+// Redundancy. The arm has 7 joints: the 6-D task leaves one degree (the elbow's swivel about the
+// shoulder–wrist line), the 3-D task four. ν = k_n (q_posture − q), projected by N = I − Ĵ⁺Ĵ,
+// pulls the free degrees toward the exercise's rest posture, a human-like one, so they do not
+// drift; in the 6-D task its projection is exactly the swivel.
+#pragma once
+
+#include <memory>
+
+#include "exoservo/adaptive/filtered_regressor.hpp"
+#include "exoservo/adaptive/kinematic_adaptation.hpp"
+#include "exoservo/adaptive/time_delay_estimation.hpp"
+#include "exoservo/control/cartesian_controller.hpp"
+#include "exoservo/kinematics/pseudo_inverse.hpp"
+
+namespace exoservo::control {
+
+using kinematics::Vector5;
+
+struct AdaptiveTdeGains {
+  double k1 = 20.0;      ///< seed 001 §4.1
+  double k2 = 70.0;
+  double k3 = 18.0;
+  double beta = 10.0;
+  double k4 = 0.5;       ///< 0: no recursive action ("adaptive-tde-norec")
+  Vector5 k_f = Vector5::Constant(0.01);
+  double lambda = 5.0;   ///< Λ of the filter (6), 1/s: not given in the paper
+  double tde_cutoff_hz = 20.0;
+  double null_space_gain = 2.0;  ///< k_n, 1/s
+  /// M̄ of τ = M̄ U (27) and f = M̄⁻¹(...) is the nominal M0 plus this fraction of the motors'
+  /// reflected rotor inertia (catalogue values, AdaptiveTdeConfig::armature).
+  double armature_fraction = 0.0;
+  kinematics::DampingPolicy damping{1e-3, 0.02};
+};
+
+struct AdaptiveTdeConfig {
+  std::string name = "adaptive-tde";
+  AdaptiveTdeGains gains;
+  CartesianTask task = CartesianTask::kPosition;
+  Isometry3 T_cam_base = Isometry3::Identity();  ///< the calibration (nominal)
+  Vector5 gamma_lower = Vector5::Zero();
+  Vector5 gamma_upper = Vector5::Zero();
+  Vector7 q_posture = Vector7::Zero();
+  Vector7 armature = Vector7::Zero();  ///< the robot file's reflected rotor inertia, kg·m²
+  double dt = 0.0005;
+};
+
+class AdaptiveTdeController final : public CartesianController {
+ public:
+  /// `nominal` supplies M0, C0, G0 and the starting γ̂ (its upper-arm and forearm lengths and tool
+  /// offset). Throws InputError on non-positive gains or bounds that exclude the start.
+  AdaptiveTdeController(const NominalModel& nominal, AdaptiveTdeConfig config);
+
+  const std::string& name() const noexcept override { return config_.name; }
+  void reset(const Vector7& q, const Isometry3& T_cam_ee) noexcept override;
+  ControlStatus update(const CartesianInput& input, Vector7& tau) noexcept override;
+  Isometry3 predicted_pose(const Vector7& q) noexcept override;
+  AdaptiveDiagnostics diagnostics() const noexcept override;
+  void set_posture(const Vector7& q_posture) noexcept { config_.q_posture = q_posture; }
+
+ private:
+  template <int M>
+  ControlStatus step(const CartesianInput& in, Vector7& tau) noexcept;
+  void apply_gamma() noexcept;
+
+  NominalModel nominal_;
+  kinematics::RobotModel model_;  // nominal, with γ̂'s lengths and tool offset (updated in place)
+  AdaptiveTdeConfig config_;
+  adaptive::FilteredRegressor filter_;
+  adaptive::KinematicAdaptation adaptation_;
+  adaptive::TimeDelayEstimator tde_;
+  adaptive::RecursiveErrorEstimator recursive_;
+  kinematics::Frames frames_;
+  Vector7 U_previous_ = Vector7::Zero();
+  Vector7 f_previous_ = Vector7::Zero();
+  double manipulability_ = 0.0;
+};
+
+}  // namespace exoservo::control

@@ -1,0 +1,143 @@
+#include "exoservo/control/cartesian_exercise.hpp"
+
+#include <fmt/core.h>
+
+#include "exoservo/core/config_node.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/control/exercise.hpp"
+#include "exoservo/kinematics/jacobian.hpp"
+#include "exoservo/kinematics/pseudo_inverse.hpp"
+
+namespace exoservo::control {
+namespace {
+
+using core::ConfigNode;
+using core::deg_to_rad;
+using core::rad_to_deg;
+
+}  // namespace
+
+std::string exercise_space(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  return root.at("space").as_string();
+}
+
+CartesianPath cartesian_path(const CartesianExercise& ex) {
+  std::vector<PathPoint<3>> via;
+  for (int r = 0; r < ex.repetitions; ++r) {
+    for (const CartesianTarget& target : ex.targets) {
+      via.push_back({target.offset, ex.dwell});
+    }
+  }
+  via.push_back({core::Vector3::Zero(), 0.0});
+  return CartesianPath(core::Vector3::Zero(), via, ex.max_speed, Profile::kQuintic, SpeedNorm::kEuclidean);
+}
+
+ReachabilityReport check_reachable(const CartesianExercise& ex, const kinematics::RobotModel& model) {
+  ReachabilityReport report;
+  const CartesianPath path = cartesian_path(ex);
+  kinematics::Frames frames;
+  kinematics::forward_kinematics(model, ex.rest, frames);
+  const core::Vector3 start = frames.T_base_tool.translation();
+  Vector7 q = ex.rest;
+  const double margin = deg_to_rad(kExerciseMarginDeg);
+  const kinematics::DampingPolicy policy{1e-4, 0.02};
+  for (double t = 0.0; t <= path.duration() + 1e-9; t += 0.01) {
+    const core::Vector3 target = start + path.sample(t).q;
+    for (int iteration = 0; iteration < 5; ++iteration) {
+      kinematics::forward_kinematics(model, q, frames);
+      const core::Vector3 error = target - frames.T_base_tool.translation();
+      const core::Matrix37 J = kinematics::tool_jacobian(frames).topRows<3>();
+      kinematics::PseudoInverse<3> pinv;
+      kinematics::damped_pseudo_inverse<3>(J, policy, pinv);
+      const core::Matrix7 N = core::Matrix7::Identity() - pinv.J_pinv * J;
+      q += pinv.J_pinv * error + N * (0.2 * (ex.rest - q));
+    }
+    kinematics::forward_kinematics(model, q, frames);
+    const double error = (target - frames.T_base_tool.translation()).norm();
+    report.max_error = std::max(report.max_error, error);
+    for (int j = 0; j < core::kDof && report.reachable; ++j) {
+      const auto& l = model.joints[static_cast<std::size_t>(j)].limits;
+      if (q[j] < l.lower + margin || q[j] > l.upper - margin) {
+        report = {false, t, j, q[j], report.max_error, q};
+      }
+    }
+    if (report.reachable && error > 0.002) {
+      report = {false, t, -1, error, report.max_error, q};
+    }
+    if (!report.reachable) {
+      return report;
+    }
+  }
+  report.final_q = q;
+  return report;
+}
+
+CartesianExercise load_cartesian_exercise(const std::string& path, const kinematics::RobotModel& model) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  root.allow_only({"name", "description", "space", "task", "rest_deg", "max_speed_m_s", "dwell_s", "repetitions",
+                   "targets"});
+  CartesianExercise ex;
+  ex.source = path;
+  ex.name = root.at("name").as_string();
+  if (const auto d = root.find("description")) {
+    ex.description = d->as_string();
+  }
+  const ConfigNode space = root.at("space");
+  if (space.as_string() != "cartesian") {
+    space.fail("expected 'cartesian' here");
+  }
+  const ConfigNode task = root.at("task");
+  if (task.as_string() == "position") {
+    ex.task = CartesianTask::kPosition;
+  } else if (task.as_string() == "pose") {
+    ex.task = CartesianTask::kPose;
+  } else {
+    task.fail("task must be 'position' (3-D) or 'pose' (6-D)");
+  }
+  const ConfigNode rest = root.at("rest_deg");
+  rest.expect_size(static_cast<std::size_t>(core::kDof));
+  for (int j = 0; j < core::kDof; ++j) {
+    const ConfigNode item = rest[static_cast<std::size_t>(j)];
+    const double v = item.as_double();
+    const auto& joint = model.joints[static_cast<std::size_t>(j)];
+    const double lo = rad_to_deg(joint.limits.lower) + kExerciseMarginDeg;
+    const double hi = rad_to_deg(joint.limits.upper) - kExerciseMarginDeg;
+    if (v < lo - 1e-9 || v > hi + 1e-9) {
+      item.fail(fmt::format("joint {} ({}) = {:g}° is outside the workspace [{:g}°, {:g}°] (Table 2 less a {:g}° margin)",
+                            j + 1, joint.name, v, lo, hi, kExerciseMarginDeg));
+    }
+    ex.rest[j] = deg_to_rad(v);
+  }
+  ex.max_speed = root.at("max_speed_m_s").as_double_in(0.01, 1.0);
+  ex.dwell = root.at("dwell_s").as_double_in(0.0, 30.0);
+  ex.repetitions = root.at("repetitions").as_int_in(1, 50);
+  const ConfigNode targets = root.at("targets");
+  if (targets.size() == 0) {
+    targets.fail("an exercise needs at least one target");
+  }
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const ConfigNode t = targets[i];
+    t.allow_only({"name", "offset_m"});
+    CartesianTarget target;
+    target.name = t.at("name").as_string();
+    const ConfigNode offset = t.at("offset_m");
+    target.offset = offset.as_vector3();
+    if (target.offset.norm() > 0.6) {
+      offset.fail("a target more than 60 cm from the start is out of any arm's reach");
+    }
+    ex.targets.push_back(target);
+  }
+  const ReachabilityReport r = check_reachable(ex, model);
+  if (!r.reachable) {
+    const std::string what =
+        r.joint >= 0 ? fmt::format("joint {} ({}) reaches {:.1f}°, within {:g}° of its limit", r.joint + 1,
+                                   model.joints[static_cast<std::size_t>(r.joint)].name, rad_to_deg(r.value),
+                                   kExerciseMarginDeg)
+                     : fmt::format("the hand stays {:.1f} mm from the path", r.value * 1000.0);
+    targets.fail(fmt::format("not reachable from the rest posture: at t = {:.2f} s into the path {}", r.t, what));
+  }
+  return ex;
+}
+
+}  // namespace exoservo::control
