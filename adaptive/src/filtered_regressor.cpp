@@ -13,16 +13,18 @@ FilteredRegressor::FilteredRegressor(double lambda, double dt) : lambda_(lambda)
   }
 }
 
-void FilteredRegressor::reset(const Vector3& x0) noexcept {
-  phi_.setZero();
+void FilteredRegressor::reset(const Matrix35& W0, const Vector3& x0) noexcept {
+  W_ = W0;
+  W_filtered_ = W0;
   x_ = x0;
   x_filtered_ = x0;
 }
 
-void FilteredRegressor::update(const Matrix35& Q, const Vector3& x) noexcept {
-  // Exact discretization of ẏ = Λ (u − y) for u held over the tick.
-  phi_ = a_ * phi_ + (1.0 - a_) * Q;
+void FilteredRegressor::update(const Matrix35& W, const Vector3& x) noexcept {
+  // Exact discretization of ẏ_f = Λ (y − y_f) for y held over the tick.
+  W_filtered_ = a_ * W_filtered_ + (1.0 - a_) * W;
   x_filtered_ = a_ * x_filtered_ + (1.0 - a_) * x;
+  W_ = W;
   x_ = x;
 }
 

@@ -20,9 +20,9 @@ void KinematicAdaptation::update(const Matrix35& phi, const Vector3& z, const Ma
   const Vector3 prediction = phi * gamma_hat_ - z;
   prediction_error_ = prediction.norm();
   // Eq. (22), first term's sign corrected (see the header).
-  const Vector5 rate = (Q.transpose() * ((gains_.k1 + gains_.beta * gains_.k2) * e_x) -
-                        phi.transpose() * (gains_.k2 * prediction))
-                           .cwiseQuotient(gains_.k_f);
+  const Vector5 rate =
+      (Q.transpose() * ((gains_.k1 + gains_.beta * gains_.k2) * e_x) - phi.transpose() * (gains_.k2 * prediction))
+          .cwiseQuotient(gains_.k_f);
   gamma_hat_ = (gamma_hat_ + dt * rate).cwiseMax(lower_).cwiseMin(upper_);
 }
 

@@ -13,6 +13,13 @@ TimeDelayEstimator::TimeDelayEstimator(double dt, double cutoff_hz)
   }
 }
 
+RecursiveErrorEstimator::RecursiveErrorEstimator(double k4, double forgetting_time, double dt)
+    : k4_(k4), rho_(forgetting_time > 0.0 ? std::exp(-dt / forgetting_time) : 1.0) {
+  if (!(k4 >= 0.0) || !(forgetting_time >= 0.0) || !(dt > 0.0)) {
+    throw InputError("recursive estimator: k4 and the forgetting time must not be negative, dt must be positive");
+  }
+}
+
 void TimeDelayEstimator::reset() noexcept {
   first_ = true;
   dq_previous_.setZero();

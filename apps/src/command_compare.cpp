@@ -54,10 +54,59 @@ std::string markdown_table(const std::vector<RunOutcome>& runs) {
   for (const RunOutcome& r : runs) {
     const report::Metrics& m = r.metrics;
     const int j = m.worst_moving_joint;
+    if (r.info.cartesian) {  // no joint reference: the joint columns do not apply
+      md += fmt::format("| {} | {} | {} | - | - | {:.2f} | {:.3f} | {:.4f} | {} |\n", r.info.exercise, r.info.subject,
+                        r.info.controller, m.cartesian_rms_m * 1000.0, m.torque_rms_norm_nm, m.chattering_nm,
+                        r.info.stopped ? "yes" : "no");
+      continue;
+    }
     md += fmt::format("| {} | {} | {} | {:.3f} ({}) | {:.3f} | {:.2f} | {:.3f} | {:.4f} | {} |\n", r.info.exercise,
                       r.info.subject, r.info.controller, m.worst_moving_max_abs_error_deg,
                       j >= 0 ? r.info.joint_names[static_cast<std::size_t>(j)] : "-", j >= 0 ? m.rms_error_deg[j] : 0.0,
                       m.cartesian_rms_m * 1000.0, m.torque_rms_norm_nm, m.chattering_nm, r.info.stopped ? "yes" : "no");
+  }
+  return md;
+}
+
+// Seed 001 Table 4's layout for each Cartesian exercise: one row per subject, RMS position error
+// (m) and RMS torque norm (N·m) per controller, plus the chattering figure the paper does not give.
+std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::string>& exercises,
+                   const std::vector<std::string>& controllers, const std::vector<std::string>& subjects) {
+  std::string md;
+  for (const std::string& exercise : exercises) {
+    std::vector<const RunOutcome*> block;
+    for (const RunOutcome& r : runs) {
+      if (r.request.exercise == exercise && r.info.cartesian) {
+        block.push_back(&r);
+      }
+    }
+    if (block.empty()) {
+      continue;
+    }
+    md += fmt::format("\n{} (seed 001 Table 4 layout: true RMS position error, RMS ‖τ‖, chattering)\n\n| subject |",
+                      block.front()->info.exercise);
+    std::string rule = "|---|";
+    for (const RunOutcome* r : block) {
+      if (r->request.subject != block.front()->request.subject) {
+        break;
+      }
+      md += fmt::format(" {0} error m | {0} τ N·m | {0} chattering N·m/tick |", r->info.controller);
+      rule += "---:|---:|---:|";
+    }
+    md += "\n" + rule + "\n";
+    for (const std::string& subject : subjects) {
+      std::string row = "| " + subject + " |";
+      for (const std::string& controller : controllers) {
+        for (const RunOutcome* r : block) {
+          if (r->request.subject == subject && r->request.controller == controller) {
+            row += fmt::format(" {:.4f}{} | {:.3f} | {:.3f} |", r->metrics.cartesian_rms_m,
+                               r->info.stopped ? " (stopped)" : "", r->metrics.torque_rms_norm_nm,
+                               r->metrics.chattering_nm);
+          }
+        }
+      }
+      md += row + "\n";
+    }
   }
   return md;
 }
@@ -81,6 +130,7 @@ std::string json_table(const std::vector<RunOutcome>& runs) {
                    {"max_abs_error_deg", max_abs},
                    {"rms_error_deg", rms},
                    {"cartesian_rms_error_m", m.cartesian_rms_m},
+                   {"cartesian_rms_error_measured_m", m.cartesian_rms_measured_m},
                    {"torque_rms_norm_nm", m.torque_rms_norm_nm},
                    {"chattering", m.chattering_nm},
                    {"stopped", r.info.stopped}});
@@ -120,9 +170,16 @@ std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector
       std::vector<report::Series> series;
       std::size_t color = 0;
       std::string joint_label;
+      std::vector<report::Series> cartesian;
       for (const RunOutcome& r : runs) {
-        if ((r.info.exercise != exercise && r.out_dir.find(exercise) == std::string::npos) ||
-            r.info.subject != subject || r.moving_error_deg.empty()) {
+        if (r.request.exercise != exercise || r.request.subject != subject) {
+          continue;
+        }
+        if (r.info.cartesian) {
+          cartesian.push_back({r.info.controller, r.t, r.cartesian_error_mm, kColors[cartesian.size() % 6], false});
+          continue;
+        }
+        if (r.moving_error_deg.empty()) {
           continue;
         }
         // The joint with the largest error in this run.
@@ -140,6 +197,10 @@ std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector
         html +=
             "<h2>" + report::html_escape(exercise + " · " + subject) + "</h2>\n" +
             report::line_plot(series, {"Tracking error of each run's worst moving joint", "t (s)", "deg", 1100, 300});
+      }
+      if (!cartesian.empty()) {
+        html += "<h2>" + report::html_escape(exercise + " · " + subject) + "</h2>\n" +
+                report::line_plot(cartesian, {"True position error ‖x − x_d‖", "t (s)", "mm", 1100, 300});
       }
     }
   }
@@ -178,10 +239,11 @@ int run_compare(const CompareOptions& o) {
     }
   }
   const std::string markdown = markdown_table(runs);
-  report::write_file_atomically(o.out_dir + "/comparison.md", markdown);
+  const std::string cartesian_md = table4(runs, exercises, controllers, subjects);
+  report::write_file_atomically(o.out_dir + "/comparison.md", markdown + cartesian_md);
   report::write_file_atomically(o.out_dir + "/comparison.json", json_table(runs));
   report::write_file_atomically(o.out_dir + "/report.html", combined_html(runs, exercises, subjects, markdown));
-  fmt::print("{}\nwritten: {}/comparison.md, comparison.json, report.html\n", markdown, o.out_dir);
+  fmt::print("{}{}\nwritten: {}/comparison.md, comparison.json, report.html\n", markdown, cartesian_md, o.out_dir);
   return kExitOk;
 }
 

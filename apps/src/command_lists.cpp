@@ -41,7 +41,8 @@ int list_exercises() {
       }
       fmt::print("{:<30} {:>5.2f} m/s {:>5} {:>8.1f}  hand {} through {} — {}\n", ex.name, ex.max_speed, ex.repetitions,
                  control::cartesian_path(ex).duration(),
-                 ex.task == control::CartesianTask::kPosition ? "position (3-D)" : "pose (6-D)", targets, ex.description);
+                 ex.task == control::CartesianTask::kPosition ? "position (3-D)" : "pose (6-D)", targets,
+                 ex.description);
       continue;
     }
     const control::Exercise ex = control::load_exercise(file, robot);

@@ -12,8 +12,10 @@ namespace exoservo::apps {
 Command add_sim_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("sim", "Simulate a therapy session on the simulated exoskeleton and subject");
   auto request = std::make_shared<RunRequest>();
-  request->exercise = "elbow-flexion-slow";
-  request->controller = "smc";
+  // The main job (issue 5): seed 001's reaching task under adaptive visual TDE control, camera in
+  // the loop (the session file's camera: rendered).
+  request->exercise = "reaching";
+  request->controller = "adaptive-tde";
   request->subject = "s1";
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file")->capture_default_str();

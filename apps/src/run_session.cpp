@@ -4,17 +4,18 @@
 
 #include <ctime>
 #include <filesystem>
+#include <limits>
 
 #include "config_paths.hpp"
-#include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/cartesian_exercise.hpp"
+#include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/regressor.hpp"
-#include "exoservo/sim/cartesian_session.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
+#include "exoservo/sim/cartesian_session.hpp"
 #include "exoservo/sim/simulation.hpp"
 #include "progress_bar.hpp"
 #include "session_config.hpp"
@@ -53,7 +54,9 @@ void finish(const RunRequest& request, const SessionConfig& config, const kinema
       const int j = info.moving_joints[i];
       out.moving_error_deg[i].push_back(core::rad_to_deg(sample.q_ref[j] - sample.q_true[j]));
     }
-    out.cartesian_error_mm.push_back(1000.0 * (sample.x_ref - sample.x_true).norm());
+    const bool no_reference = info.cartesian && sample.phase == 0;  // still waiting for the camera
+    out.cartesian_error_mm.push_back(no_reference ? std::numeric_limits<double>::quiet_NaN()
+                                                  : 1000.0 * (sample.x_ref - sample.x_true).norm());
   }
   const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
   report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
@@ -94,7 +97,8 @@ RunOutcome run_joint(const RunRequest& request, const SessionConfig& config, con
 
   ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, controller_name, setup.subject.name),
                   request.show_progress);
-  const sim::SessionResult result = sim::run_joint_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
+  const sim::SessionResult result =
+      sim::run_joint_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
   bar.finish();
 
   RunOutcome out;
@@ -141,7 +145,8 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
   controller_config.name = file.name;
   controller_config.gains = file.gains;
   controller_config.task = setup.exercise.task;
-  const core::Isometry3 T_base_cam_nominal = sim::miscalibrate(setup.camera.T_base_cam, config.uncertainty, request.seed);
+  const core::Isometry3 T_base_cam_nominal =
+      sim::miscalibrate(setup.camera.T_base_cam, config.uncertainty, request.seed);
   controller_config.T_cam_base = T_base_cam_nominal.inverse();
   const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
   controller_config.gamma_lower = gamma0;
@@ -162,7 +167,8 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
   auto controller = std::make_unique<control::AdaptiveTdeController>(nominal, controller_config);
   report::prepare_output_dir(request.out_dir);
 
-  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, file.name, setup.subject.name), request.show_progress);
+  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, file.name, setup.subject.name),
+                  request.show_progress);
   const sim::CartesianSessionResult result =
       sim::run_cartesian_session(setup, std::move(controller), T_base_cam_nominal, [&bar](double f) { bar.update(f); });
   bar.finish();
@@ -184,7 +190,8 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
     info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
   }
   for (const adaptive::FusionEvent& e : result.fusion_events) {
-    info.notes.push_back(fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
+    info.notes.push_back(
+        fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
   }
   if (result.exercise_start >= 0.0) {
     info.notes.push_back(fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
@@ -220,19 +227,49 @@ RunOutcome run_session(const RunRequest& request) {
                      " law and exercise '" + request.exercise + "' is a " + (cartesian ? "Cartesian" : "joint-space") +
                      " exercise: use " + (cartesian ? "adaptive-tde or adaptive-tde-norec" : "pid, ctc or smc"));
   }
-  return cartesian ? run_cartesian(request, config, robot, nominal, exercise_path, controller_path)
-                   : run_joint(request, config, robot, nominal, exercise_path, controller_path);
+  RunOutcome out = cartesian ? run_cartesian(request, config, robot, nominal, exercise_path, controller_path)
+                             : run_joint(request, config, robot, nominal, exercise_path, controller_path);
+  out.request = request;
+  return out;
 }
+
+namespace {
+
+// γ̂ against the plant's true kinematic parameters, and how the filtered prediction error fell.
+std::string cartesian_summary(const report::Metrics& m, const report::RunInfo& info) {
+  std::string s;
+  if (m.gamma_hat_final.size() == 5 && info.gamma_true.size() == 5) {
+    s += fmt::format("  {:<24} {:>10} {:>10} {:>10}\n", "kinematic parameter", "true mm", "γ̂ mm", "start mm");
+    static const char* const kNames[] = {"upper arm d_e", "forearm d_w", "tool x", "tool y", "tool z"};
+    for (std::size_t i = 0; i < 5; ++i) {
+      s += fmt::format("  {:<24} {:>10.1f} {:>10.1f} {:>10.1f}\n", kNames[i], info.gamma_true[i] * 1000,
+                       m.gamma_hat_final[i] * 1000, i < m.gamma_hat_start.size() ? m.gamma_hat_start[i] * 1000 : 0.0);
+    }
+  }
+  if (m.prediction_error_last_move > 0) {
+    s += fmt::format(
+        "  filtered prediction error ‖φγ̂ − z‖: first move {:.3g} mm/s, last {:.3g} mm/s ({:.0f}× smaller)\n",
+        m.prediction_error_first_move * 1000, m.prediction_error_last_move * 1000,
+        m.prediction_error_first_move / m.prediction_error_last_move);
+  }
+  return s;
+}
+
+}  // namespace
 
 std::string summary_table(const RunOutcome& o) {
   const report::Metrics& m = o.metrics;
   std::string s = fmt::format("{} · {} · {} (seed {}) → {}\n", o.info.exercise, o.info.controller, o.info.subject,
                               o.info.seed, o.out_dir);
-  s += fmt::format("  {:<24} {:>12} {:>14} {:>12}\n", "joint", "RMS err deg", "max |err| deg", "max |τ| N·m");
-  for (int j : o.info.moving_joints) {
-    s += fmt::format("  {:<24} {:>12.3f} {:>14.3f} {:>12.2f}\n",
-                     fmt::format("{} {}", j + 1, o.info.joint_names[static_cast<std::size_t>(j)]), m.rms_error_deg[j],
-                     m.max_abs_error_deg[j], m.torque_max_abs_nm[j]);
+  if (o.info.cartesian) {
+    s += cartesian_summary(m, o.info);
+  } else {
+    s += fmt::format("  {:<24} {:>12} {:>14} {:>12}\n", "joint", "RMS err deg", "max |err| deg", "max |τ| N·m");
+    for (int j : o.info.moving_joints) {
+      s += fmt::format("  {:<24} {:>12.3f} {:>14.3f} {:>12.2f}\n",
+                       fmt::format("{} {}", j + 1, o.info.joint_names[static_cast<std::size_t>(j)]), m.rms_error_deg[j],
+                       m.max_abs_error_deg[j], m.torque_max_abs_nm[j]);
+    }
   }
   s += fmt::format("  tool error RMS {:.2f} mm (max {:.2f}); RMS ‖τ‖ {:.2f} N·m; chattering {:.4f} N·m/tick\n",
                    m.cartesian_rms_m * 1000, m.cartesian_max_m * 1000, m.torque_rms_norm_nm, m.chattering_nm);

@@ -23,6 +23,7 @@ struct RunRequest {
 };
 
 struct RunOutcome {
+  RunRequest request;  ///< what was asked for (names as given)
   report::RunInfo info;
   report::Metrics metrics;
   std::string out_dir;

@@ -4,12 +4,14 @@
 # gains"; docs/experiments/adaptive-tde-seed001-gains.yaml reproduces it):
 #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100: γ̂ runs to its bounds within a second. k_f = 100
 #     (adaptation gain 0.01 × k2) lets γ̂ converge over the first movement;
-#   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound through the delayed loop (it is a
-#     discrete integrator of s with gain k4 per 0.5 ms); k4 = 0.01 is stable with margin.
+#   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s (it is a discrete
+#     integrator of s, gain k4 per 0.5 ms, inside the delayed loop). Even k4 = 0.01 builds a slow
+#     oscillation that diverges over three repetitions, so ε̂ also forgets over 0.5 s
+#     (σ-modification: ε̂ ← ρ ε̂ + k4 s, ρ = exp(−t_d/τ); adaptive/time_delay_estimation.hpp).
 # k1, k2, k3 act on task-space vectors (3 or 6 rows): control/adaptive_tde_controller.hpp explains
 # the reading of §4.1's "k3 = 18 I_{7×7}".
 # Λ (the filter of eq. 6), the TDE filter, the null-space gain and M̄'s rotor inertia are not in
-# the paper: Λ = 5 /s averages the 30 Hz camera over a few frames, the TDE low-pass at 20 Hz
+# the paper: Λ = 5 /s averages the 30 Hz camera over a few frames, the TDE low-pass at 5 Hz
 # matches the encoders' velocity filter, the posture pull 2 /s is slow beside the task (β = 10 /s),
 # and M̄ holds half the catalogue rotor inertia (the full value makes the delayed loop unstable).
 controller: adaptive-tde
@@ -21,9 +23,10 @@ gains:
   k3: 18
   beta: 10
   k4: 0.01                 # §4.1: 0.5 (see above)
+  k4_forgetting_time_s: 0.5   # ε̂ forgets over 0.5 s (not in eq. 25: see above)
   k_f: [100, 100, 100, 100, 100]   # §4.1: 0.01 (see above)
   lambda: 5
-  tde_cutoff_hz: 20
+  tde_cutoff_hz: 5
   null_space_gain: 2
   armature_fraction: 0.5
 # γ̂ stays within ±30 % of the nominal upper-arm and forearm lengths and ±5 cm of the nominal

@@ -2,9 +2,9 @@
 
 #include <fmt/core.h>
 
+#include "exoservo/control/exercise.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
-#include "exoservo/control/exercise.hpp"
 #include "exoservo/kinematics/jacobian.hpp"
 #include "exoservo/kinematics/pseudo_inverse.hpp"
 
@@ -75,8 +75,8 @@ ReachabilityReport check_reachable(const CartesianExercise& ex, const kinematics
 
 CartesianExercise load_cartesian_exercise(const std::string& path, const kinematics::RobotModel& model) {
   const ConfigNode root = ConfigNode::load_file(path);
-  root.allow_only({"name", "description", "space", "task", "rest_deg", "max_speed_m_s", "dwell_s", "repetitions",
-                   "targets"});
+  root.allow_only(
+      {"name", "description", "space", "task", "rest_deg", "max_speed_m_s", "dwell_s", "repetitions", "targets"});
   CartesianExercise ex;
   ex.source = path;
   ex.name = root.at("name").as_string();
@@ -104,8 +104,9 @@ CartesianExercise load_cartesian_exercise(const std::string& path, const kinemat
     const double lo = rad_to_deg(joint.limits.lower) + kExerciseMarginDeg;
     const double hi = rad_to_deg(joint.limits.upper) - kExerciseMarginDeg;
     if (v < lo - 1e-9 || v > hi + 1e-9) {
-      item.fail(fmt::format("joint {} ({}) = {:g}° is outside the workspace [{:g}°, {:g}°] (Table 2 less a {:g}° margin)",
-                            j + 1, joint.name, v, lo, hi, kExerciseMarginDeg));
+      item.fail(
+          fmt::format("joint {} ({}) = {:g}° is outside the workspace [{:g}°, {:g}°] (Table 2 less a {:g}° margin)",
+                      j + 1, joint.name, v, lo, hi, kExerciseMarginDeg));
     }
     ex.rest[j] = deg_to_rad(v);
   }
@@ -131,10 +132,10 @@ CartesianExercise load_cartesian_exercise(const std::string& path, const kinemat
   const ReachabilityReport r = check_reachable(ex, model);
   if (!r.reachable) {
     const std::string what =
-        r.joint >= 0 ? fmt::format("joint {} ({}) reaches {:.1f}°, within {:g}° of its limit", r.joint + 1,
-                                   model.joints[static_cast<std::size_t>(r.joint)].name, rad_to_deg(r.value),
-                                   kExerciseMarginDeg)
-                     : fmt::format("the hand stays {:.1f} mm from the path", r.value * 1000.0);
+        r.joint >= 0
+            ? fmt::format("joint {} ({}) reaches {:.1f}°, within {:g}° of its limit", r.joint + 1,
+                          model.joints[static_cast<std::size_t>(r.joint)].name, rad_to_deg(r.value), kExerciseMarginDeg)
+            : fmt::format("the hand stays {:.1f} mm from the path", r.value * 1000.0);
     targets.fail(fmt::format("not reachable from the rest posture: at t = {:.2f} s into the path {}", r.t, what));
   }
   return ex;

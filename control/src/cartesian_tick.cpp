@@ -81,15 +81,25 @@ void CartesianTherapyTick::operator()(double t, RobotDriver& driver, core::TickS
   CartesianInput input;
   input.state = state;
   input.T_cam_ee = T_hat;
+  input.camera.valid = fusion_.has_anchor();
+  input.camera.t_capture = fusion_.anchor_capture_time();
+  input.camera.x = fusion_.anchor_position();
+  input.camera.q = fusion_.anchor_joints();
   input.dt = config_.dt;
   input.reference.x = x0_;
   input.reference.R = R0_;
+  const Matrix3 R = config_.T_cam_base.linear();
   if (phase_ == CartesianPhase::kExercising) {
     const PathSample<3> p = path_.sample(t - t0_);
-    const Matrix3 R = config_.T_cam_base.linear();
     input.reference.x = x0_ + R * p.q;
     input.reference.dx = R * p.dq;
     input.reference.ddx = R * p.ddq;
+  }
+  // Where the reference was when the camera captured its last measurement: the camera's own
+  // error, which (unlike the fused one) does not move when γ̂ does.
+  input.camera.x_reference = x0_;
+  if (phase_ == CartesianPhase::kExercising && input.camera.t_capture > t0_) {
+    input.camera.x_reference += R * path_.sample(input.camera.t_capture - t0_).q;
   }
 
   Vector7 command = Vector7::Zero();

@@ -82,13 +82,15 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   AdaptiveTdeFile file;
   file.name = root.at("name").as_string();
   const ConfigNode g = root.at("gains");
-  g.allow_only({"k1", "k2", "k3", "beta", "k4", "k_f", "lambda", "tde_cutoff_hz", "null_space_gain", "armature_fraction"});
+  g.allow_only({"k1", "k2", "k3", "beta", "k4", "k4_forgetting_time_s", "k_f", "lambda", "tde_cutoff_hz",
+                "null_space_gain", "armature_fraction"});
   AdaptiveTdeGains& gains = file.gains;
   gains.k1 = g.at("k1").as_double_in(1e-6, kMaxGain);
   gains.k2 = g.at("k2").as_double_in(1e-6, kMaxGain);
   gains.k3 = g.at("k3").as_double_in(0.0, kMaxGain);
   gains.beta = g.at("beta").as_double_in(1e-6, 1e4);
   gains.k4 = g.at("k4").as_double_in(0.0, 100.0);
+  gains.k4_forgetting_time = g.at("k4_forgetting_time_s").as_double_in(0.0, 1000.0);
   const ConfigNode k_f = g.at("k_f");
   k_f.expect_size(5);
   for (int i = 0; i < 5; ++i) {

@@ -40,7 +40,8 @@ Eigen::Matrix<double, N, 6> minimum_jerk(const Eigen::Matrix<double, N, 1>& q0, 
 // Knots flagged as rests keep zero velocity (they split the spline).
 template <int N>
 std::vector<Eigen::Matrix<double, N, 1>> spline_velocities(const std::vector<Eigen::Matrix<double, N, 1>>& q,
-                                                           const std::vector<double>& h, const std::vector<bool>& rest) {
+                                                           const std::vector<double>& h,
+                                                           const std::vector<bool>& rest) {
   using Vector = Eigen::Matrix<double, N, 1>;
   const std::size_t n = q.size();
   std::vector<Vector> v(n, Vector::Zero());
@@ -80,8 +81,8 @@ std::vector<Eigen::Matrix<double, N, 1>> spline_velocities(const std::vector<Eig
 }  // namespace
 
 template <int N>
-PolynomialTrajectory<N>::PolynomialTrajectory(const Vector& start, const std::vector<PathPoint<N>>& via, double max_speed,
-                                              Profile profile, SpeedNorm norm)
+PolynomialTrajectory<N>::PolynomialTrajectory(const Vector& start, const std::vector<PathPoint<N>>& via,
+                                              double max_speed, Profile profile, SpeedNorm norm)
     : norm_(norm) {
   if (via.empty()) {
     throw InputError("trajectory: at least one via point is needed");

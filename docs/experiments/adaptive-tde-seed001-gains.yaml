@@ -12,9 +12,10 @@ gains:
   k3: 18
   beta: 10
   k4: 0.5
+  k4_forgetting_time_s: 0     # eq. 25 as printed: no forgetting
   k_f: [0.01, 0.01, 0.01, 0.01, 0.01]
   lambda: 5
-  tde_cutoff_hz: 20
+  tde_cutoff_hz: 5
   null_space_gain: 2
   armature_fraction: 0.5
 # γ̂ stays within ±30 % of the nominal upper-arm and forearm lengths and ±5 cm of the nominal

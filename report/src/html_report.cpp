@@ -4,37 +4,15 @@
 #include <cstdio>
 
 #include "exoservo/report/svg_plot.hpp"
+#include "html_parts.hpp"
 
 namespace exoservo::report {
-namespace {
-
-constexpr double kRadToDeg = 180.0 / core::kPi;
-const char* const kReference = "#d62728";  // red, as in the papers' figures
-const char* const kActual = "#2ca02c";     // green
-const char* const kOther = "#1f77b4";
-
-// Fixed-point with `decimals` digits, or %g with that many significant digits when decimals < 0.
-std::string num(double v, int decimals = 3) {
-  char buf[40];
-  if (decimals >= 0) {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*g", -decimals, v);
-  }
-  return buf;
-}
-
-template <typename F>
-std::vector<double> column(const core::SessionLog& log, F&& f) {
-  std::vector<double> out;
-  out.reserve(log.samples().size());
-  for (const core::TickSample& s : log.samples()) {
-    out.push_back(f(s));
-  }
-  return out;
-}
-
-}  // namespace
+using html::column;
+using html::kActual;
+using html::kOther;
+using html::kRadToDeg;
+using html::kReference;
+using html::num;
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -59,25 +37,27 @@ std::string html_escape(const std::string& text) {
   return out;
 }
 
-std::string html_report(const core::SessionLog& log, const RunInfo& info, const Metrics& m) {
-  const std::vector<double> t = column(log, [](const core::TickSample& s) { return s.t; });
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>exoservo: " +
-                     html_escape(info.exercise + " / " + info.controller + " / " + info.subject) +
-                     "</title>\n<style>body{font-family:sans-serif;margin:24px;max-width:1600px}"
-                     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
-                     "th{background:#f4f4f4}.panels{display:flex;flex-wrap:wrap;gap:8px}h2{margin-top:28px}"
-                     ".stop{color:#b00;font-weight:bold}</style></head><body>\n";
-  html += "<h1>" + html_escape(info.exercise) + " &middot; " + html_escape(info.controller) + " &middot; subject " +
-          html_escape(info.subject) + "</h1>\n";
-  html += "<p>seed " + std::to_string(info.seed) + ", " + num(m.duration_s, 2) + " s simulated at " +
-          num(1.0 / info.dt, 0) + " Hz (" + std::to_string(m.ticks) + " ticks), " + num(m.real_time_factor, 1) +
-          "&times; real time; controller tick " + num(m.tick_us_p50, 2) + " &micro;s median, " + num(m.tick_us_p99, 2) +
-          " &micro;s p99.</p>\n";
-  if (info.stopped) {
-    html += "<p class=\"stop\">The safety supervisor stopped the exercise.</p>\n";
-  }
+namespace {
 
-  html +=
+std::string safety_events(const RunInfo& info) {
+  std::string html;
+  if (!info.events.empty()) {
+    html +=
+        "<h2>Safety events</h2>\n<table><tr><th>t "
+        "(s)</th><th>kind</th><th>joint</th><th>value</th><th>limit</th></tr>\n";
+    for (const SafetyEventRecord& e : info.events) {
+      html += "<tr><td>" + num(e.t) + "</td><td>" + html_escape(e.kind) + "</td><td>" + std::to_string(e.joint) +
+              "</td><td>" + num(e.value, -4) + "</td><td>" + num(e.limit, -4) + "</td></tr>\n";
+    }
+    html += "</table>\n";
+  }
+  return html;
+}
+
+// Rahman et al. Figs. 5–11 for each moving joint, and the tool's Cartesian error.
+std::string joint_sections(const core::SessionLog& log, const RunInfo& info, const Metrics& m,
+                           const std::vector<double>& t) {
+  std::string html =
       "<h2>Summary</h2>\n<table><tr><th>joint</th><th>name</th><th>RMS error (deg)</th>"
       "<th>max |error| (deg)</th><th>max |&tau;| (N&middot;m)</th></tr>\n";
   for (int j = 0; j < core::kDof; ++j) {
@@ -91,17 +71,6 @@ std::string html_report(const core::SessionLog& log, const RunInfo& info, const 
           " mm, max " + num(m.cartesian_max_m * 1000, 2) + " mm. Torque: RMS of &#8214;&tau;&#8214; " +
           num(m.torque_rms_norm_nm, 3) + " N&middot;m, chattering " + num(m.chattering_nm, 4) +
           " N&middot;m per tick.</p>\n";
-  if (!info.events.empty()) {
-    html +=
-        "<h2>Safety events</h2>\n<table><tr><th>t "
-        "(s)</th><th>kind</th><th>joint</th><th>value</th><th>limit</th></tr>\n";
-    for (const SafetyEventRecord& e : info.events) {
-      html += "<tr><td>" + num(e.t) + "</td><td>" + html_escape(e.kind) + "</td><td>" + std::to_string(e.joint) +
-              "</td><td>" + num(e.value, -4) + "</td><td>" + num(e.limit, -4) + "</td></tr>\n";
-    }
-    html += "</table>\n";
-  }
-
   for (int j : info.moving_joints) {
     const std::string name =
         "joint " + std::to_string(j + 1) + " (" + info.joint_names.at(static_cast<std::size_t>(j)) + ")";
@@ -133,8 +102,33 @@ std::string html_report(const core::SessionLog& log, const RunInfo& info, const 
       {{"‖x_ref − x_true‖", t,
         column(log, [](const core::TickSample& s) { return (s.x_ref - s.x_true).norm() * 1000.0; }), kOther, false}},
       {"Cartesian error of the tool", "t (s)", "mm"});
-  html +=
-      "</div>\n<p>Generated by exoservo. Every number above comes from the same log as log.csv.</p>\n</body></html>\n";
+  html += "</div>\n";
+  return html;
+}
+
+}  // namespace
+
+std::string html_report(const core::SessionLog& log, const RunInfo& info, const Metrics& m) {
+  const std::vector<double> t = column(log, [](const core::TickSample& s) { return s.t; });
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>exoservo: " +
+                     html_escape(info.exercise + " / " + info.controller + " / " + info.subject) +
+                     "</title>\n<style>body{font-family:sans-serif;margin:24px;max-width:1600px}"
+                     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
+                     "th{background:#f4f4f4}.panels{display:flex;flex-wrap:wrap;gap:8px}h2{margin-top:28px}"
+                     ".stop{color:#b00;font-weight:bold}</style></head><body>\n";
+  html += "<h1>" + html_escape(info.exercise) + " &middot; " + html_escape(info.controller) + " &middot; subject " +
+          html_escape(info.subject) + "</h1>\n";
+  html += "<p>seed " + std::to_string(info.seed) + ", " + num(m.duration_s, 2) + " s simulated at " +
+          num(1.0 / info.dt, 0) + " Hz (" + std::to_string(m.ticks) + " ticks), " + num(m.real_time_factor, 1) +
+          "&times; real time; controller tick " + num(m.tick_us_p50, 2) + " &micro;s median, " + num(m.tick_us_p99, 2) +
+          " &micro;s p99.</p>\n";
+  if (info.stopped) {
+    html += "<p class=\"stop\">The safety supervisor stopped the exercise.</p>\n";
+  }
+
+  html += safety_events(info);
+  html += info.cartesian ? html::cartesian_sections(log, info, m) : joint_sections(log, info, m, t);
+  html += "<p>Generated by exoservo. Every number above comes from the same log as log.csv.</p>\n</body></html>\n";
   return html;
 }
 

@@ -86,7 +86,11 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
       m.prediction_error_first_move = mean_over(info.moves.front().first, info.moves.front().second);
       m.prediction_error_last_move = mean_over(info.moves.back().first, info.moves.back().second);
     }
+    const auto first_measured =
+        std::find_if(samples.begin(), samples.end(), [](const core::TickSample& s) { return s.phase != 0; });
+    const core::TickSample& start = first_measured != samples.end() ? *first_measured : samples.front();
     for (int i = 0; i < 5; ++i) {
+      m.gamma_hat_start.push_back(start.gamma_hat[i]);
       m.gamma_hat_final.push_back(samples.back().gamma_hat[i]);
     }
   }
@@ -154,17 +158,19 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
     for (const std::string& n : info.notes) {
       notes.push_back(n);
     }
-    j["adaptive"] = {{"task", info.task},
-                     {"parameters", {"d_e_m", "d_w_m", "tool_x_m", "tool_y_m", "tool_z_m"}},
-                     {"gamma_hat_final", m.gamma_hat_final},
-                     {"gamma_true", info.gamma_true},
-                     {"camera_scale_error", info.camera_scale},
-                     {"prediction_error_first_move_m_s", m.prediction_error_first_move},
-                     {"prediction_error_last_move_m_s", m.prediction_error_last_move},
-                     {"prediction_error_ratio",
-                      m.prediction_error_last_move > 0 ? m.prediction_error_first_move / m.prediction_error_last_move : 0.0},
-                     {"ticks_measured", m.cartesian_ticks},
-                     {"events", notes}};
+    j["adaptive"] = {
+        {"task", info.task},
+        {"parameters", {"d_e_m", "d_w_m", "tool_x_m", "tool_y_m", "tool_z_m"}},
+        {"gamma_hat_start", m.gamma_hat_start},
+        {"gamma_hat_final", m.gamma_hat_final},
+        {"gamma_true", info.gamma_true},
+        {"camera_scale_error", info.camera_scale},
+        {"prediction_error_first_move_m_s", m.prediction_error_first_move},
+        {"prediction_error_last_move_m_s", m.prediction_error_last_move},
+        {"prediction_error_ratio",
+         m.prediction_error_last_move > 0 ? m.prediction_error_first_move / m.prediction_error_last_move : 0.0},
+        {"ticks_measured", m.cartesian_ticks},
+        {"events", notes}};
   }
   return j.dump(2) + "\n";
 }
@@ -185,7 +191,11 @@ std::string log_csv(const core::SessionLog& log, int stride) {
   add_columns("tau_cmd", "nm");
   add_columns("tau_sent", "nm");
   add_columns("tau_joint", "nm");
-  out += ",x_ref_m,y_ref_m,z_ref_m,x_true_m,y_true_m,z_true_m,x_meas_m,y_meas_m,z_meas_m,safety\n";
+  out += ",x_ref_m,y_ref_m,z_ref_m,x_true_m,y_true_m,z_true_m,x_meas_m,y_meas_m,z_meas_m,safety";
+  out += ",phase,fusion,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m";
+  add_columns("H_hat", "rad_s2");
+  add_columns("eps_hat", "rad_s2");
+  out += ",prediction_error_m_s\n";
   char buf[32];
   const auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, ",%.9g", v);
@@ -207,7 +217,17 @@ std::string log_csv(const core::SessionLog& log, int stride) {
         put((*v)[j]);
       }
     }
-    out += "," + std::to_string(s.safety_state) + "\n";
+    out += "," + std::to_string(s.safety_state) + "," + std::to_string(s.phase) + "," + std::to_string(s.fusion_state);
+    for (int i = 0; i < 5; ++i) {
+      put(s.gamma_hat[i]);
+    }
+    for (const core::Vector7* v : {&s.H_hat, &s.eps_hat}) {
+      for (int j = 0; j < core::kDof; ++j) {
+        put((*v)[j]);
+      }
+    }
+    put(s.prediction_error);
+    out += "\n";
   }
   return out;
 }

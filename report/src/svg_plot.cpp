@@ -16,13 +16,24 @@ std::string fmt(double v, int precision = 4) {
   return buf;
 }
 
-// Min/max decimation: each bucket contributes its extreme values in time order.
-void decimate(const Series& s, int max_points, std::vector<double>& x, std::vector<double>& y) {
+// Min/max decimation: each bucket contributes its extreme values in time order. A path keeps
+// every n-th point (and the last), which keeps its shape in both coordinates.
+void decimate(const Series& s, int max_points, bool path, std::vector<double>& x, std::vector<double>& y) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
   const std::size_t buckets = static_cast<std::size_t>(std::max(1, max_points / 2));
   if (n <= 2 * buckets) {
     x.assign(s.x.begin(), s.x.begin() + static_cast<std::ptrdiff_t>(n));
     y.assign(s.y.begin(), s.y.begin() + static_cast<std::ptrdiff_t>(n));
+    return;
+  }
+  if (path) {
+    const std::size_t stride = (n + 2 * buckets - 1) / (2 * buckets);
+    for (std::size_t i = 0; i < n; i += stride) {
+      x.push_back(s.x[i]);
+      y.push_back(s.y[i]);
+    }
+    x.push_back(s.x[n - 1]);
+    y.push_back(s.y[n - 1]);
     return;
   }
   for (std::size_t b = 0; b < buckets; ++b) {
@@ -85,7 +96,7 @@ std::string line_plot(const std::vector<Series>& series, const PlotOptions& o) {
   std::vector<std::vector<double>> xs(series.size());
   std::vector<std::vector<double>> ys(series.size());
   for (std::size_t i = 0; i < series.size(); ++i) {
-    decimate(series[i], o.max_points, xs[i], ys[i]);
+    decimate(series[i], o.max_points, o.path, xs[i], ys[i]);
     for (std::size_t k = 0; k < xs[i].size(); ++k) {
       if (std::isfinite(xs[i][k]) && std::isfinite(ys[i][k])) {
         x_lo = std::min(x_lo, xs[i][k]);
@@ -143,7 +154,9 @@ std::string line_plot(const std::vector<Series>& series, const PlotOptions& o) {
     }
     svg += "<polyline fill=\"none\" stroke-width=\"1.2\" stroke=\"" + html_escape(series[i].color) + "\"" +
            (series[i].dashed ? " stroke-dasharray=\"5,3\"" : "") + " points=\"" + points + "\"/>\n";
-    const double lx = left + 8 + static_cast<double>(i) * 150.0;
+    const double legend_step =
+        std::min(150.0, (w - 16.0) / static_cast<double>(std::max<std::size_t>(1, series.size())));
+    const double lx = left + 8 + static_cast<double>(i) * legend_step;
     svg += "<line x1=\"" + fmt(lx) + "\" x2=\"" + fmt(lx + 18) + "\" y1=\"" + fmt(top + 10) + "\" y2=\"" +
            fmt(top + 10) + "\" stroke=\"" + html_escape(series[i].color) + "\" stroke-width=\"2\"" +
            (series[i].dashed ? " stroke-dasharray=\"5,3\"" : "") + "/><text x=\"" + fmt(lx + 22) + "\" y=\"" +

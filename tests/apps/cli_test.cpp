@@ -196,7 +196,7 @@ TEST(Cli, SimRefusesAFolderThatIsNotEmptyAndLeavesItAlone) {
   const std::string dir = fresh_dir("sim_full");
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/metrics.json") << "precious\n";
-  const CliRun r = run("sim --exercise wrist-deviation --quiet --out " + dir);
+  const CliRun r = run("sim --exercise wrist-deviation --controller smc --quiet --out " + dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(dir + "/metrics.json"), "precious\n");
@@ -206,16 +206,19 @@ TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
   const std::string dir = fresh_dir("sim_bad");
   const std::string bad_exercise = testing::write_temp_file("bad_ex", "name: x\nspace: joint\n");
   for (const std::string& args :
-       std::vector<std::string>{"--controller lqr", "--subject nobody", "--exercise " + bad_exercise,
-                                "--config /nonexistent/session.yaml"}) {
+       std::vector<std::string>{"--controller lqr", "--subject nobody", "--controller smc --exercise " + bad_exercise,
+                                "--config /nonexistent/session.yaml", "--exercise wrist-deviation"}) {
     const CliRun r = run("sim --quiet --out " + dir + " " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
     EXPECT_FALSE(std::filesystem::exists(dir)) << args;
   }
-  const CliRun r = run("sim --quiet --out " + dir + " --exercise " + bad_exercise);
+  const CliRun r = run("sim --quiet --out " + dir + " --controller smc --exercise " + bad_exercise);
   EXPECT_NE(r.err.find(bad_exercise), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("missing key"), std::string::npos) << r.err;
+  // The default controller is the Cartesian adaptive-tde: with a joint exercise it says what fits.
+  const CliRun mismatch = run("sim --quiet --out " + dir + " --exercise wrist-deviation");
+  EXPECT_NE(mismatch.err.find("use pid, ctc or smc"), std::string::npos) << mismatch.err;
 }
 
 TEST(Cli, CompareRunsTheGridAndWritesTablesAndACombinedReport) {

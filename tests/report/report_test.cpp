@@ -76,7 +76,9 @@ TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header.rfind("t_s,q_ref1_rad", 0), 0u);
   EXPECT_NE(header.find("tau_joint7_nm"), std::string::npos);
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1);
+  // 9 joint vectors, 3 positions, safety; phase, fusion, γ̂ (5), Ĥ and ε̂ (7 each), prediction error.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 1);
+  EXPECT_NE(header.find("eps_hat7_rad_s2"), std::string::npos);
 }
 
 TEST(Svg, TicksAreRoundAndCoverTheRange) {

@@ -20,18 +20,18 @@ using core::Vector3;
 using core::Vector7;
 
 enum class FusionState : int {
-  kWaiting = 0,   ///< no valid measurement yet
-  kTracking,      ///< a measurement younger than loss_timeout anchors the estimate
-  kEncoderOnly,   ///< camera silent for longer than loss_timeout: encoders only, bounded time
-  kLost,          ///< encoder_only_time exceeded as well: hold the posture
+  kWaiting = 0,  ///< no valid measurement yet
+  kTracking,     ///< a measurement younger than loss_timeout anchors the estimate
+  kEncoderOnly,  ///< camera silent for longer than loss_timeout: encoders only, bounded time
+  kLost,         ///< encoder_only_time exceeded as well: hold the posture
 };
 
 const char* to_string(FusionState state) noexcept;
 
 struct FusionConfig {
-  double max_age = 0.25;          ///< s; an older measurement (capture to now) is ignored on arrival
-  double loss_timeout = 0.3;      ///< s without a valid measurement before encoder-only mode
-  double encoder_only_time = 2.0; ///< s of encoder-only estimate before "lost"
+  double max_age = 0.25;           ///< s; an older measurement (capture to now) is ignored on arrival
+  double loss_timeout = 0.3;       ///< s without a valid measurement before encoder-only mode
+  double encoder_only_time = 2.0;  ///< s of encoder-only estimate before "lost"
 };
 
 struct FusionEvent {
@@ -65,6 +65,11 @@ class CameraFusion {
   }
 
   FusionState state() const noexcept { return state_; }
+  /// The last measurement used (camera frame) and the joints at its capture.
+  bool has_anchor() const noexcept { return has_anchor_; }
+  const Vector3& anchor_position() const noexcept { return anchor_p_; }
+  const Vector7& anchor_joints() const noexcept { return anchor_q_; }
+  double anchor_capture_time() const noexcept { return anchor_capture_; }
   /// Age of the anchor measurement at t (capture to t), s; infinite before the first.
   double staleness(double t) const noexcept;
   std::size_t event_count() const noexcept { return events_recorded_; }

@@ -9,9 +9,15 @@
 // (filtering only the acceleration would leave Ĥ lagging f + U by the filter's delay and feed that
 // lag back as a disturbance); the cutoff trades noise against how fast Ĥ follows a change.
 //
-// Recursive estimator: ε̂(t) = ε̂(t − t_d) + k4 s. The closed loop (26) is ṡ = … + ε − ε̂, so ε̂
+// Recursive estimator: ε̂(t) = ρ ε̂(t − t_d) + k4 s. The closed loop (26) is ṡ = … + ε − ε̂, so ε̂
 // must grow while s > 0; eq. (25) prints −k4 s, a sign that follows the appendix's definition of
-// ε̃ (ε − ε̂), the opposite of the main text's (26, ε̂ − ε). Real-time safe.
+// ε̃ (ε − ε̂), the opposite of the main text's (26, ε̂ − ε). Eq. (25) has ρ = 1: a pure integrator
+// of s, which on the simulated plant (camera delay, Coulomb friction, and the redundant joints
+// where only the weak posture term opposes it) builds a slow oscillation that grows over repeated
+// movements and, at k4 = 0.01, diverges within three repetitions of the reaching task
+// (docs/results.md, "Recursive estimator"). ρ = exp(−t_d/τ) with a forgetting time τ (σ-modification,
+// the usual robust fix of an adaptive integrator) bounds ε̂ to k4/(1 − ρ) · |s| and keeps the
+// estimator's action at the frequencies it is for; τ = 0 keeps the paper's ρ = 1. Real-time safe.
 #pragma once
 
 #include "exoservo/core/types.hpp"
@@ -43,11 +49,12 @@ class TimeDelayEstimator {
 
 class RecursiveErrorEstimator {
  public:
-  explicit RecursiveErrorEstimator(double k4) : k4_(k4) {}
+  /// k4: gain per tick; forgetting_time: τ, s (0: none, the paper's pure recursion); dt: tick, s.
+  RecursiveErrorEstimator(double k4, double forgetting_time, double dt);
   void reset() noexcept { eps_hat_.setZero(); }
-  /// ε̂ ← ε̂ + k4 s; zero on start (eq. 25: ε̂ = 0 on [−t_d, 0]).
+  /// ε̂ ← ρ ε̂ + k4 s; zero on start (eq. 25: ε̂ = 0 on [−t_d, 0]).
   const Vector7& update(const Vector7& s) noexcept {
-    eps_hat_ += k4_ * s;
+    eps_hat_ = rho_ * eps_hat_ + k4_ * s;
     return eps_hat_;
   }
   const Vector7& eps_hat() const noexcept { return eps_hat_; }
@@ -55,6 +62,7 @@ class RecursiveErrorEstimator {
 
  private:
   double k4_;
+  double rho_;
   Vector7 eps_hat_ = Vector7::Zero();
 };
 

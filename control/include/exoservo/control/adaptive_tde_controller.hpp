@@ -3,7 +3,8 @@
 //   η̇_r = Ĵ⁺ ẋ_r + N ν (15, plus the null-space posture term), η̈_r its derivative (16)
 //   s = q̇ − η̇_r (17)
 //   U = −Ĵᵀ (k1 e_x + k2 ė̂_x + k3 ŝ_x) + η̈_r − f − Ĥ − ε̂ (23), τ = M0 U (27)
-//   Ĥ by TDE (24), ε̂ recursive (25, sign corrected), γ̂ adapted (22, sign corrected)
+//   Ĥ by TDE (24), ε̂ recursive (25, sign corrected, with forgetting), γ̂ adapted (22, sign
+//   corrected; the filter fed the camera's samples, its tracking term the camera's own error)
 // with Ĵ the Jacobian of the estimated kinematics expressed in the camera frame through the
 // calibrated camera rotation.
 //
@@ -32,13 +33,14 @@ namespace exoservo::control {
 using kinematics::Vector5;
 
 struct AdaptiveTdeGains {
-  double k1 = 20.0;      ///< seed 001 §4.1
+  double k1 = 20.0;  ///< seed 001 §4.1
   double k2 = 70.0;
   double k3 = 18.0;
   double beta = 10.0;
-  double k4 = 0.5;       ///< 0: no recursive action ("adaptive-tde-norec")
+  double k4 = 0.5;                  ///< 0: no recursive action ("adaptive-tde-norec")
+  double k4_forgetting_time = 0.0;  ///< τ of ε̂'s forgetting, s (0: eq. 25 as printed)
   Vector5 k_f = Vector5::Constant(0.01);
-  double lambda = 5.0;   ///< Λ of the filter (6), 1/s: not given in the paper
+  double lambda = 5.0;  ///< Λ of the filter (6), 1/s: not given in the paper
   double tde_cutoff_hz = 20.0;
   double null_space_gain = 2.0;  ///< k_n, 1/s
   /// M̄ of τ = M̄ U (27) and f = M̄⁻¹(...) is the nominal M0 plus this fraction of the motors'
@@ -76,6 +78,8 @@ class AdaptiveTdeController final : public CartesianController {
   template <int M>
   ControlStatus step(const CartesianInput& in, Vector7& tau) noexcept;
   void apply_gamma() noexcept;
+  /// R_cam_base W(q): the position regressor in the camera frame (its directions need no γ̂).
+  kinematics::Matrix35 camera_position_regressor(const Vector7& q) noexcept;
 
   NominalModel nominal_;
   kinematics::RobotModel model_;  // nominal, with γ̂'s lengths and tool offset (updated in place)
@@ -85,6 +89,11 @@ class AdaptiveTdeController final : public CartesianController {
   adaptive::TimeDelayEstimator tde_;
   adaptive::RecursiveErrorEstimator recursive_;
   kinematics::Frames frames_;
+  kinematics::Frames sample_frames_;
+  double sample_t_capture_ = -1.0;  // the camera sample the filter holds
+  kinematics::Matrix35 sample_W_ = kinematics::Matrix35::Zero();
+  Vector3 sample_x_ = Vector3::Zero();
+  Vector3 sample_error_ = Vector3::Zero();  // x_cam − x_d at the sample's capture
   Vector7 U_previous_ = Vector7::Zero();
   Vector7 f_previous_ = Vector7::Zero();
   double manipulability_ = 0.0;

@@ -21,10 +21,20 @@ struct CartesianReference {
   Matrix3 R = Matrix3::Identity();  ///< desired hand orientation (pose task); held constant
 };
 
+/// The last camera measurement the fusion used and the joints at its capture (held between frames).
+struct CameraSample {
+  bool valid = false;
+  double t_capture = 0.0;
+  Vector3 x = Vector3::Zero();            ///< tracked point, camera frame, m
+  Vector7 q = Vector7::Zero();            ///< joints at t_capture
+  Vector3 x_reference = Vector3::Zero();  ///< x_d at t_capture, camera frame
+};
+
 struct CartesianInput {
   core::RobotState state;
   CartesianReference reference;
   Isometry3 T_cam_ee = Isometry3::Identity();  ///< the fused estimate of the hand's pose
+  CameraSample camera;
   double dt = 0.0005;
 };
 

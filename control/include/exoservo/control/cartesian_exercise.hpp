@@ -45,10 +45,10 @@ CartesianPath cartesian_path(const CartesianExercise& exercise);
 
 struct ReachabilityReport {
   bool reachable = true;
-  double t = 0.0;           ///< first time it failed, s into the path
-  int joint = -1;           ///< the joint that left the workspace (0-based), −1: position not reached
-  double value = 0.0;       ///< its angle, rad (or the position error, m)
-  double max_error = 0.0;   ///< largest position error along the path, m
+  double t = 0.0;          ///< first time it failed, s into the path
+  int joint = -1;          ///< the joint that left the workspace (0-based), −1: position not reached
+  double value = 0.0;      ///< its angle, rad (or the position error, m)
+  double max_error = 0.0;  ///< largest position error along the path, m
   Vector7 final_q = Vector7::Zero();
 };
 

@@ -64,6 +64,7 @@ struct Metrics {
   double worst_moving_max_abs_error_deg = 0.0;
   int worst_moving_joint = -1;
   // Cartesian sessions.
+  std::vector<double> gamma_hat_start;  ///< γ̂ when the loop first measured (the nominal model)
   std::vector<double> gamma_hat_final;
   double prediction_error_first_move = 0.0;  ///< mean ‖φ γ̂ − z‖ over the first move, m/s
   double prediction_error_last_move = 0.0;   ///< ... over the last move

@@ -23,6 +23,8 @@ struct PlotOptions {
   /// Long series are reduced to this many buckets, keeping each bucket's minimum and maximum so
   /// peaks (the tracking-error maxima) survive.
   int max_points = 1200;
+  /// A path (x is not time): reduce by keeping every n-th point instead of bucket extremes.
+  bool path = false;
 };
 
 std::string line_plot(const std::vector<Series>& series, const PlotOptions& options);
