@@ -27,6 +27,10 @@ exoservo_add_test(kinematics_test
     kinematics/robot_model_test.cpp
   LIBS exoservo::kinematics exoservo_test_support)
 
+exoservo_add_test(adaptive_test
+  SOURCES adaptive/estimators_test.cpp adaptive/kinematic_adaptation_test.cpp
+  LIBS exoservo::adaptive exoservo_test_support)
+
 exoservo_add_test(control_test
   SOURCES control/controllers_test.cpp control/exercise_test.cpp control/supervisor_test.cpp
           control/trajectory_test.cpp

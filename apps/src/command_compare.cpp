@@ -69,7 +69,8 @@ std::string markdown_table(const std::vector<RunOutcome>& runs) {
 }
 
 // Seed 001 Table 4's layout for each Cartesian exercise: one row per subject, RMS position error
-// (m) and RMS torque norm (N·m) per controller, plus the chattering figure the paper does not give.
+// (m) and RMS torque norm (N·m) per controller, plus two figures the paper does not give: the
+// torque above 10 Hz and the chattering.
 std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::string>& exercises,
                    const std::vector<std::string>& controllers, const std::vector<std::string>& subjects) {
   std::string md;
@@ -83,15 +84,17 @@ std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::s
     if (block.empty()) {
       continue;
     }
-    md += fmt::format("\n{} (seed 001 Table 4 layout: true RMS position error, RMS ‖τ‖, chattering)\n\n| subject |",
-                      block.front()->info.exercise);
+    md += fmt::format(
+        "\n{} (seed 001 Table 4 layout: true RMS position error, RMS ‖τ‖; and ‖τ‖ above 10 Hz, chattering)\n\n| "
+        "subject |",
+        block.front()->info.exercise);
     std::string rule = "|---|";
     for (const RunOutcome* r : block) {
       if (r->request.subject != block.front()->request.subject) {
         break;
       }
-      md += fmt::format(" {0} error m | {0} τ N·m | {0} chattering N·m/tick |", r->info.controller);
-      rule += "---:|---:|---:|";
+      md += fmt::format(" {0} error m | {0} τ N·m | {0} τ > 10 Hz N·m | {0} chattering N·m/tick |", r->info.controller);
+      rule += "---:|---:|---:|---:|";
     }
     md += "\n" + rule + "\n";
     for (const std::string& subject : subjects) {
@@ -99,9 +102,9 @@ std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::s
       for (const std::string& controller : controllers) {
         for (const RunOutcome* r : block) {
           if (r->request.subject == subject && r->request.controller == controller) {
-            row += fmt::format(" {:.4f}{} | {:.3f} | {:.3f} |", r->metrics.cartesian_rms_m,
+            row += fmt::format(" {:.4f}{} | {:.3f} | {:.3f} | {:.3f} |", r->metrics.cartesian_rms_m,
                                r->info.stopped ? " (stopped)" : "", r->metrics.torque_rms_norm_nm,
-                               r->metrics.chattering_nm);
+                               r->metrics.torque_high_frequency_rms_nm, r->metrics.chattering_nm);
           }
         }
       }
@@ -133,6 +136,7 @@ std::string json_table(const std::vector<RunOutcome>& runs) {
                    {"cartesian_rms_error_measured_m", m.cartesian_rms_measured_m},
                    {"torque_rms_norm_nm", m.torque_rms_norm_nm},
                    {"chattering", m.chattering_nm},
+                   {"torque_high_frequency_rms_nm", m.torque_high_frequency_rms_nm},
                    {"stopped", r.info.stopped}});
   }
   return nlohmann::ordered_json{{"schema", "exoservo.comparison/1"}, {"runs", all}}.dump(2) + "\n";

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <limits>
@@ -141,29 +142,10 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
   setup.seed = request.seed;
   setup.dt = config.dt;
   const control::AdaptiveTdeFile file = control::load_adaptive_tde_file(controller_path);
-  control::AdaptiveTdeConfig controller_config;
-  controller_config.name = file.name;
-  controller_config.gains = file.gains;
-  controller_config.task = setup.exercise.task;
   const core::Isometry3 T_base_cam_nominal =
       sim::miscalibrate(setup.camera.T_base_cam, config.uncertainty, request.seed);
-  controller_config.T_cam_base = T_base_cam_nominal.inverse();
-  const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
-  controller_config.gamma_lower = gamma0;
-  controller_config.gamma_upper = gamma0;
-  for (int i = 0; i < 2; ++i) {
-    controller_config.gamma_lower[i] *= 1.0 - file.length_bound_fraction;
-    controller_config.gamma_upper[i] *= 1.0 + file.length_bound_fraction;
-  }
-  for (int i = 2; i < 5; ++i) {
-    controller_config.gamma_lower[i] -= file.tool_bound_m;
-    controller_config.gamma_upper[i] += file.tool_bound_m;
-  }
-  controller_config.q_posture = setup.exercise.rest;
-  for (int j = 0; j < core::kDof; ++j) {
-    controller_config.armature[j] = robot.joints[static_cast<std::size_t>(j)].armature;
-  }
-  controller_config.dt = config.dt;
+  const control::AdaptiveTdeConfig controller_config =
+      control::adaptive_tde_config(file, nominal, robot, setup.exercise, T_base_cam_nominal.inverse(), config.dt);
   auto controller = std::make_unique<control::AdaptiveTdeController>(nominal, controller_config);
   report::prepare_output_dir(request.out_dir);
 
@@ -189,12 +171,17 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
   for (const control::SafetyEvent& e : result.events) {
     info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
   }
+  std::vector<std::pair<double, std::string>> notes;  // in time order
   for (const adaptive::FusionEvent& e : result.fusion_events) {
-    info.notes.push_back(
-        fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
+    notes.emplace_back(e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from),
+                                        adaptive::to_string(e.to)));
   }
   if (result.exercise_start >= 0.0) {
-    info.notes.push_back(fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
+    notes.emplace_back(result.exercise_start, fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
+  }
+  std::stable_sort(notes.begin(), notes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [t, text] : notes) {
+    info.notes.push_back(std::move(text));
   }
   if (!result.finished) {
     info.notes.push_back(result.camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
@@ -271,8 +258,11 @@ std::string summary_table(const RunOutcome& o) {
                        m.max_abs_error_deg[j], m.torque_max_abs_nm[j]);
     }
   }
-  s += fmt::format("  tool error RMS {:.2f} mm (max {:.2f}); RMS ‖τ‖ {:.2f} N·m; chattering {:.4f} N·m/tick\n",
-                   m.cartesian_rms_m * 1000, m.cartesian_max_m * 1000, m.torque_rms_norm_nm, m.chattering_nm);
+  s += fmt::format(
+      "  tool error RMS {:.2f} mm (max {:.2f}); RMS ‖τ‖ {:.2f} N·m; above 10 Hz {:.3f} N·m; chattering {:.4f} "
+      "N·m/tick\n",
+      m.cartesian_rms_m * 1000, m.cartesian_max_m * 1000, m.torque_rms_norm_nm, m.torque_high_frequency_rms_nm,
+      m.chattering_nm);
   if (o.info.camera_frames > 0) {
     s += fmt::format("  camera: {} frames, {} poses ({:.0f} %), tool error as measured RMS {:.2f} mm\n",
                      o.info.camera_frames, o.info.camera_detections,

@@ -39,7 +39,8 @@ NominalSpec parse_nominal(const ConfigNode& node) {
 }
 
 sim::CameraRigConfig parse_camera(const ConfigNode& node) {
-  node.allow_only({"mode", "intrinsics", "bundle", "simulated", "detector", "position_m", "look_at_m", "image_up_m"});
+  node.allow_only(
+      {"mode", "intrinsics", "bundle", "simulated", "detector", "position_m", "look_at_m", "image_up_m", "blackouts_s"});
   sim::CameraRigConfig c;
   const ConfigNode mode = node.at("mode");
   try {
@@ -59,6 +60,15 @@ sim::CameraRigConfig parse_camera(const ConfigNode& node) {
         sim::look_at(position.as_vector3(), node.at("look_at_m").as_vector3(), node.at("image_up_m").as_vector3());
   } catch (const InputError& e) {
     position.fail(e.what());
+  }
+  if (const std::optional<ConfigNode> blackouts = node.find("blackouts_s")) {
+    for (std::size_t i = 0; i < blackouts->size(); ++i) {
+      const std::vector<double> w = (*blackouts)[i].as_doubles(2);
+      if (!(w[0] >= 0.0 && w[1] > w[0])) {
+        (*blackouts)[i].fail("expected [start, end] in seconds with 0 <= start < end");
+      }
+      c.blackouts.emplace_back(w[0], w[1]);
+    }
   }
   return c;
 }

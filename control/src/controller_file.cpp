@@ -3,6 +3,7 @@
 #include "exoservo/control/joint_controllers.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/regressor.hpp"
 
 namespace exoservo::control {
 namespace {
@@ -109,6 +110,33 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
 
 std::unique_ptr<JointController> load_controller(const std::string& path, const NominalModel& nominal) {
   return parse_controller(ConfigNode::load_file(path), nominal);
+}
+
+AdaptiveTdeConfig adaptive_tde_config(const AdaptiveTdeFile& file, const NominalModel& nominal,
+                                      const kinematics::RobotModel& robot, const CartesianExercise& exercise,
+                                      const Isometry3& T_cam_base, double dt) {
+  AdaptiveTdeConfig c;
+  c.name = file.name;
+  c.gains = file.gains;
+  c.task = exercise.task;
+  c.T_cam_base = T_cam_base;
+  const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
+  c.gamma_lower = gamma0;
+  c.gamma_upper = gamma0;
+  for (int i : {kinematics::kUpperArm, kinematics::kForearm}) {
+    c.gamma_lower[i] *= 1.0 - file.length_bound_fraction;
+    c.gamma_upper[i] *= 1.0 + file.length_bound_fraction;
+  }
+  for (int i : {kinematics::kToolX, kinematics::kToolY, kinematics::kToolZ}) {
+    c.gamma_lower[i] -= file.tool_bound_m;
+    c.gamma_upper[i] += file.tool_bound_m;
+  }
+  c.q_posture = exercise.rest;
+  for (int j = 0; j < core::kDof; ++j) {
+    c.armature[j] = robot.joints[static_cast<std::size_t>(j)].armature;
+  }
+  c.dt = dt;
+  return c;
 }
 
 }  // namespace exoservo::control

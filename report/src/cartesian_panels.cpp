@@ -23,6 +23,7 @@ std::string summary(const RunInfo& info, const Metrics& m) {
   row("true position error, max (mm)", num(m.cartesian_max_m * 1000, 2));
   row("error as the loop measured it, RMS (mm)", num(m.cartesian_rms_measured_m * 1000, 2));
   row("RMS of ‖τ‖ (N·m)", num(m.torque_rms_norm_nm, 3));
+  row("RMS of ‖τ‖ above 10 Hz (N·m)", num(m.torque_high_frequency_rms_nm, 3));
   row("chattering: RMS of ‖τ_k − τ_k−1‖ (N·m per tick)", num(m.chattering_nm, 4));
   if (m.prediction_error_last_move > 0) {
     row("filtered prediction error ‖φγ̂ − z‖, first move (mm/s)", num(m.prediction_error_first_move * 1000, -3));

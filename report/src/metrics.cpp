@@ -9,6 +9,7 @@ namespace exoservo::report {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / core::kPi;
+constexpr double kHighFrequencyHz = 10.0;  // Metrics::torque_high_frequency_rms_nm
 
 nlohmann::json seven(const core::Vector7& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -43,6 +44,9 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   double cart_meas_sq = 0.0;
   double torque_sq = 0.0;
   double change_sq = 0.0;
+  double high_sq = 0.0;
+  const double low_pass = std::exp(-2.0 * core::kPi * kHighFrequencyHz * info.dt);
+  core::Vector7 tau_low = core::Vector7::Zero();
   long counted = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const core::TickSample& s = samples[k];
@@ -61,7 +65,11 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
     m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.tau_sent.cwiseAbs());
     if (counted > 1) {
       change_sq += (s.tau_sent - samples[k - 1].tau_sent).squaredNorm();
+      tau_low = low_pass * tau_low + (1.0 - low_pass) * s.tau_sent;
+    } else {
+      tau_low = s.tau_sent;  // start the low-pass where the torque is, not at zero
     }
+    high_sq += (s.tau_sent - tau_low).squaredNorm();
   }
   m.cartesian_ticks = counted;
   const double n = static_cast<double>(std::max<long>(counted, 1));
@@ -70,6 +78,7 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   m.cartesian_rms_measured_m = std::sqrt(cart_meas_sq / n);
   m.torque_rms_norm_nm = std::sqrt(torque_sq / n);
   m.chattering_nm = counted > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
+  m.torque_high_frequency_rms_nm = std::sqrt(high_sq / n);
   if (info.cartesian) {
     const auto mean_over = [&](double a, double b) {
       double sum = 0.0;
@@ -134,7 +143,9 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
       {"rms_norm_nm", m.torque_rms_norm_nm},
       {"max_abs_nm", seven(m.torque_max_abs_nm)},
       {"chattering", m.chattering_nm},
-      {"chattering_definition", "RMS over ticks of the norm of the change of the sent torque, N·m per tick"}};
+      {"chattering_definition", "RMS over ticks of the norm of the change of the sent torque, N·m per tick"},
+      {"high_frequency_rms_nm", m.torque_high_frequency_rms_nm},
+      {"high_frequency_definition", "RMS of the norm of the sent torque minus its first-order 10 Hz low-pass, N·m"}};
   nlohmann::ordered_json statuses = nlohmann::ordered_json::object();
   for (const auto& [status, count] : info.camera_statuses) {
     statuses[status] = count;

@@ -1,5 +1,7 @@
 #include "exoservo/sim/camera_rig.hpp"
 
+#include <algorithm>
+
 #include "exoservo/core/error.hpp"
 
 namespace exoservo::sim {
@@ -44,7 +46,12 @@ void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::opti
   ++frames_;
   const core::Isometry3 T_cam_ee = config_.T_base_cam.inverse() * T_base_ee;
   core::PoseMeasurement m;
-  if (config_.mode == CameraMode::kIdeal) {
+  const bool blocked = std::any_of(config_.blackouts.begin(), config_.blackouts.end(),
+                                   [t](const auto& w) { return t >= w.first && t < w.second; });
+  if (blocked) {
+    m.t_capture = t;
+    m.status = core::MeasurementStatus::kNoTags;
+  } else if (config_.mode == CameraMode::kIdeal) {
     m = camera_->ideal(T_cam_ee, t);
     m.T_cam_tag.translation() *= ideal_scale_;
   } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {

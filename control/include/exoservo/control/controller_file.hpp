@@ -32,4 +32,11 @@ struct AdaptiveTdeFile {
 };
 AdaptiveTdeFile load_adaptive_tde_file(const std::string& path);
 
+/// The controller's configuration for an exercise: the file's gains, γ̂'s bounds around the
+/// nominal kinematics, the exercise's task and rest posture (the null-space target), the robot
+/// file's rotor inertia, and the camera calibration the loop believes.
+AdaptiveTdeConfig adaptive_tde_config(const AdaptiveTdeFile& file, const NominalModel& nominal,
+                                      const kinematics::RobotModel& robot, const CartesianExercise& exercise,
+                                      const Isometry3& T_cam_base, double dt);
+
 }  // namespace exoservo::control

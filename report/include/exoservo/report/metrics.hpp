@@ -56,6 +56,10 @@ struct Metrics {
   core::Vector7 torque_max_abs_nm = core::Vector7::Zero();
   /// RMS over ticks of ‖τ_k − τ_{k−1}‖ (N·m per tick): high-frequency torque activity.
   double chattering_nm = 0.0;
+  /// RMS of ‖τ − τ_low‖, τ_low the sent torque through a first-order 10 Hz low-pass: the part a
+  /// person feels as vibration rather than as motion (voluntary arm motion and the therapy paths
+  /// stay below a few hertz), N·m.
+  double torque_high_frequency_rms_nm = 0.0;
   double tick_us_p50 = 0.0;
   double tick_us_p99 = 0.0;
   double tick_us_max = 0.0;

@@ -25,6 +25,9 @@ struct CameraRigConfig {
   vision::SimulatedCameraConfig simulated;
   vision::DetectorConfig detector;
   core::Isometry3 T_base_cam = core::Isometry3::Identity();  ///< where the camera really is
+  /// Loop-time windows [start, end) in which the view is blocked (a therapist leaning in, the
+  /// patient's other arm): frames captured then show no tag. Fault injection for the fallback.
+  std::vector<std::pair<double, double>> blackouts;
 };
 
 /// A camera pose in the base frame from where it is, what it looks at and which base direction
