@@ -1,6 +1,7 @@
 // Simulated seconds per wall second of the plant plus a controller at 2 kHz, on one core.
-// Goal (issue 3): at least 50× real time. The counter sim_s_per_wall_s is the figure; compare
-// medians of --benchmark_repetitions.
+// Goals: joint sessions at least 50× real time (issue 3); Cartesian sessions with the camera in
+// the loop at least 30× with the ideal camera and 3× with the rendered one (issue 5). The counter
+// sim_s_per_wall_s is the figure; compare medians of --benchmark_repetitions.
 #include <benchmark/benchmark.h>
 
 #include "exoservo/control/controller_file.hpp"
@@ -9,6 +10,7 @@
 #include "exoservo/kinematics/anthropometrics.hpp"
 #include "exoservo/sim/plant.hpp"
 #include "models.hpp"
+#include "sim_defaults.hpp"
 
 namespace {
 
@@ -19,18 +21,8 @@ constexpr double kDt = 0.0005;
 void BM_PlantAndController(benchmark::State& state, const char* controller_name) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1"));
-  sim::PlantConfig plant_config;
-  plant_config.coulomb << 1.5, 1.5, 0.8, 0.8, 0.4, 0.2, 0.2;
-  plant_config.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
-  plant_config.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
-  plant_config.velocity_filter_hz = 20;
-  control::NominalModel nominal;
-  nominal.model =
-      kinematics::with_subject_arm(kinematics::with_diagonal_inertias(robot), kinematics::arm_segments(1.77, 81));
-  for (auto& j : nominal.model.joints) {
-    j.armature = 0.0;
-  }
-  nominal.coulomb << 1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15;
+  const sim::PlantConfig plant_config = testing::default_plant();
+  const control::NominalModel nominal = testing::default_nominal(robot);
   const control::Exercise exercise =
       control::load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), robot);
   control::JointTherapyTick tick(
@@ -53,6 +45,28 @@ void BM_PlantAndController(benchmark::State& state, const char* controller_name)
 BENCHMARK_CAPTURE(BM_PlantAndController, pid, "pid");
 BENCHMARK_CAPTURE(BM_PlantAndController, ctc, "ctc");
 BENCHMARK_CAPTURE(BM_PlantAndController, smc, "smc");
+
+// The reaching session of `exoservo sim`: plant, camera (rendered and tracked, or ideal), fusion,
+// adaptive-tde and supervisor, 3 s of it per iteration (the camera's work comes at 30 Hz, so a
+// single tick would not be representative). The figure is the loop's own rate (the session's
+// wall clock around the loop, as `exoservo sim` reports it), without building the plant.
+void BM_CartesianSession(benchmark::State& state, sim::CameraMode mode) {
+  sim::CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", mode);
+  setup.exercise.targets.resize(1);
+  double simulated = 0.0;
+  double loop_wall = 0.0;
+  for (auto _ : state) {
+    testing::CartesianController c = testing::cartesian_controller(setup, "adaptive-tde");
+    const sim::CartesianSessionResult r =
+        sim::run_cartesian_session(setup, std::move(c.controller), c.T_base_cam_nominal);
+    simulated += static_cast<double>(r.log.samples().size()) * setup.dt;
+    loop_wall += r.wall_seconds;
+    benchmark::DoNotOptimize(r.log.samples().back());
+  }
+  state.counters["sim_s_per_wall_s"] = simulated / loop_wall;
+}
+BENCHMARK_CAPTURE(BM_CartesianSession, ideal_camera, sim::CameraMode::kIdeal)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CartesianSession, rendered_camera, sim::CameraMode::kRendered)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -32,12 +32,13 @@ exoservo_add_test(adaptive_test
   LIBS exoservo::adaptive exoservo_test_support)
 
 exoservo_add_test(control_test
-  SOURCES control/controllers_test.cpp control/exercise_test.cpp control/supervisor_test.cpp
+  SOURCES control/cartesian_exercise_test.cpp control/controllers_test.cpp control/exercise_test.cpp
+          control/supervisor_test.cpp
           control/trajectory_test.cpp
   LIBS exoservo::control exoservo_test_support)
 
 exoservo_add_test(sim_test
-  SOURCES sim/camera_rig_test.cpp sim/plant_test.cpp sim/session_test.cpp
+  SOURCES sim/camera_rig_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/session_test.cpp
   LIBS exoservo::sim exoservo_test_support)
 
 find_package(nlohmann_json 3 REQUIRED)

@@ -30,8 +30,7 @@ std::vector<std::string> shipped(const std::string& category) {
 
 int list_exercises() {
   const auto robot = kinematics::load_robot_model(resolve_config_file("robots", "ets-marse"));
-  fmt::print("{:<30} {:>9} {:>5} {:>8}  {}\n", "exercise", "max deg/s", "reps", "length s",
-             "moving joints — description");
+  fmt::print("{:<30} {:>9} {:>5} {:>8}  {}\n", "exercise", "max speed", "reps", "length s", "what moves — description");
   for (const std::string& file : shipped("exercises")) {
     if (control::exercise_space(file) == "cartesian") {
       const control::CartesianExercise ex = control::load_cartesian_exercise(file, robot);

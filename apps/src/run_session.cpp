@@ -173,8 +173,8 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
   }
   std::vector<std::pair<double, std::string>> notes;  // in time order
   for (const adaptive::FusionEvent& e : result.fusion_events) {
-    notes.emplace_back(e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from),
-                                        adaptive::to_string(e.to)));
+    notes.emplace_back(
+        e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
   }
   if (result.exercise_start >= 0.0) {
     notes.emplace_back(result.exercise_start, fmt::format("t = {:.3f} s: the path starts", result.exercise_start));

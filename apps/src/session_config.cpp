@@ -39,8 +39,8 @@ NominalSpec parse_nominal(const ConfigNode& node) {
 }
 
 sim::CameraRigConfig parse_camera(const ConfigNode& node) {
-  node.allow_only(
-      {"mode", "intrinsics", "bundle", "simulated", "detector", "position_m", "look_at_m", "image_up_m", "blackouts_s"});
+  node.allow_only({"mode", "intrinsics", "bundle", "simulated", "detector", "position_m", "look_at_m", "image_up_m",
+                   "blackouts_s"});
   sim::CameraRigConfig c;
   const ConfigNode mode = node.at("mode");
   try {

@@ -33,28 +33,54 @@ CartesianPath cartesian_path(const CartesianExercise& ex) {
   return CartesianPath(core::Vector3::Zero(), via, ex.max_speed, Profile::kQuintic, SpeedNorm::kEuclidean);
 }
 
+namespace {
+
+// One damped least-squares step toward the target position (and, for the pose task, the start
+// orientation), with the rest posture pulled in through the null space.
+template <int M>
+void reach_step(const kinematics::Frames& frames, const core::Vector3& target, const core::Matrix3& R_target,
+                const Vector7& rest, Vector7& q) {
+  const kinematics::DampingPolicy policy{1e-4, 0.02};
+  Eigen::Matrix<double, M, 1> error;
+  error.template head<3>() = target - frames.T_base_tool.translation();
+  if constexpr (M == 6) {
+    const Eigen::AngleAxisd rotation(R_target * frames.T_base_tool.linear().transpose());
+    error.template tail<3>() = rotation.angle() * rotation.axis();
+  }
+  const Eigen::Matrix<double, M, core::kDof> J = kinematics::tool_jacobian(frames).topRows<M>();
+  kinematics::PseudoInverse<M> pinv;
+  kinematics::damped_pseudo_inverse<M>(J, policy, pinv);
+  const core::Matrix7 N = core::Matrix7::Identity() - pinv.J_pinv * J;
+  q += pinv.J_pinv * error + N * (0.2 * (rest - q));
+}
+
+}  // namespace
+
 ReachabilityReport check_reachable(const CartesianExercise& ex, const kinematics::RobotModel& model) {
   ReachabilityReport report;
   const CartesianPath path = cartesian_path(ex);
   kinematics::Frames frames;
   kinematics::forward_kinematics(model, ex.rest, frames);
   const core::Vector3 start = frames.T_base_tool.translation();
+  const core::Matrix3 R_start = frames.T_base_tool.linear();
   Vector7 q = ex.rest;
   const double margin = deg_to_rad(kExerciseMarginDeg);
-  const kinematics::DampingPolicy policy{1e-4, 0.02};
   for (double t = 0.0; t <= path.duration() + 1e-9; t += 0.01) {
     const core::Vector3 target = start + path.sample(t).q;
     for (int iteration = 0; iteration < 5; ++iteration) {
       kinematics::forward_kinematics(model, q, frames);
-      const core::Vector3 error = target - frames.T_base_tool.translation();
-      const core::Matrix37 J = kinematics::tool_jacobian(frames).topRows<3>();
-      kinematics::PseudoInverse<3> pinv;
-      kinematics::damped_pseudo_inverse<3>(J, policy, pinv);
-      const core::Matrix7 N = core::Matrix7::Identity() - pinv.J_pinv * J;
-      q += pinv.J_pinv * error + N * (0.2 * (ex.rest - q));
+      if (ex.task == CartesianTask::kPose) {
+        reach_step<6>(frames, target, R_start, ex.rest, q);
+      } else {
+        reach_step<3>(frames, target, R_start, ex.rest, q);
+      }
     }
     kinematics::forward_kinematics(model, q, frames);
-    const double error = (target - frames.T_base_tool.translation()).norm();
+    double error = (target - frames.T_base_tool.translation()).norm();
+    if (ex.task == CartesianTask::kPose) {  // 1° of orientation counts as 2 mm (the tolerance below)
+      const Eigen::AngleAxisd rotation(R_start * frames.T_base_tool.linear().transpose());
+      error = std::max(error, 0.002 * rad_to_deg(rotation.angle()));
+    }
     report.max_error = std::max(report.max_error, error);
     for (int j = 0; j < core::kDof && report.reachable; ++j) {
       const auto& l = model.joints[static_cast<std::size_t>(j)].limits;

@@ -1,5 +1,5 @@
-#include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/exercise.hpp"
+#include "exoservo/control/cartesian_exercise.hpp"
 
 #include <gtest/gtest.h>
 

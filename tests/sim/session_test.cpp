@@ -9,6 +9,7 @@
 #include "exoservo/sim/plant.hpp"
 #include "exoservo/sim/simulation.hpp"
 #include "models.hpp"
+#include "sim_defaults.hpp"
 
 namespace exoservo::sim {
 namespace {
@@ -17,25 +18,8 @@ constexpr double kDt = 0.0005;
 
 Subject subject(const std::string& name) { return load_subject(testing::shipped_file("subjects", name)); }
 
-// The nominal model of config/sim/default.yaml: diagonal inertias, no rotor inertia, an average arm.
-control::NominalModel default_nominal(const kinematics::RobotModel& robot) {
-  control::NominalModel n;
-  n.model = kinematics::with_subject_arm(kinematics::with_diagonal_inertias(robot), kinematics::arm_segments(1.77, 81));
-  for (auto& j : n.model.joints) {
-    j.armature = 0.0;
-  }
-  n.coulomb << 1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15;
-  return n;
-}
-
-PlantConfig default_plant() {
-  PlantConfig c;
-  c.coulomb << 1.5, 1.5, 0.8, 0.8, 0.4, 0.2, 0.2;
-  c.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
-  c.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
-  c.velocity_filter_hz = 20;
-  return c;
-}
+using testing::default_nominal;
+using testing::default_plant;
 
 SessionSetup setup_for(const std::string& exercise, const std::string& subject_name) {
   SessionSetup s;

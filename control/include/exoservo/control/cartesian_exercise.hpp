@@ -53,8 +53,8 @@ struct ReachabilityReport {
 };
 
 /// Follows the path with damped least squares (and the rest posture in the null space), 10 ms
-/// steps, from `rest`; reports the first joint to come within 5° of a limit or a target missed by
-/// more than 2 mm.
+/// steps, from `rest`, holding the start orientation as well in the pose task; reports the first
+/// joint to come within 5° of a limit, or the path missed by more than 2 mm (or 1°).
 ReachabilityReport check_reachable(const CartesianExercise& exercise, const kinematics::RobotModel& model);
 
 }  // namespace exoservo::control

@@ -28,11 +28,11 @@ class ConfigNode;
 namespace exoservo::sim {
 
 struct KinematicUncertainty {
-  double length_fraction = 0.10;      ///< true d_e, d_w within ± this of nominal (uniform, seeded)
-  double tool_fraction = 0.10;        ///< true tool offset: each component ± this × its length
-  double camera_rotation_deg = 1.5;   ///< calibration error, about a random axis
+  double length_fraction = 0.10;     ///< true d_e, d_w within ± this of nominal (uniform, seeded)
+  double tool_fraction = 0.10;       ///< true tool offset: each component ± this × its length
+  double camera_rotation_deg = 1.5;  ///< calibration error, about a random axis
   double camera_translation_m = 0.005;
-  double camera_scale = 0.02;         ///< true focal lengths are (1 + this) × the file's
+  double camera_scale = 0.02;  ///< true focal lengths are (1 + this) × the file's
 };
 
 /// Reads the `uncertainty:` section of a session file.

@@ -1,0 +1,113 @@
+// Cartesian sessions end to end (plant → camera → fusion → adaptive-tde → supervisor → plant):
+// the same seed gives the same log, camera loss follows the documented fallback, and the shipped
+// controller tracks the reaching task on a plant that is not its model.
+#include "exoservo/sim/cartesian_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "exoservo/kinematics/regressor.hpp"
+#include "sim_defaults.hpp"
+
+namespace exoservo::sim {
+namespace {
+
+CartesianSessionResult run(CartesianSessionSetup setup, const std::string& controller = "adaptive-tde") {
+  testing::CartesianController c = testing::cartesian_controller(setup, controller);
+  return run_cartesian_session(setup, std::move(c.controller), c.T_base_cam_nominal);
+}
+
+double true_rms_error(const CartesianSessionResult& r) {
+  double sum = 0.0;
+  long n = 0;
+  for (const core::TickSample& s : r.log.samples()) {
+    if (s.phase != 0) {
+      sum += (s.x_ref - s.x_true).squaredNorm();
+      ++n;
+    }
+  }
+  return std::sqrt(sum / static_cast<double>(std::max(n, 1L)));
+}
+
+bool same_log(const core::SessionLog& a, const core::SessionLog& b) {
+  if (a.samples().size() != b.samples().size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a.samples().size(); ++k) {
+    const core::TickSample& x = a.samples()[k];
+    const core::TickSample& y = b.samples()[k];
+    if (x.tau_sent != y.tau_sent || x.q_true != y.q_true || x.x_measured != y.x_measured ||
+        x.gamma_hat != y.gamma_hat) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(CartesianSession, TheSameSeedGivesTheSameLogAndAnotherSeedDoesNot) {
+  CartesianSessionSetup setup = testing::cartesian_setup("hand-to-mouth", "s2", CameraMode::kIdeal);
+  setup.exercise.repetitions = 1;
+  const CartesianSessionResult a = run(setup);
+  const CartesianSessionResult b = run(setup);
+  EXPECT_TRUE(same_log(a.log, b.log));
+  setup.seed = 2;
+  const CartesianSessionResult c = run(setup);
+  EXPECT_FALSE(same_log(a.log, c.log));
+  // Another seed draws another plant: other true lengths, another calibration error.
+  EXPECT_NE(kinematics::kinematic_parameters(a.true_model), kinematics::kinematic_parameters(c.true_model));
+}
+
+TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel) {
+  const CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s3", CameraMode::kIdeal);
+  const CartesianSessionResult r = run(setup);
+  EXPECT_TRUE(r.finished);
+  EXPECT_FALSE(r.stopped);
+  // The plant differs: true lengths and tool offset, camera placement and scale.
+  const kinematics::Vector5 truth = kinematics::kinematic_parameters(r.true_model);
+  const kinematics::Vector5 nominal = kinematics::kinematic_parameters(setup.nominal_model);
+  EXPECT_GT((truth - nominal).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_GT((r.T_base_cam_true.translation() - r.T_base_cam_nominal.translation()).norm(), 0.001);
+  // Issue 5's goal is 10 mm; the figure is reported by `exoservo compare` (docs/results.md).
+  EXPECT_LT(true_rms_error(r), 0.010);
+}
+
+TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
+  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
+  setup.camera.blackouts = {{5.0, 5.6}};  // longer than loss_timeout (0.3 s), shorter than 2 s more
+  const CartesianSessionResult r = run(setup);
+  EXPECT_TRUE(r.finished);
+  EXPECT_FALSE(r.camera_lost);
+  ASSERT_EQ(r.fusion_events.size(), 3u);
+  EXPECT_EQ(r.fusion_events[1].to, adaptive::FusionState::kEncoderOnly);
+  EXPECT_GT(r.fusion_events[1].t, 5.0 + 0.3);  // the last frame before the blackout, + timeout
+  EXPECT_EQ(r.fusion_events[2].to, adaptive::FusionState::kTracking);
+  EXPECT_LT(true_rms_error(r), 0.015);  // the encoders carried it through
+}
+
+TEST(CartesianSession, ALongBlackoutHoldsThePostureAndReportsTheLoss) {
+  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
+  setup.camera.blackouts = {{5.0, 100.0}};
+  const CartesianSessionResult r = run(setup);
+  EXPECT_TRUE(r.camera_lost);
+  EXPECT_FALSE(r.finished);
+  ASSERT_GE(r.fusion_events.size(), 3u);
+  EXPECT_EQ(r.fusion_events.back().to, adaptive::FusionState::kLost);
+  // Encoder-only for at most 2 s after the timeout, then holding: the joints stay where they were.
+  const double lost_at = r.fusion_events.back().t;
+  EXPECT_LT(lost_at, 5.0 + 0.3 + 2.0 + 0.05);
+  const auto& samples = r.log.samples();
+  const core::TickSample* at_loss = nullptr;
+  for (const core::TickSample& s : samples) {
+    if (s.t >= lost_at && at_loss == nullptr) {
+      at_loss = &s;
+    }
+  }
+  ASSERT_NE(at_loss, nullptr);
+  EXPECT_EQ(samples.back().phase, static_cast<int>(control::CartesianPhase::kHolding));
+  EXPECT_LT((samples.back().q_true - at_loss->q_true).cwiseAbs().maxCoeff(), core::deg_to_rad(2.0));
+  EXPECT_LT(samples.back().dq_true.norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace exoservo::sim

@@ -1,0 +1,77 @@
+// The default simulation session of config/sim/default.yaml, built in code for the tests and the
+// benchmarks (the CLI reads the file; tests/apps checks that the two agree by running it).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "exoservo/control/controller_file.hpp"
+#include "exoservo/core/config_node.hpp"
+#include "exoservo/kinematics/anthropometrics.hpp"
+#include "exoservo/sim/cartesian_session.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "exoservo/vision/simulated_camera.hpp"
+#include "exoservo/vision/tag_bundle.hpp"
+#include "exoservo/vision/tag_tracker.hpp"
+#include "models.hpp"
+
+namespace exoservo::testing {
+
+inline sim::PlantConfig default_plant() {
+  sim::PlantConfig c;
+  c.coulomb << 1.5, 1.5, 0.8, 0.8, 0.4, 0.2, 0.2;
+  c.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
+  c.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
+  c.velocity_filter_hz = 20;
+  return c;
+}
+
+/// Diagonal inertias, no rotor inertia, an average arm (177 cm, 81 kg), two-thirds friction.
+inline control::NominalModel default_nominal(const kinematics::RobotModel& robot) {
+  control::NominalModel n;
+  n.model = kinematics::with_subject_arm(kinematics::with_diagonal_inertias(robot), kinematics::arm_segments(1.77, 81));
+  for (auto& j : n.model.joints) {
+    j.armature = 0.0;
+  }
+  n.coulomb << 1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15;
+  return n;
+}
+
+/// A Cartesian session on the shipped files: the Kinect above the hand, the hand cuff, the
+/// default uncertainty (camera scale 0.5 %), fusion and supervisor limits.
+inline sim::CartesianSessionSetup cartesian_setup(const std::string& exercise, const std::string& subject,
+                                                  sim::CameraMode mode) {
+  sim::CartesianSessionSetup s;
+  s.robot = shipped_robot();
+  s.subject = sim::load_subject(shipped_file("subjects", subject));
+  s.plant = default_plant();
+  s.uncertainty.camera_scale = 0.005;
+  s.nominal_model = default_nominal(s.robot).model;
+  s.exercise = control::load_cartesian_exercise(shipped_file("exercises", exercise), s.robot);
+  s.camera.mode = mode;
+  s.camera.camera = vision::load_camera(shipped_file("cameras", "kinect-v1"));
+  s.camera.bundle = vision::load_bundle(shipped_file("bundles", "hand-cuff"));
+  const core::ConfigNode simulated = core::ConfigNode::load_file(shipped_file("vision", "simulated-kinect"));
+  s.camera.simulated = vision::parse_simulated_camera_config(simulated.at("simulated_camera"));
+  s.camera.detector = vision::load_detector_config(shipped_file("vision", "default"));
+  s.camera.T_base_cam =
+      sim::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
+  return s;
+}
+
+/// The shipped controller file `name` for this setup, and the calibration the loop believes.
+struct CartesianController {
+  std::unique_ptr<control::CartesianController> controller;
+  core::Isometry3 T_base_cam_nominal;
+};
+inline CartesianController cartesian_controller(const sim::CartesianSessionSetup& s, const std::string& name) {
+  const control::NominalModel nominal = default_nominal(s.robot);
+  const core::Isometry3 T_base_cam_nominal = sim::miscalibrate(s.camera.T_base_cam, s.uncertainty, s.seed);
+  const control::AdaptiveTdeFile file = control::load_adaptive_tde_file(shipped_file("controllers", name));
+  return {std::make_unique<control::AdaptiveTdeController>(
+              nominal,
+              control::adaptive_tde_config(file, nominal, s.robot, s.exercise, T_base_cam_nominal.inverse(), s.dt)),
+          T_base_cam_nominal};
+}
+
+}  // namespace exoservo::testing
