@@ -56,11 +56,11 @@ int list_exercises() {
 }
 
 int list_controllers() {
-  fmt::print("{:<12} {:<6}  {}\n", "controller", "law", "description");
+  fmt::print("{:<20} {:<13}  {}\n", "controller", "law", "description");
   for (const std::string& file : shipped("controllers")) {
     const core::ConfigNode root = core::ConfigNode::load_file(file);
     const std::string name = std::filesystem::path(file).stem().string();
-    fmt::print("{:<12} {:<6}  {}\n", name, root.at("controller").as_string(),
+    fmt::print("{:<20} {:<13}  {}\n", name, root.at("controller").as_string(),
                root.has("description") ? root.at("description").as_string() : "");
   }
   return kExitOk;

@@ -2,8 +2,9 @@
 # 2018 (seed 001) eqs. (10)–(27). k1 = 20, k2 = 70, k3 = 18, β = 10 are §4.1's. Two of §4.1's
 # gains are not used as printed, because on this plant they diverge (docs/results.md, "Seed 001
 # gains"; docs/experiments/adaptive-tde-seed001-gains.yaml reproduces it):
-#   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100: γ̂ runs to its bounds within a second. k_f = 100
-#     (adaptation gain 0.01 × k2) lets γ̂ converge over the first movement;
+#   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
+#     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
+#     k_f = 100 keeps a factor of 30 (γ̂ then adapts slowly, docs/results.md);
 #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s; here k4 = 0 anyway.
 # k1, k2, k3 act on task-space vectors (3 or 6 rows): control/adaptive_tde_controller.hpp explains
 # the reading of §4.1's "k3 = 18 I_{7×7}".
