@@ -11,15 +11,6 @@ namespace {
 
 using core::ConfigNode;
 
-core::Vector7 read_seven(const ConfigNode& node, double lo, double hi) {
-  node.expect_size(static_cast<std::size_t>(core::kDof));
-  core::Vector7 v;
-  for (int i = 0; i < core::kDof; ++i) {
-    v[i] = node[static_cast<std::size_t>(i)].as_double_in(lo, hi);
-  }
-  return v;
-}
-
 NominalSpec parse_nominal(const ConfigNode& node) {
   node.allow_only({"diagonal_inertia", "armature", "subject", "coulomb_nm", "coulomb_smoothing_deg_s"});
   NominalSpec spec;
@@ -33,7 +24,7 @@ NominalSpec parse_nominal(const ConfigNode& node) {
     spec.subject_height_m = subject.at("height_m").as_double_in(1.2, 2.2);
     spec.subject_mass_kg = subject.at("mass_kg").as_double_in(30.0, 200.0);
   }
-  spec.coulomb = read_seven(node.at("coulomb_nm"), 0.0, 20.0);
+  spec.coulomb = node.at("coulomb_nm").as_vector7_in(0.0, 20.0);
   spec.coulomb_smoothing = core::deg_to_rad(node.at("coulomb_smoothing_deg_s").as_double_in(1e-3, 100.0));
   return spec;
 }

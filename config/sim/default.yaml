@@ -65,7 +65,7 @@ camera:
   look_at_m: [0.30, 0.17, 0.40]
   image_up_m: [1.0, 0.0, 0.0]
   # Optional fault injection: loop-time windows [start, end) in s when the view is blocked, e.g.
-  # blackouts_s: [[6.0, 6.5]] (camera/encoder fallback: docs/vision.md, "Camera loss").
+  # blackouts_s: [[6.0, 6.5]] (camera/encoder fallback: docs/adaptive.md, "Camera loss").
   blackouts_s: []
 
 # What the adaptation must handle in Cartesian sessions (seed 001; issue 5), drawn per seed.

@@ -121,21 +121,7 @@ CartesianExercise load_cartesian_exercise(const std::string& path, const kinemat
   } else {
     task.fail("task must be 'position' (3-D) or 'pose' (6-D)");
   }
-  const ConfigNode rest = root.at("rest_deg");
-  rest.expect_size(static_cast<std::size_t>(core::kDof));
-  for (int j = 0; j < core::kDof; ++j) {
-    const ConfigNode item = rest[static_cast<std::size_t>(j)];
-    const double v = item.as_double();
-    const auto& joint = model.joints[static_cast<std::size_t>(j)];
-    const double lo = rad_to_deg(joint.limits.lower) + kExerciseMarginDeg;
-    const double hi = rad_to_deg(joint.limits.upper) - kExerciseMarginDeg;
-    if (v < lo - 1e-9 || v > hi + 1e-9) {
-      item.fail(
-          fmt::format("joint {} ({}) = {:g}° is outside the workspace [{:g}°, {:g}°] (Table 2 less a {:g}° margin)",
-                      j + 1, joint.name, v, lo, hi, kExerciseMarginDeg));
-    }
-    ex.rest[j] = deg_to_rad(v);
-  }
+  ex.rest = parse_posture_deg(root.at("rest_deg"), model);
   ex.max_speed = root.at("max_speed_m_s").as_double_in(0.01, 1.0);
   ex.dwell = root.at("dwell_s").as_double_in(0.0, 30.0);
   ex.repetitions = root.at("repetitions").as_int_in(1, 50);

@@ -12,13 +12,7 @@ using core::ConfigNode;
 
 // Seven gains, each within [lo, hi].
 Vector7 read_gains(const ConfigNode& gains, const char* key, double lo, double hi) {
-  const ConfigNode node = gains.at(key);
-  node.expect_size(static_cast<std::size_t>(core::kDof));
-  Vector7 v;
-  for (int i = 0; i < core::kDof; ++i) {
-    v[i] = node[static_cast<std::size_t>(i)].as_double_in(lo, hi);
-  }
-  return v;
+  return gains.at(key).as_vector7_in(lo, hi);
 }
 
 constexpr double kMaxGain = 1e6;

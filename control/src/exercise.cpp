@@ -40,6 +40,18 @@ void check_inside(const ConfigNode& node, int joint, double value_deg, const kin
 
 }  // namespace
 
+Vector7 parse_posture_deg(const ConfigNode& node, const kinematics::RobotModel& model) {
+  node.expect_size(static_cast<std::size_t>(core::kDof));
+  Vector7 q;
+  for (int i = 0; i < core::kDof; ++i) {
+    const ConfigNode item = node[static_cast<std::size_t>(i)];
+    const double v = item.as_double();
+    check_inside(item, i, v, model);
+    q[i] = deg_to_rad(v);
+  }
+  return q;
+}
+
 Exercise parse_exercise(const ConfigNode& root, const kinematics::RobotModel& model) {
   root.allow_only({"name", "description", "space", "profile", "max_velocity_deg_s", "repetitions", "dwell_s",
                    "rest_deg", "waypoints"});
@@ -66,14 +78,7 @@ Exercise parse_exercise(const ConfigNode& root, const kinematics::RobotModel& mo
   ex.repetitions = root.at("repetitions").as_int_in(1, 100);
   ex.dwell = root.has("dwell_s") ? root.at("dwell_s").as_double_in(0.0, 60.0) : 0.0;
 
-  const ConfigNode rest = root.at("rest_deg");
-  rest.expect_size(static_cast<std::size_t>(core::kDof));
-  for (int i = 0; i < core::kDof; ++i) {
-    const ConfigNode item = rest[static_cast<std::size_t>(i)];
-    const double v = item.as_double();
-    check_inside(item, i, v, model);
-    ex.rest[i] = deg_to_rad(v);
-  }
+  ex.rest = parse_posture_deg(root.at("rest_deg"), model);
 
   const ConfigNode waypoints = root.at("waypoints");
   if (waypoints.size() == 0) {

@@ -230,6 +230,15 @@ Vector3 ConfigNode::as_vector3() const {
   return {v[0], v[1], v[2]};
 }
 
+Vector7 ConfigNode::as_vector7_in(double lo, double hi) const {
+  expect_size(static_cast<std::size_t>(kDof));
+  Vector7 v;
+  for (int i = 0; i < kDof; ++i) {
+    v[i] = (*this)[static_cast<std::size_t>(i)].as_double_in(lo, hi);
+  }
+  return v;
+}
+
 const std::string& ConfigNode::file() const { return *state_->file; }
 int ConfigNode::line() const { return line_of(state_->node, state_->fallback_line); }
 const std::string& ConfigNode::key() const { return state_->key; }

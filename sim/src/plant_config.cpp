@@ -3,20 +3,7 @@
 #include "exoservo/core/config_node.hpp"
 
 namespace exoservo::sim {
-namespace {
-
 using core::ConfigNode;
-
-Vector7 read_seven(const ConfigNode& node, double lo, double hi) {
-  node.expect_size(static_cast<std::size_t>(core::kDof));
-  Vector7 v;
-  for (int i = 0; i < core::kDof; ++i) {
-    v[i] = node[static_cast<std::size_t>(i)].as_double_in(lo, hi);
-  }
-  return v;
-}
-
-}  // namespace
 
 PlantConfig parse_plant_config(const ConfigNode& node) {
   node.allow_only({"full_inertia", "mass_perturbation", "com_perturbation_m", "subject_arm", "friction",
@@ -29,14 +16,14 @@ PlantConfig parse_plant_config(const ConfigNode& node) {
   c.subject_arm = node.at("subject_arm").as_bool();
   const ConfigNode friction = node.at("friction");
   friction.allow_only({"coulomb_nm", "viscous_nms_per_rad"});
-  c.coulomb = read_seven(friction.at("coulomb_nm"), 0.0, 20.0);
-  c.viscous = read_seven(friction.at("viscous_nms_per_rad"), 0.0, 20.0);
+  c.coulomb = friction.at("coulomb_nm").as_vector7_in(0.0, 20.0);
+  c.viscous = friction.at("viscous_nms_per_rad").as_vector7_in(0.0, 20.0);
   c.torque_saturation = node.at("torque_saturation").as_bool();
   c.command_delay_ticks = node.at("command_delay_ticks").as_int_in(0, 8);
   c.actuator_time_constant = node.at("actuator_time_constant_s").as_double_in(0.0, 0.05);
   const ConfigNode encoder = node.at("encoder");
   encoder.allow_only({"counts_per_rev", "velocity_filter_hz", "ideal_velocity"});
-  c.encoder_counts_per_rev = read_seven(encoder.at("counts_per_rev"), 0.0, 1e9);
+  c.encoder_counts_per_rev = encoder.at("counts_per_rev").as_vector7_in(0.0, 1e9);
   c.velocity_filter_hz = encoder.at("velocity_filter_hz").as_double_in(0.1, 1000.0);
   if (const auto ideal = encoder.find("ideal_velocity")) {
     c.ideal_velocity = ideal->as_bool();
@@ -46,7 +33,7 @@ PlantConfig parse_plant_config(const ConfigNode& node) {
   const ConfigNode disturbance = node.at("disturbance");
   disturbance.allow_only({"enabled", "std_nm", "bandwidth_hz"});
   c.disturbance = disturbance.at("enabled").as_bool();
-  c.disturbance_std = read_seven(disturbance.at("std_nm"), 0.0, 50.0);
+  c.disturbance_std = disturbance.at("std_nm").as_vector7_in(0.0, 50.0);
   c.disturbance_bandwidth_hz = disturbance.at("bandwidth_hz").as_double_in(0.01, 500.0);
   c.end_stop_margin = core::deg_to_rad(node.at("end_stop_margin_deg").as_double_in(0.0, 45.0));
   return c;

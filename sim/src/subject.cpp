@@ -3,20 +3,7 @@
 #include "exoservo/core/config_node.hpp"
 
 namespace exoservo::sim {
-namespace {
-
 using core::ConfigNode;
-
-Vector7 read_seven(const ConfigNode& node, double lo, double hi) {
-  node.expect_size(static_cast<std::size_t>(core::kDof));
-  Vector7 v;
-  for (int i = 0; i < core::kDof; ++i) {
-    v[i] = node[static_cast<std::size_t>(i)].as_double_in(lo, hi);
-  }
-  return v;
-}
-
-}  // namespace
 
 Subject parse_subject(const ConfigNode& root) {
   root.allow_only({"name", "description", "age_years", "height_m", "mass_kg", "passive", "spasticity"});
@@ -31,9 +18,9 @@ Subject parse_subject(const ConfigNode& root) {
   s.mass_kg = root.at("mass_kg").as_double_in(30.0, 200.0);
   const ConfigNode passive = root.at("passive");
   passive.allow_only({"stiffness_nm_per_rad", "damping_nms_per_rad", "neutral_deg"});
-  s.passive_stiffness = read_seven(passive.at("stiffness_nm_per_rad"), 0.0, 100.0);
-  s.passive_damping = read_seven(passive.at("damping_nms_per_rad"), 0.0, 10.0);
-  s.passive_neutral = read_seven(passive.at("neutral_deg"), -180.0, 180.0) * (core::kPi / 180.0);
+  s.passive_stiffness = passive.at("stiffness_nm_per_rad").as_vector7_in(0.0, 100.0);
+  s.passive_damping = passive.at("damping_nms_per_rad").as_vector7_in(0.0, 10.0);
+  s.passive_neutral = passive.at("neutral_deg").as_vector7_in(-180.0, 180.0) * (core::kPi / 180.0);
   if (const auto sp = root.find("spasticity")) {
     sp->allow_only({"enabled", "threshold_deg_s", "gain_nms_per_rad", "catch_nm", "onset_s", "release_s"});
     s.spasticity.enabled = sp->at("enabled").as_bool();

@@ -35,6 +35,10 @@ struct Exercise {
 Exercise load_exercise(const std::string& path, const kinematics::RobotModel& model);
 Exercise parse_exercise(const core::ConfigNode& root, const kinematics::RobotModel& model);
 
+/// Seven joint angles in degrees, each kExerciseMarginDeg inside the workspace (else a ConfigError
+/// naming the joint, its value and the allowed range), as radians.
+Vector7 parse_posture_deg(const core::ConfigNode& node, const kinematics::RobotModel& model);
+
 /// rest → waypoints × repetitions → rest.
 JointTrajectory exercise_trajectory(const Exercise& exercise);
 

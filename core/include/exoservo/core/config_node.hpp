@@ -50,6 +50,8 @@ class ConfigNode {
   /// A sequence of exactly n finite numbers.
   std::vector<double> as_doubles(std::size_t n) const;
   Vector3 as_vector3() const;
+  /// A sequence of exactly seven numbers (one per joint), each within [lo, hi].
+  Vector7 as_vector7_in(double lo, double hi) const;
 
   // --- where this node is, for messages ---
   const std::string& file() const;

@@ -25,12 +25,12 @@ struct TickSample {
   Vector3 x_measured = Vector3::Zero();   ///< what the loop believes (camera or encoders), m
   int safety_state = 0;                   ///< control::SafetyState as int (0 running)
   // Cartesian sessions (zero otherwise): positions above are then in the camera frame.
-  int phase = 0;                     ///< control::CartesianPhase as int
-  int fusion_state = 0;              ///< adaptive::FusionState as int
+  int phase = 0;                                                                ///< control::CartesianPhase as int
+  int fusion_state = 0;                                                         ///< adaptive::FusionState as int
   Eigen::Matrix<double, 5, 1> gamma_hat = Eigen::Matrix<double, 5, 1>::Zero();  ///< γ̂_k
-  Vector7 H_hat = Vector7::Zero();   ///< TDE estimate Ĥ, rad/s²
-  Vector7 eps_hat = Vector7::Zero(); ///< recursive estimate ε̂, rad/s²
-  double prediction_error = 0.0;     ///< ‖φ γ̂ − z‖, m/s
+  Vector7 H_hat = Vector7::Zero();                                              ///< TDE estimate Ĥ, rad/s²
+  Vector7 eps_hat = Vector7::Zero();                                            ///< recursive estimate ε̂, rad/s²
+  double prediction_error = 0.0;                                                ///< ‖φ γ̂ − z‖, m/s
 };
 
 class SessionLog {
