@@ -50,14 +50,14 @@ Vector7 CameraFusion::joints_at(double t) const noexcept {
   return best;
 }
 
-bool CameraFusion::measure(double t_now, const core::PoseMeasurement& m, const Vector3& p_cam) noexcept {
-  if (!m.valid() || !p_cam.allFinite() || t_now - m.t_capture > config_.max_age || m.t_capture > t_now + 1e-9 ||
-      filled_ == 0) {
+bool CameraFusion::measure(double t_now, const core::PoseMeasurement& m) noexcept {
+  if (!m.valid() || !m.T_cam_tag.matrix().allFinite() || t_now - m.t_capture > config_.max_age ||
+      m.t_capture > t_now + 1e-9 || filled_ == 0) {
     ++rejected_;
     return false;
   }
   has_anchor_ = true;
-  anchor_p_ = p_cam;
+  anchor_pose_ = m.T_cam_tag;
   anchor_q_ = joints_at(m.t_capture);
   anchor_capture_ = m.t_capture;
   last_valid_arrival_ = t_now;

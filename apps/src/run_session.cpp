@@ -233,6 +233,10 @@ std::string cartesian_summary(const report::Metrics& m, const report::RunInfo& i
                        m.gamma_hat_final[i] * 1000, i < m.gamma_hat_start.size() ? m.gamma_hat_start[i] * 1000 : 0.0);
     }
   }
+  if (info.task == "pose") {
+    s += fmt::format("  true orientation error: RMS {:.2f}°, max {:.2f}°\n", m.orientation_rms_deg,
+                     m.orientation_max_deg);
+  }
   if (m.prediction_error_last_move > 0) {
     s += fmt::format(
         "  filtered prediction error ‖φγ̂ − z‖: first move {:.3g} mm/s, last {:.3g} mm/s ({:.0f}× smaller)\n",

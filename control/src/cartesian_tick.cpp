@@ -35,9 +35,7 @@ CartesianTherapyTick::CartesianTherapyTick(CartesianExercise exercise, std::uniq
   q_hold_ = exercise_.rest;
 }
 
-void CartesianTherapyTick::offer(double t_now, const core::PoseMeasurement& m) noexcept {
-  fusion_.measure(t_now, m, m.T_cam_tag.translation());
-}
+void CartesianTherapyTick::offer(double t_now, const core::PoseMeasurement& m) noexcept { fusion_.measure(t_now, m); }
 
 bool CartesianTherapyTick::finished(double t) const noexcept {
   return phase_ == CartesianPhase::kExercising && t - t0_ > path_.duration() + config_.settle_time;
@@ -55,10 +53,9 @@ void CartesianTherapyTick::operator()(double t, RobotDriver& driver, core::TickS
   fusion_.record(t, state.q);
   // The fused hand pose: the last measurement carried forward by the estimated kinematics.
   const Isometry3 predicted_now = controller_->predicted_pose(state.q);
-  const Vector3 x_hat = fusion_.estimate(
-      t, state.q, [&](const Vector7& q) -> Vector3 { return controller_->predicted_pose(q).translation(); });
-  Isometry3 T_hat = predicted_now;
-  T_hat.translation() = x_hat;
+  const Isometry3 T_hat =
+      fusion_.estimate(t, predicted_now, [&](const Vector7& q) { return controller_->predicted_pose(q); });
+  const Vector3 x_hat = T_hat.translation();
   const adaptive::FusionState fusion_state = fusion_.state();
 
   if (phase_ == CartesianPhase::kAcquiring && fusion_state == adaptive::FusionState::kTracking) {
@@ -122,6 +119,8 @@ void CartesianTherapyTick::operator()(double t, RobotDriver& driver, core::TickS
   sample.x_ref = input.reference.x;
   sample.x_measured = x_hat;
   sample.x_true = x_hat;
+  sample.R_ref = input.reference.R;
+  sample.orientation_error_rad = Eigen::AngleAxisd(T_hat.linear() * input.reference.R.transpose()).angle();
   sample.tau_command = command;
   sample.tau_sent = sent;
   sample.tau_joint = sent;

@@ -22,6 +22,10 @@ std::string summary(const RunInfo& info, const Metrics& m) {
   row("true position error, RMS (mm)", num(m.cartesian_rms_m * 1000, 2));
   row("true position error, max (mm)", num(m.cartesian_max_m * 1000, 2));
   row("error as the loop measured it, RMS (mm)", num(m.cartesian_rms_measured_m * 1000, 2));
+  if (info.task == "pose") {
+    row("true orientation error, RMS (deg)", num(m.orientation_rms_deg, 2));
+    row("true orientation error, max (deg)", num(m.orientation_max_deg, 2));
+  }
   row("RMS of ‖τ‖ (N·m)", num(m.torque_rms_norm_nm, 3));
   row("RMS of ‖τ‖ above 10 Hz (N·m)", num(m.torque_high_frequency_rms_nm, 3));
   row("chattering: RMS of ‖τ_k − τ_k−1‖ (N·m per tick)", num(m.chattering_nm, 4));

@@ -42,6 +42,7 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   core::Vector7 sum_sq = core::Vector7::Zero();
   double cart_sq = 0.0;
   double cart_meas_sq = 0.0;
+  double orientation_sq = 0.0;
   double torque_sq = 0.0;
   double change_sq = 0.0;
   double high_sq = 0.0;
@@ -61,6 +62,8 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
     cart_sq += ex * ex;
     m.cartesian_max_m = std::max(m.cartesian_max_m, ex);
     cart_meas_sq += (s.x_ref - s.x_measured).squaredNorm();
+    orientation_sq += s.orientation_error_rad * s.orientation_error_rad;
+    m.orientation_max_deg = std::max(m.orientation_max_deg, s.orientation_error_rad * kRadToDeg);
     torque_sq += s.tau_sent.squaredNorm();
     m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.tau_sent.cwiseAbs());
     if (counted > 1) {
@@ -76,6 +79,7 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   m.rms_error_deg = (sum_sq / n).cwiseSqrt() * kRadToDeg;
   m.cartesian_rms_m = std::sqrt(cart_sq / n);
   m.cartesian_rms_measured_m = std::sqrt(cart_meas_sq / n);
+  m.orientation_rms_deg = std::sqrt(orientation_sq / n) * kRadToDeg;
   m.torque_rms_norm_nm = std::sqrt(torque_sq / n);
   m.chattering_nm = counted > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
   m.torque_high_frequency_rms_nm = std::sqrt(high_sq / n);
@@ -139,6 +143,10 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
                     {"max_error_m", m.cartesian_max_m},
                     {"rms_error_measured_m", m.cartesian_rms_measured_m},
                     {"measured_by", info.measured_source}};
+  if (info.task == "pose") {
+    j["cartesian"]["rms_orientation_error_deg"] = m.orientation_rms_deg;
+    j["cartesian"]["max_orientation_error_deg"] = m.orientation_max_deg;
+  }
   j["torque"] = {
       {"rms_norm_nm", m.torque_rms_norm_nm},
       {"max_abs_nm", seven(m.torque_max_abs_nm)},
@@ -206,7 +214,7 @@ std::string log_csv(const core::SessionLog& log, int stride) {
   out += ",phase,fusion,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m";
   add_columns("H_hat", "rad_s2");
   add_columns("eps_hat", "rad_s2");
-  out += ",prediction_error_m_s\n";
+  out += ",prediction_error_m_s,orientation_error_deg\n";
   char buf[32];
   const auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, ",%.9g", v);
@@ -238,6 +246,7 @@ std::string log_csv(const core::SessionLog& log, int stride) {
       }
     }
     put(s.prediction_error);
+    put(s.orientation_error_rad * kRadToDeg);
     out += "\n";
   }
   return out;

@@ -108,6 +108,8 @@ CartesianSessionResult run_cartesian_session(const CartesianSessionSetup& setup,
     sample.dq_true = dq_true;
     sample.tau_joint = plant.joint_torque();
     sample.x_true = T_cam_base_true * T_base_ee_true.translation();  // true pose, true camera frame
+    sample.orientation_error_rad =
+        Eigen::AngleAxisd(T_cam_base_true.linear() * T_base_ee_true.linear() * sample.R_ref.transpose()).angle();
     result.log.push(sample);
     result.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     clock.advance();

@@ -138,25 +138,41 @@ TEST(RecursiveEstimator, RemovesTheSteadyErrorOfTimeDelayEstimationOnARamp) {
   EXPECT_LT(with, 0.5 * without);
 }
 
-core::PoseMeasurement valid_at(double t_capture) {
+core::PoseMeasurement valid_at(double t_capture, const Vector3& position = Vector3::Zero()) {
   core::PoseMeasurement m;
   m.status = core::MeasurementStatus::kValid;
   m.t_capture = t_capture;
+  m.T_cam_tag.translation() = position;
   return m;
+}
+
+// A hand pose that moves with the joints: position (q1, 2 q2, 0), turned by q1 about z.
+core::Isometry3 pose_of_joints(const Vector7& q) {
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.translation() = Vector3(q[0], 2.0 * q[1], 0.0);
+  T.linear() = Eigen::AngleAxisd(q[0], Vector3::UnitZ()).toRotationMatrix();
+  return T;
 }
 
 TEST(CameraFusion, PredictsFromTheLastMeasurementPlusTheJointsMotionSinceItsCapture) {
   CameraFusion fusion(FusionConfig{});
-  const auto p_of = [](const Vector7& q) { return Vector3(q[0], 2.0 * q[1], 0.0); };
-  for (int k = 0; k <= 200; ++k) {  // 0.1 s, joint 1 moving at 1 rad/s
+  for (int k = 0; k <= 200; ++k) {  // 0.1 s, joints moving at 1 rad/s
     const double t = k * 0.0005;
     fusion.record(t, Vector7::Constant(t));
   }
-  ASSERT_TRUE(fusion.measure(0.1, valid_at(0.025), Vector3(5.0, 5.0, 5.0)));  // 75 ms late
+  // 75 ms late; the camera sees the hand 5 m off and turned 0.3 rad about x from where the
+  // estimated kinematics put it (a mis-calibrated camera, a wrong model).
+  core::PoseMeasurement m = valid_at(0.025, Vector3(5.0, 5.0, 5.0));
+  const Eigen::AngleAxisd camera_error(0.3, Vector3::UnitX());
+  m.T_cam_tag.linear() = camera_error * pose_of_joints(Vector7::Constant(0.025)).linear();
+  ASSERT_TRUE(fusion.measure(0.1, m));
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
-  const Vector3 x = fusion.estimate(0.1, Vector7::Constant(0.1), p_of);
-  // The measurement plus what the joints did between 0.025 s and now: (0.075, 0.15, 0).
-  EXPECT_LT((x - Vector3(5.075, 5.15, 5.0)).norm(), 1e-9);
+  const core::Isometry3 T = fusion.estimate(0.1, pose_of_joints(Vector7::Constant(0.1)), pose_of_joints);
+  // The measurement plus what the joints did between 0.025 s and now: (0.075, 0.15, 0), and a
+  // further 0.075 rad about the hand's z, seen through the same camera error.
+  EXPECT_LT((T.translation() - Vector3(5.075, 5.15, 5.0)).norm(), 1e-9);
+  const core::Matrix3 R_expected = camera_error * Eigen::AngleAxisd(0.1, Vector3::UnitZ()).toRotationMatrix();
+  EXPECT_LT((T.linear() - R_expected).norm(), 1e-9);
   EXPECT_NEAR(fusion.staleness(0.1), 0.075, 1e-12);
 }
 
@@ -165,10 +181,10 @@ TEST(CameraFusion, RejectsInvalidStaleAndFutureMeasurements) {
   fusion.record(0.0, Vector7::Zero());
   core::PoseMeasurement bad = valid_at(0.0);
   bad.status = core::MeasurementStatus::kAmbiguous;
-  EXPECT_FALSE(fusion.measure(0.1, bad, Vector3::Zero()));
-  EXPECT_FALSE(fusion.measure(0.3, valid_at(0.0), Vector3::Zero()));  // 0.3 s old > max_age 0.25
-  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.2), Vector3::Zero()));  // captured in the future
-  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.05), Vector3(NAN, 0, 0)));
+  EXPECT_FALSE(fusion.measure(0.1, bad));
+  EXPECT_FALSE(fusion.measure(0.3, valid_at(0.0)));  // 0.3 s old > max_age 0.25
+  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.2)));  // captured in the future
+  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.05, Vector3(NAN, 0, 0))));
   EXPECT_EQ(fusion.rejected(), 4);
   EXPECT_EQ(fusion.state(), FusionState::kWaiting);
 }
@@ -178,22 +194,21 @@ TEST(CameraFusion, CameraSilenceGoesToEncodersOnlyThenLostAndEveryChangeIsAnEven
   config.loss_timeout = 0.3;
   config.encoder_only_time = 2.0;
   CameraFusion fusion(config);
-  const auto p_of = [](const Vector7& q) { return Vector3(q[0], 0.0, 0.0); };
   double t = 0.0;
   const auto advance_to = [&](double until) {
     for (; t <= until + 1e-12; t += 0.0005) {
       fusion.record(t, Vector7::Zero());
-      fusion.estimate(t, Vector7::Zero(), p_of);
+      fusion.estimate(t, pose_of_joints(Vector7::Zero()), pose_of_joints);
     }
   };
   advance_to(0.1);
-  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075), Vector3::Zero()));
+  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075)));
   advance_to(0.1 + 0.29);
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
   advance_to(0.1 + 0.31);
   EXPECT_EQ(fusion.state(), FusionState::kEncoderOnly);
   // A measurement in encoder-only mode brings it back.
-  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075), Vector3::Zero()));
+  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075)));
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
   const double silent_from = t;
   advance_to(silent_from + 0.3 + 1.99);

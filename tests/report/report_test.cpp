@@ -70,14 +70,36 @@ TEST(Metrics, JsonHasTheDesignSchema) {
   EXPECT_EQ(j["safety"]["stopped"], false);
 }
 
+TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
+  core::SessionLog log;
+  log.reserve(4);
+  for (double angle : {0.0, 0.02, 0.0, 0.02}) {  // rad
+    core::TickSample s;
+    s.phase = 2;
+    s.orientation_error_rad = angle;
+    log.push(s);
+  }
+  RunInfo i = info();
+  i.cartesian = true;
+  i.task = "pose";
+  const Metrics m = compute_metrics(log, i);
+  EXPECT_NEAR(m.orientation_rms_deg, core::rad_to_deg(0.02) / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(m.orientation_max_deg, core::rad_to_deg(0.02), 1e-12);
+  EXPECT_NEAR(nlohmann::json::parse(metrics_json(m, i))["cartesian"]["max_orientation_error_deg"].get<double>(),
+              core::rad_to_deg(0.02), 1e-12);
+  i.task = "position";  // the orientation is free: no figure for it
+  EXPECT_FALSE(nlohmann::json::parse(metrics_json(m, i))["cartesian"].contains("max_orientation_error_deg"));
+}
+
 TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
   const std::string csv = log_csv(synthetic_log(100), 4);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 25);
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header.rfind("t_s,q_ref1_rad", 0), 0u);
   EXPECT_NE(header.find("tau_joint7_nm"), std::string::npos);
-  // 9 joint vectors, 3 positions, safety; phase, fusion, γ̂ (5), Ĥ and ε̂ (7 each), prediction error.
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 1);
+  // 9 joint vectors, 3 positions, safety; phase, fusion, γ̂ (5), Ĥ and ε̂ (7 each), prediction
+  // error, orientation error.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 2);
   EXPECT_NE(header.find("eps_hat7_rad_s2"), std::string::npos);
 }
 

@@ -72,6 +72,25 @@ TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel
   EXPECT_LT(true_rms_error(r), 0.010);
 }
 
+TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAsTheCalibrationSays) {
+  const CartesianSessionResult r = run(testing::cartesian_setup("reach-to-shelf", "s1", CameraMode::kIdeal));
+  EXPECT_TRUE(r.finished);
+  const double calibration_error_rad =
+      Eigen::AngleAxisd(r.T_base_cam_true.linear().transpose() * r.T_base_cam_nominal.linear()).angle();
+  ASSERT_GT(calibration_error_rad, core::deg_to_rad(1.0));
+  double sum = 0.0;
+  long n = 0;
+  for (const core::TickSample& s : r.log.samples()) {
+    if (s.phase != 0) {
+      sum += s.orientation_error_rad * s.orientation_error_rad;
+      ++n;
+    }
+  }
+  // Held through the encoders and the calibrated camera rotation alone, the hand would be off by
+  // the calibration error all along; the camera's own orientation closes the loop.
+  EXPECT_LT(std::sqrt(sum / static_cast<double>(std::max(n, 1L))), 0.5 * calibration_error_rad);
+}
+
 TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
   CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
   setup.camera.blackouts = {{5.0, 5.6}};  // longer than loss_timeout (0.3 s), shorter than 2 s more

@@ -1,12 +1,15 @@
 // Camera/encoder fusion. The camera's measurements arrive at 30 Hz and 60–90 ms late; the loop
-// runs at 2 kHz. Between and behind frames the current end-effector position is predicted from the
-// last measurement plus the motion the joints made since its capture, through the estimated
-// kinematics:  x̂(t) = x_cam(t_c) + R_cam_base [p(q(t); γ̂) − p(q(t_c); γ̂)].
-// A measurement older than `max_age` or invalid is not used. With no valid measurement for
-// `loss_timeout`, the estimate runs on the encoders alone (the last anchor plus the joints'
-// motion) for at most `encoder_only_time`, then the fusion reports the camera lost and the loop
-// must hold the posture. Every change of state is counted as an event. Real-time safe once
-// constructed (the joint history is a fixed ring).
+// runs at 2 kHz. Between and behind frames the current hand pose is predicted from the last
+// measurement plus the motion the joints made since its capture, through the estimated
+// kinematics T̂(q) = T_cam_base T_base_tool(q; γ̂):
+//   x̂(t) = x_cam(t_c) + [p̂(q(t)) − p̂(q(t_c))],   R̂(t) = R_cam(t_c) R̂(q(t_c))ᵀ R̂(q(t)),
+// the rotation carried in the hand's own frame, so a constant error of the calibrated camera
+// rotation cancels (the measured frame is the tool frame: the bundle's origin and axes, as
+// kinematics calls the tool frame the tag's). A measurement older than `max_age` or invalid is not
+// used. With no valid measurement for `loss_timeout`, the estimate runs on the encoders alone (the
+// last anchor plus the joints' motion) for at most `encoder_only_time`, then the fusion reports
+// the camera lost and the loop must hold the posture. Every change of state is counted as an
+// event. Real-time safe once constructed (the joint history is a fixed ring).
 #pragma once
 
 #include <array>
@@ -16,6 +19,7 @@
 
 namespace exoservo::adaptive {
 
+using core::Isometry3;
 using core::Vector3;
 using core::Vector7;
 
@@ -49,25 +53,30 @@ class CameraFusion {
 
   /// Records the joints at loop time t (every tick, before estimate()).
   void record(double t, const Vector7& q) noexcept;
-  /// A measurement that has just arrived: `p_cam` is the tracked point's position in the camera
-  /// frame (m). Returns false when it is invalid or too old and so not used.
-  bool measure(double t_now, const core::PoseMeasurement& m, const Vector3& p_cam) noexcept;
-  /// The estimate at t. `p_of` maps joints to the tracked point's position in the *camera* frame
-  /// through the estimated kinematics; it is called with the current joints and with the joints
-  /// at the anchor's capture time.
-  template <typename PositionOf>
-  Vector3 estimate(double t, const Vector7& q, PositionOf&& p_of) noexcept {
+  /// A measurement that has just arrived (its pose T_cam_tag, camera frame). Returns false when
+  /// it is invalid, not finite, too old or from the future, and so not used.
+  bool measure(double t_now, const core::PoseMeasurement& m) noexcept;
+  /// The estimate at t from `predicted_now`, the hand's pose at the current joints through the
+  /// estimated kinematics (camera frame). `pose_of` maps joints to that pose; it is called with
+  /// the joints at the anchor's capture time.
+  template <typename PoseOf>
+  Isometry3 estimate(double t, const Isometry3& predicted_now, PoseOf&& pose_of) noexcept {
     update_state(t);
     if (!has_anchor_) {
-      return p_of(q);
+      return predicted_now;
     }
-    return anchor_p_ + (p_of(q) - p_of(anchor_q_));
+    const Isometry3 predicted_anchor = pose_of(anchor_q_);
+    Isometry3 T = Isometry3::Identity();
+    T.translation() = anchor_pose_.translation() + (predicted_now.translation() - predicted_anchor.translation());
+    T.linear() = anchor_pose_.linear() * predicted_anchor.linear().transpose() * predicted_now.linear();
+    return T;
   }
 
   FusionState state() const noexcept { return state_; }
   /// The last measurement used (camera frame) and the joints at its capture.
   bool has_anchor() const noexcept { return has_anchor_; }
-  const Vector3& anchor_position() const noexcept { return anchor_p_; }
+  Vector3 anchor_position() const noexcept { return anchor_pose_.translation(); }
+  const Isometry3& anchor_pose() const noexcept { return anchor_pose_; }
   const Vector7& anchor_joints() const noexcept { return anchor_q_; }
   double anchor_capture_time() const noexcept { return anchor_capture_; }
   /// Age of the anchor measurement at t (capture to t), s; infinite before the first.
@@ -88,7 +97,7 @@ class CameraFusion {
   std::size_t head_ = 0;
   std::size_t filled_ = 0;
   bool has_anchor_ = false;
-  Vector3 anchor_p_ = Vector3::Zero();
+  Isometry3 anchor_pose_ = Isometry3::Identity();
   Vector7 anchor_q_ = Vector7::Zero();
   double anchor_capture_ = 0.0;
   double last_valid_arrival_ = 0.0;

@@ -31,6 +31,8 @@ struct TickSample {
   Vector7 H_hat = Vector7::Zero();                                              ///< TDE estimate Ĥ, rad/s²
   Vector7 eps_hat = Vector7::Zero();                                            ///< recursive estimate ε̂, rad/s²
   double prediction_error = 0.0;                                                ///< ‖φ γ̂ − z‖, m/s
+  Matrix3 R_ref = Matrix3::Identity();  ///< the hand orientation the task holds (camera frame)
+  double orientation_error_rad = 0.0;   ///< angle from R_ref to the true hand orientation
 };
 
 class SessionLog {

@@ -37,11 +37,11 @@ struct RunInfo {
   // Cartesian sessions: positions in the log are camera-frame; metrics use the ticks from the
   // settling phase on (before it the loop waits for the camera and the reference is undefined).
   bool cartesian = false;
-  std::string task;                                   ///< "position" or "pose"
-  std::vector<std::pair<double, double>> moves;       ///< the path's moves, loop time, s
-  std::vector<double> gamma_true;                     ///< the plant's d_e, d_w, tool offset
-  double camera_scale = 0.0;                          ///< the true focal length over the file's, − 1
-  std::vector<std::string> notes;                     ///< fusion and phase events, as text
+  std::string task;                              ///< "position" or "pose"
+  std::vector<std::pair<double, double>> moves;  ///< the path's moves, loop time, s
+  std::vector<double> gamma_true;                ///< the plant's d_e, d_w, tool offset
+  double camera_scale = 0.0;                     ///< the true focal length over the file's, − 1
+  std::vector<std::string> notes;                ///< fusion and phase events, as text
 };
 
 struct Metrics {
@@ -52,6 +52,9 @@ struct Metrics {
   double cartesian_rms_m = 0.0;
   double cartesian_max_m = 0.0;
   double cartesian_rms_measured_m = 0.0;
+  /// Pose tasks: RMS and largest angle between the true and the held hand orientation, deg.
+  double orientation_rms_deg = 0.0;
+  double orientation_max_deg = 0.0;
   double torque_rms_norm_nm = 0.0;  ///< RMS of ‖τ_sent‖
   core::Vector7 torque_max_abs_nm = core::Vector7::Zero();
   /// RMS over ticks of ‖τ_k − τ_{k−1}‖ (N·m per tick): high-frequency torque activity.
