@@ -79,7 +79,7 @@ std::string path_projections(const core::SessionLog& log) {
   return html + "</div>\n";
 }
 
-std::string error_panels(const core::SessionLog& log) {
+std::string error_panels(const core::SessionLog& log, const RunInfo& info) {
   const std::vector<double> t = column_if(
       log, [](const core::TickSample& s) { return s.t; }, measured);
   std::vector<Series> axes;
@@ -101,6 +101,14 @@ std::string error_panels(const core::SessionLog& log) {
                       log, [](const core::TickSample& s) { return (s.x_measured - s.x_ref).norm() * 1000; }, measured),
                   kOther, true}},
                 {"Error norm", "t (s)", "mm"});
+  if (info.task == "pose") {
+    html += line_plot(
+        {{"true", t,
+          column_if(
+              log, [](const core::TickSample& s) { return s.orientation_error_rad * 180.0 / core::kPi; }, measured),
+          kActual, false}},
+        {"Orientation error: angle from the held orientation", "t (s)", "deg"});
+  }
   return html + "</div>\n";
 }
 
@@ -154,7 +162,7 @@ std::string cartesian_sections(const core::SessionLog& log, const RunInfo& info,
     return html + "<p class=\"stop\">The camera never measured the hand: nothing to plot.</p>\n";
   }
   html += path_projections(log);
-  html += error_panels(log);
+  html += error_panels(log, info);
   html += "<h2>Joint torques (Fig. 5)</h2>\n<div class=\"panels\">\n";
   html += joint_panel(
       log, t, [](const core::TickSample& s) -> const core::Vector7& { return s.tau_sent; }, "Sent torque", "N·m");
