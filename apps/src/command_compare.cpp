@@ -260,7 +260,7 @@ Command add_compare_command(CLI::App& app) {
   sub->add_option("--controllers", o->controllers, "Comma-separated controller names or files")->required();
   sub->add_option("--subjects", o->subjects, "Comma-separated subject names or files")->capture_default_str();
   sub->add_option("--out", o->out_dir, "Output folder, new or empty")->required();
-  sub->add_option("--seed", o->seed, "Seed for every run")->capture_default_str();
+  add_seed_option(*sub, o->seed, "Seed for every run");
   sub->add_option("--config", o->config, "Session file (default: the shipped sim/default.yaml)");
   sub->add_option("--camera", o->camera, "Simulated camera: sim (rendered), ideal or off (default: the session file)");
   sub->add_flag("--quiet", o->quiet, "No progress output");

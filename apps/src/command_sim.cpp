@@ -22,7 +22,7 @@ Command add_sim_command(CLI::App& app) {
   sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
       ->capture_default_str();
   sub->add_option("--subject", request->subject, "Subject name (exoservo subjects) or file")->capture_default_str();
-  sub->add_option("--seed", request->seed, "Seed of the plant's perturbations and noise")->capture_default_str();
+  add_seed_option(*sub, request->seed, "Seed of the plant's perturbations and noise");
   sub->add_option("--config", request->config, "Session file (default: the shipped sim/default.yaml)");
   sub->add_option("--robot", request->robot, "Robot name or file")->capture_default_str();
   sub->add_option("--camera", request->camera,

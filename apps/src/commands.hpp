@@ -1,7 +1,9 @@
 // Registration of the exoservo subcommands; each lives in command_<name>.cpp.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <string>
 
 namespace CLI {
 class App;
@@ -26,6 +28,10 @@ Command add_compare_command(CLI::App& app);
 Command add_exercises_command(CLI::App& app);
 Command add_controllers_command(CLI::App& app);
 Command add_subjects_command(CLI::App& app);
+
+/// Adds `--seed N` to `sub`: a whole number 0 … 2⁶⁴ − 1; anything else (a sign, a fraction,
+/// trailing text) is refused with a message that quotes it, rather than wrapped around.
+void add_seed_option(CLI::App& sub, std::uint64_t& seed, const std::string& description);
 
 /// Process exit codes.
 inline constexpr int kExitOk = 0;

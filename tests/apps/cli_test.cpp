@@ -205,9 +205,9 @@ TEST(Cli, SimRefusesAFolderThatIsNotEmptyAndLeavesItAlone) {
 TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
   const std::string dir = fresh_dir("sim_bad");
   const std::string bad_exercise = testing::write_temp_file("bad_ex", "name: x\nspace: joint\n");
-  for (const std::string& args :
-       std::vector<std::string>{"--controller lqr", "--subject nobody", "--controller smc --exercise " + bad_exercise,
-                                "--config /nonexistent/session.yaml", "--exercise wrist-deviation"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "--controller lqr", "--subject nobody", "--controller smc --exercise " + bad_exercise,
+           "--config /nonexistent/session.yaml", "--exercise wrist-deviation", "--seed -3", "--seed 1.5"}) {
     const CliRun r = run("sim --quiet --out " + dir + " " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
@@ -219,6 +219,9 @@ TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
   // The default controller is the Cartesian adaptive-tde: with a joint exercise it says what fits.
   const CliRun mismatch = run("sim --quiet --out " + dir + " --exercise wrist-deviation");
   EXPECT_NE(mismatch.err.find("use pid, ctc or smc"), std::string::npos) << mismatch.err;
+  // A negative seed is refused, not wrapped around to 2⁶⁴ − 3.
+  const CliRun negative = run("sim --quiet --out " + dir + " --seed -3");
+  EXPECT_NE(negative.err.find("'-3' is not a whole number"), std::string::npos) << negative.err;
 }
 
 TEST(Cli, CompareRunsTheGridAndWritesTablesAndACombinedReport) {
