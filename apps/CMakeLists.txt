@@ -22,3 +22,7 @@ target_compile_definitions(exoservo PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 exoservo_warnings(exoservo)
 install(TARGETS exoservo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# CLI11 (2.1, header-only, no compiled mode) costs about 8 s of compilation in every file that
+# includes it, and every subcommand does: two unity batches parse it twice instead of eight times
+# (this target's build 57 s → 21 s on two cores). The sources stay one file per subcommand.
+set_target_properties(exoservo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
