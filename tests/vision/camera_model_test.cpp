@@ -8,17 +8,16 @@
 #include "exoservo/core/error.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "models.hpp"
+#include "vision_defaults.hpp"
 
 namespace exoservo::vision {
 namespace {
-
-CameraModel kinect() { return load_camera(testing::shipped_file("cameras", "kinect-v1")); }
 
 cv::Mat K_of(const CameraModel& c) { return (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1); }
 cv::Mat D_of(const CameraModel& c) { return (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3); }
 
 TEST(CameraModel, ProjectionAgreesWithOpenCv) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<cv::Point3d> points;
@@ -37,7 +36,7 @@ TEST(CameraModel, ProjectionAgreesWithOpenCv) {
 }
 
 TEST(CameraModel, UndistortionAgreesWithOpenCvAndInvertsProjection) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   std::vector<cv::Point2d> pixels;
   for (int v = 0; v < cam.height; v += 37) {
     for (int u = 0; u < cam.width; u += 41) {
@@ -59,15 +58,15 @@ TEST(CameraModel, UndistortionAgreesWithOpenCvAndInvertsProjection) {
 }
 
 TEST(CameraModel, ValidationNamesTheProblem) {
-  CameraModel cam = kinect();
+  CameraModel cam = testing::shipped_kinect();
   EXPECT_NO_THROW(cam.validate("kinect"));
   cam.fx = -500;
   EXPECT_EQ(cam.problem().field, "camera_matrix");
   EXPECT_THROW(cam.validate("kinect"), InputError);
-  cam = kinect();
+  cam = testing::shipped_kinect();
   cam.width = 0;
   EXPECT_EQ(cam.problem().field, "image_width");
-  cam = kinect();
+  cam = testing::shipped_kinect();
   cam.k2 = std::nan("");
   EXPECT_EQ(cam.problem().field, "distortion_coefficients");
 }

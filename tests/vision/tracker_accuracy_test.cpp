@@ -10,14 +10,13 @@
 #include "exoservo/vision/simulated_camera.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
 #include "models.hpp"
+#include "vision_defaults.hpp"
 
 namespace exoservo::vision {
 namespace {
 
 using core::Isometry3;
 using core::Vector3;
-
-CameraModel kinect() { return load_camera(testing::shipped_file("cameras", "kinect-v1")); }
 
 // A random tag pose in view: distance 0.8–1.5 m, within the central part of the image, tilted by
 // up to 50° about a random axis in the image plane, any rotation about its own normal.
@@ -56,7 +55,7 @@ struct Errors {
 };
 
 Errors measure(const TagBundle& bundle, int frames, std::uint64_t seed) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   SimulatedCameraConfig config;  // noise 2, blur 0.7, distortion on
   SimulatedCamera sim(cam, bundle, config, seed);
   TagTracker tracker(cam, bundle);

@@ -10,6 +10,7 @@
 #include "exoservo/vision/simulated_camera.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
 #include "models.hpp"
+#include "vision_defaults.hpp"
 
 namespace exoservo::vision {
 namespace {
@@ -17,9 +18,6 @@ namespace {
 using core::Isometry3;
 using core::MeasurementStatus;
 using core::Vector3;
-
-CameraModel kinect() { return load_camera(testing::shipped_file("cameras", "kinect-v1")); }
-TagBundle cuff() { return load_bundle(testing::shipped_file("bundles", "hand-cuff")); }
 
 // The cuff's dorsal face (its +z) toward the camera: the end-effector frame turned by R after a
 // half turn about its x axis, so R = identity shows the middle tag face on.
@@ -50,7 +48,7 @@ Isometry3 sequence_pose(int k) {
 }
 
 TEST(Tracker, AThousandFrameTrackedSequenceHasNoAmbiguityFlip) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   const TagBundle tag = single_tag_bundle(0, 0.06);
   SimulatedCamera sim(cam, tag, SimulatedCameraConfig{}, 11);
   TagTracker tracker(cam, tag);
@@ -82,7 +80,7 @@ TEST(Tracker, WithoutHistoryOrPriorAnAmbiguousPoseIsReportedNotGuessed) {
   // A small tag far away and nearly facing the camera: the two planar solutions can both explain
   // the corners. Alone, each frame must come out right or be reported ambiguous, never wrong and
   // valid; with a prior (the robot's kinematics), each must come out right.
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   const TagBundle tag = single_tag_bundle(0, 0.035);
   SimulatedCamera sim(cam, tag, SimulatedCameraConfig{}, 12);
   TagTracker tracker(cam, tag);
@@ -119,8 +117,8 @@ TEST(Tracker, WithoutHistoryOrPriorAnAmbiguousPoseIsReportedNotGuessed) {
 }
 
 TEST(Tracker, TheBundlePoseBeatsASingleTagPose) {
-  const CameraModel cam = kinect();
-  const TagBundle bundle = cuff();
+  const CameraModel cam = testing::shipped_kinect();
+  const TagBundle bundle = testing::shipped_cuff();
   TagBundle one = bundle;  // the same frames, only the middle tag known
   one.tags.resize(1);
   SimulatedCamera sim(cam, bundle, SimulatedCameraConfig{}, 13);
@@ -158,12 +156,12 @@ TEST(Tracker, TheBundlePoseBeatsASingleTagPose) {
 }
 
 TEST(Tracker, APartlyOccludedBundleIsStillMeasured) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   SimulatedCameraConfig config;
   config.occlusion_probability = 1.0;
   config.occlusion_max_fraction = 1.0;
-  SimulatedCamera sim(cam, cuff(), config, 15);
-  TagTracker tracker(cam, cuff());
+  SimulatedCamera sim(cam, testing::shipped_cuff(), config, 15);
+  TagTracker tracker(cam, testing::shipped_cuff());
   int valid = 0;
   int fewer = 0;
   for (int i = 0; i < 40; ++i) {
@@ -184,7 +182,7 @@ TEST(Tracker, APartlyOccludedBundleIsStillMeasured) {
 }
 
 TEST(Tracker, MalformedFramesNeverReachTheDetector) {
-  TagTracker tracker(kinect(), cuff());
+  TagTracker tracker(testing::shipped_kinect(), testing::shipped_cuff());
   Frame empty;
   EXPECT_EQ(tracker.track(empty).status, MeasurementStatus::kBadFrame);
   Frame two_channels;
@@ -202,7 +200,7 @@ TEST(Tracker, MalformedFramesNeverReachTheDetector) {
 }
 
 TEST(Tracker, DecisionMarginMatchesApriltagsOwn) {
-  const CameraModel cam = kinect();
+  const CameraModel cam = testing::shipped_kinect();
   const TagBundle tag = single_tag_bundle(0, 0.06);
   SimulatedCamera sim(cam, tag, SimulatedCameraConfig{}, 16);
   TagTracker tracker(cam, tag);
@@ -250,7 +248,7 @@ TEST(Tracker, BundleFilesAreValidated) {
                   "rpy_deg: [0, 0, 0]}}\n")
                 .find("tags[0].size_m: out of range"),
             std::string::npos);
-  const TagBundle shipped = cuff();
+  const TagBundle shipped = testing::shipped_cuff();
   ASSERT_EQ(shipped.tags.size(), 3u);
   // Every tag of the cuff lies on the sleeve and faces out: its z (into the tag) points at the
   // hand's axis, x of the end-effector frame.
