@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "exoservo/kinematics/regressor.hpp"
@@ -13,8 +15,9 @@
 namespace exoservo::sim {
 namespace {
 
-CartesianSessionResult run(CartesianSessionSetup setup, const std::string& controller = "adaptive-tde") {
-  testing::CartesianController c = testing::cartesian_controller(setup, controller);
+CartesianSessionResult run(CartesianSessionSetup setup, const std::string& controller = "adaptive-tde",
+                           double null_space_gain = -1.0) {
+  testing::CartesianController c = testing::cartesian_controller(setup, controller, null_space_gain);
   return run_cartesian_session(setup, std::move(c.controller), c.T_base_cam_nominal);
 }
 
@@ -89,6 +92,31 @@ TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAs
   // Held through the encoders and the calibrated camera rotation alone, the hand would be off by
   // the calibration error all along; the camera's own orientation closes the loop.
   EXPECT_LT(std::sqrt(sum / static_cast<double>(std::max(n, 1L))), 0.5 * calibration_error_rad);
+}
+
+// The position task leaves four joints free. When the hand is back where it began, after several
+// repetitions, the joints must be too, not wherever the redundancy let them wander.
+double posture_change_over_the_session(const CartesianSessionResult& r) {
+  const auto& samples = r.log.samples();
+  const double t_start = r.moves.front().first;
+  const auto start =
+      std::find_if(samples.begin(), samples.end(), [t_start](const core::TickSample& s) { return s.t >= t_start; });
+  return start == samples.end() ? 0.0 : (samples.back().q_true - start->q_true).cwiseAbs().maxCoeff();
+}
+
+TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsFromDriftingOverRepetitions) {
+  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
+  setup.exercise.repetitions = 6;
+  const CartesianSessionResult pulled = run(setup);
+  const CartesianSessionResult free = run(setup, "adaptive-tde", 0.0);  // k_n = 0
+  ASSERT_TRUE(pulled.finished);
+  ASSERT_TRUE(free.finished);
+  const double with_pull = posture_change_over_the_session(pulled);
+  const double without_pull = posture_change_over_the_session(free);
+  std::printf("largest joint change from the start to the end: %.2f° with the posture pull, %.2f° without\n",
+              core::rad_to_deg(with_pull), core::rad_to_deg(without_pull));
+  EXPECT_LT(with_pull, core::deg_to_rad(1.5));
+  EXPECT_GT(without_pull, 2.0 * with_pull);
 }
 
 TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {

@@ -64,10 +64,15 @@ struct CartesianController {
   std::unique_ptr<control::CartesianController> controller;
   core::Isometry3 T_base_cam_nominal;
 };
-inline CartesianController cartesian_controller(const sim::CartesianSessionSetup& s, const std::string& name) {
+/// `null_space_gain` < 0 keeps the file's k_n.
+inline CartesianController cartesian_controller(const sim::CartesianSessionSetup& s, const std::string& name,
+                                                double null_space_gain = -1.0) {
   const control::NominalModel nominal = default_nominal(s.robot);
   const core::Isometry3 T_base_cam_nominal = sim::miscalibrate(s.camera.T_base_cam, s.uncertainty, s.seed);
-  const control::AdaptiveTdeFile file = control::load_adaptive_tde_file(shipped_file("controllers", name));
+  control::AdaptiveTdeFile file = control::load_adaptive_tde_file(shipped_file("controllers", name));
+  if (null_space_gain >= 0.0) {
+    file.gains.null_space_gain = null_space_gain;
+  }
   return {std::make_unique<control::AdaptiveTdeController>(
               nominal,
               control::adaptive_tde_config(file, nominal, s.robot, s.exercise, T_base_cam_nominal.inverse(), s.dt)),
