@@ -1,4 +1,5 @@
-// Kinect v1 through libfreenect's synchronous API; a stub that says so when libfreenect is absent.
+// Kinect v1 through libfreenect's synchronous API. Built without libfreenect, open_kinect throws an
+// InputError that says the build has no Kinect support (install-deps.sh installs it).
 #pragma once
 
 #include <memory>

@@ -302,6 +302,31 @@ double decision_margin(const cv::Mat& gray, const std::array<core::Vector2, 4>& 
   return std::min(white / whites, black / blacks);
 }
 
+// Both planar (IPPE) solutions for one tag: its corners in the tag frame, the detection's
+// undistorted corners, and the poses of the tag in the camera (none for a degenerate quad).
+struct PlanarSolutions {
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  std::vector<cv::Mat> rvecs;
+  std::vector<cv::Mat> tvecs;
+};
+
+PlanarSolutions planar_solutions(const BundleTag& tag, const Detection& d, const cv::Mat& K) {
+  PlanarSolutions p;
+  const auto corners = tag.corners_tag();
+  for (std::size_t k = 0; k < 4; ++k) {
+    p.object.emplace_back(corners[k].x(), corners[k].y(), corners[k].z());
+    p.image.emplace_back(d.undistorted[k].x(), d.undistorted[k].y());
+  }
+  try {
+    cv::solvePnPGeneric(p.object, p.image, K, cv::Mat(), p.rvecs, p.tvecs, false, cv::SOLVEPNP_IPPE);
+  } catch (const cv::Exception&) {
+    p.rvecs.clear();
+    p.tvecs.clear();
+  }
+  return p;
+}
+
 }  // namespace
 
 core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<Isometry3>& prior) {
@@ -398,22 +423,9 @@ core::PoseMeasurement TagTracker::track(const Frame& frame, const std::optional<
   const cv::Mat no_distortion;
   for (const Detection& d : detections) {
     const BundleTag& tag = bundle_.tags[static_cast<std::size_t>(d.bundle_index)];
-    std::vector<cv::Point3d> obj;
-    std::vector<cv::Point2d> img;
-    for (std::size_t k = 0; k < 4; ++k) {
-      const core::Vector3 c = tag.corners_tag()[k];
-      obj.emplace_back(c.x(), c.y(), c.z());
-      img.emplace_back(d.undistorted[k].x(), d.undistorted[k].y());
-    }
-    std::vector<cv::Mat> rvecs;
-    std::vector<cv::Mat> tvecs;
-    try {
-      cv::solvePnPGeneric(obj, img, K, no_distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
-    } catch (const cv::Exception&) {
-      continue;  // a degenerate quad
-    }
-    for (std::size_t s = 0; s < rvecs.size(); ++s) {
-      const Isometry3 T_cam_ee = to_isometry(rvecs[s], tvecs[s]) * tag.T_ee_tag.inverse();
+    const PlanarSolutions solutions = planar_solutions(tag, d, K);
+    for (std::size_t s = 0; s < solutions.rvecs.size(); ++s) {
+      const Isometry3 T_cam_ee = to_isometry(solutions.rvecs[s], solutions.tvecs[s]) * tag.T_ee_tag.inverse();
       cv::Mat rvec;
       cv::Mat tvec;
       to_rvec_tvec(T_cam_ee, rvec, tvec);
@@ -518,27 +530,17 @@ std::vector<core::TagObservation> TagTracker::detect_all(const Frame& frame, dou
     BundleTag tag;
     tag.id = d.id;
     tag.size = d.bundle_index >= 0 ? bundle_.tags[static_cast<std::size_t>(d.bundle_index)].size : tag_size;
-    std::vector<cv::Point3d> obj;
-    std::vector<cv::Point2d> img;
-    for (std::size_t k = 0; k < 4; ++k) {
-      const core::Vector3 c = tag.corners_tag()[k];
-      obj.emplace_back(c.x(), c.y(), c.z());
-      img.emplace_back(d.undistorted[k].x(), d.undistorted[k].y());
-    }
-    std::vector<cv::Mat> rvecs;
-    std::vector<cv::Mat> tvecs;
-    try {
-      cv::solvePnPGeneric(obj, img, K, cv::Mat(), rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
-    } catch (const cv::Exception&) {
-      continue;
+    PlanarSolutions solutions = planar_solutions(tag, d, K);
+    if (solutions.rvecs.empty()) {
+      continue;  // a degenerate quad
     }
     core::TagObservation o;
     o.id = d.id;
     o.corners = d.corners;
     o.reprojection_error_px = 1e9;
-    for (std::size_t i = 0; i < rvecs.size(); ++i) {
-      cv::solvePnPRefineLM(obj, img, K, cv::Mat(), rvecs[i], tvecs[i]);
-      const Isometry3 T = to_isometry(rvecs[i], tvecs[i]);
+    for (std::size_t i = 0; i < solutions.rvecs.size(); ++i) {
+      cv::solvePnPRefineLM(solutions.object, solutions.image, K, cv::Mat(), solutions.rvecs[i], solutions.tvecs[i]);
+      const Isometry3 T = to_isometry(solutions.rvecs[i], solutions.tvecs[i]);
       double sum = 0.0;
       for (std::size_t k = 0; k < 4; ++k) {
         sum += (camera_.project(T * tag.corners_tag()[k]) - d.corners[k]).squaredNorm();
