@@ -42,7 +42,7 @@ exoservo_add_test(control_test
 
 exoservo_add_test(sim_test
   SOURCES sim/camera_rig_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/session_test.cpp
-  LIBS exoservo::sim exoservo_test_support)
+  LIBS exoservo::sim exoservo::report exoservo_test_support)
 
 find_package(nlohmann_json 3 REQUIRED)
 exoservo_add_test(report_test

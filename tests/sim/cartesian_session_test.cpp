@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "exoservo/kinematics/regressor.hpp"
+#include "exoservo/report/metrics.hpp"
 #include "sim_defaults.hpp"
 
 namespace exoservo::sim {
@@ -117,6 +118,31 @@ TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsFromDriftingOverRepetit
               core::rad_to_deg(with_pull), core::rad_to_deg(without_pull));
   EXPECT_LT(with_pull, core::deg_to_rad(1.5));
   EXPECT_GT(without_pull, 2.0 * with_pull);
+}
+
+// Eq. (25) estimates the time-delay error TDE leaves (here mostly the lag of its 5 Hz filter) and
+// cancels it, so the arm tracks better. Issue 5 also expects it to smooth the torque; on this
+// plant it does not: ε̂ integrates s and adds a little of s's noise (docs/results.md, "Recursive
+// estimator", measures it band by band). What is checked is what eq. (25) buys, and that the
+// shipped k4 keeps the price small: here +5 % torque above 10 Hz and +0.6 % chattering, where
+// k4 = 0.05 would cost +13 % and +5.5 % and fail.
+TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostInFastTorque) {
+  const CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s2", CameraMode::kIdeal);
+  const CartesianSessionResult with = run(setup, "adaptive-tde");
+  const CartesianSessionResult without = run(setup, "adaptive-tde-norec");
+  ASSERT_TRUE(with.finished);
+  ASSERT_TRUE(without.finished);
+  report::RunInfo info;
+  info.dt = setup.dt;
+  info.cartesian = true;
+  const report::Metrics a = report::compute_metrics(with.log, info);
+  const report::Metrics b = report::compute_metrics(without.log, info);
+  std::printf("true RMS error %.2f vs %.2f mm; torque above 10 Hz %.3f vs %.3f N·m; chattering %.3f vs %.3f N·m\n",
+              a.cartesian_rms_m * 1e3, b.cartesian_rms_m * 1e3, a.torque_high_frequency_rms_nm,
+              b.torque_high_frequency_rms_nm, a.chattering_nm, b.chattering_nm);
+  EXPECT_LT(a.cartesian_rms_m, 0.9 * b.cartesian_rms_m);
+  EXPECT_LT(a.torque_high_frequency_rms_nm, 1.10 * b.torque_high_frequency_rms_nm);
+  EXPECT_LT(a.chattering_nm, 1.03 * b.chattering_nm);
 }
 
 TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
