@@ -28,6 +28,7 @@ exoservo_add_test(kinematics_test
     kinematics/regressor_test.cpp
     kinematics/robot_file_test.cpp
     kinematics/robot_model_test.cpp
+    kinematics/swivel_angle_test.cpp
   LIBS exoservo::kinematics exoservo_test_support)
 
 exoservo_add_test(adaptive_test

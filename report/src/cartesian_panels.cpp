@@ -26,6 +26,9 @@ std::string summary(const RunInfo& info, const Metrics& m) {
     row("true orientation error, RMS (deg)", num(m.orientation_rms_deg, 2));
     row("true orientation error, max (deg)", num(m.orientation_max_deg, 2));
   }
+  row("elbow swivel angle: start → end, range (deg)", num(m.swivel_start_deg, 1) + " → " + num(m.swivel_end_deg, 1) +
+                                                          ", " + num(m.swivel_min_deg, 1) + " … " +
+                                                          num(m.swivel_max_deg, 1));
   row("RMS of ‖τ‖ (N·m)", num(m.torque_rms_norm_nm, 3));
   row("RMS of ‖τ‖ above 10 Hz (N·m)", num(m.torque_high_frequency_rms_nm, 3));
   row("chattering: RMS of ‖τ_k − τ_k−1‖ (N·m per tick)", num(m.chattering_nm, 4));

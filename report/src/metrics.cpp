@@ -102,6 +102,13 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
     const auto first_measured =
         std::find_if(samples.begin(), samples.end(), [](const core::TickSample& s) { return s.phase != 0; });
     const core::TickSample& start = first_measured != samples.end() ? *first_measured : samples.front();
+    m.swivel_start_deg = start.swivel_rad * kRadToDeg;
+    m.swivel_end_deg = samples.back().swivel_rad * kRadToDeg;
+    m.swivel_min_deg = m.swivel_max_deg = m.swivel_start_deg;
+    for (auto s = first_measured; s != samples.end(); ++s) {
+      m.swivel_min_deg = std::min(m.swivel_min_deg, s->swivel_rad * kRadToDeg);
+      m.swivel_max_deg = std::max(m.swivel_max_deg, s->swivel_rad * kRadToDeg);
+    }
     for (int i = 0; i < 5; ++i) {
       m.gamma_hat_start.push_back(start.gamma_hat[i]);
       m.gamma_hat_final.push_back(samples.back().gamma_hat[i]);
@@ -146,6 +153,10 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   if (info.task == "pose") {
     j["cartesian"]["rms_orientation_error_deg"] = m.orientation_rms_deg;
     j["cartesian"]["max_orientation_error_deg"] = m.orientation_max_deg;
+  }
+  if (info.cartesian) {
+    j["cartesian"]["elbow_swivel_deg"] = {
+        {"start", m.swivel_start_deg}, {"end", m.swivel_end_deg}, {"min", m.swivel_min_deg}, {"max", m.swivel_max_deg}};
   }
   j["torque"] = {
       {"rms_norm_nm", m.torque_rms_norm_nm},
@@ -214,7 +225,7 @@ std::string log_csv(const core::SessionLog& log, int stride) {
   out += ",phase,fusion,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m";
   add_columns("H_hat", "rad_s2");
   add_columns("eps_hat", "rad_s2");
-  out += ",prediction_error_m_s,orientation_error_deg\n";
+  out += ",prediction_error_m_s,orientation_error_deg,swivel_deg\n";
   char buf[32];
   const auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, ",%.9g", v);
@@ -247,6 +258,7 @@ std::string log_csv(const core::SessionLog& log, int stride) {
     }
     put(s.prediction_error);
     put(s.orientation_error_rad * kRadToDeg);
+    put(s.swivel_rad * kRadToDeg);
     out += "\n";
   }
   return out;

@@ -8,6 +8,7 @@
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/regressor.hpp"
+#include "exoservo/kinematics/swivel_angle.hpp"
 #include "exoservo/sim/plant.hpp"
 
 namespace exoservo::sim {
@@ -110,6 +111,7 @@ CartesianSessionResult run_cartesian_session(const CartesianSessionSetup& setup,
     sample.x_true = T_cam_base_true * T_base_ee_true.translation();  // true pose, true camera frame
     sample.orientation_error_rad =
         Eigen::AngleAxisd(T_cam_base_true.linear() * T_base_ee_true.linear() * sample.R_ref.transpose()).angle();
+    sample.swivel_rad = kinematics::swivel_angle(frames, result.true_model.gravity);
     result.log.push(sample);
     result.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     clock.advance();

@@ -91,6 +91,30 @@ TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
   EXPECT_FALSE(nlohmann::json::parse(metrics_json(m, i))["cartesian"].contains("max_orientation_error_deg"));
 }
 
+TEST(Metrics, TheElbowSwivelIsReportedFromTheFirstMeasurementOn) {
+  core::SessionLog log;
+  log.reserve(5);
+  const std::pair<int, double> ticks[] = {{0, 0.5}, {1, 0.1}, {2, -0.05}, {2, 0.2}, {2, 0.12}};  // phase, rad
+  for (const auto& [phase, swivel] : ticks) {
+    core::TickSample s;
+    s.phase = phase;
+    s.swivel_rad = swivel;
+    log.push(s);
+  }
+  RunInfo i = info();
+  i.cartesian = true;
+  i.task = "position";
+  const Metrics m = compute_metrics(log, i);
+  // Before the first measurement (phase 0) the loop waits for the camera: 0.5 rad is not counted.
+  EXPECT_NEAR(m.swivel_start_deg, core::rad_to_deg(0.1), 1e-12);
+  EXPECT_NEAR(m.swivel_end_deg, core::rad_to_deg(0.12), 1e-12);
+  EXPECT_NEAR(m.swivel_min_deg, core::rad_to_deg(-0.05), 1e-12);
+  EXPECT_NEAR(m.swivel_max_deg, core::rad_to_deg(0.2), 1e-12);
+  const nlohmann::json j = nlohmann::json::parse(metrics_json(m, i))["cartesian"]["elbow_swivel_deg"];
+  EXPECT_NEAR(j["max"].get<double>(), core::rad_to_deg(0.2), 1e-12);
+  EXPECT_NEAR(j["start"].get<double>(), core::rad_to_deg(0.1), 1e-12);
+}
+
 TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
   const std::string csv = log_csv(synthetic_log(100), 4);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 25);
@@ -98,8 +122,9 @@ TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
   EXPECT_EQ(header.rfind("t_s,q_ref1_rad", 0), 0u);
   EXPECT_NE(header.find("tau_joint7_nm"), std::string::npos);
   // 9 joint vectors, 3 positions, safety; phase, fusion, γ̂ (5), Ĥ and ε̂ (7 each), prediction
-  // error, orientation error.
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 2);
+  // error, orientation error, swivel angle.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 3);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "swivel_deg");
   EXPECT_NE(header.find("eps_hat7_rad_s2"), std::string::npos);
 }
 

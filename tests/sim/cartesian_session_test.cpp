@@ -96,16 +96,25 @@ TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAs
 }
 
 // The position task leaves four joints free. When the hand is back where it began, after several
-// repetitions, the joints must be too, not wherever the redundancy let them wander.
-double posture_change_over_the_session(const CartesianSessionResult& r) {
+// repetitions, the joints must be too, not wherever the redundancy let them wander, and so must
+// the elbow's swivel angle.
+const core::TickSample& first_move_start(const CartesianSessionResult& r) {
   const auto& samples = r.log.samples();
   const double t_start = r.moves.front().first;
   const auto start =
       std::find_if(samples.begin(), samples.end(), [t_start](const core::TickSample& s) { return s.t >= t_start; });
-  return start == samples.end() ? 0.0 : (samples.back().q_true - start->q_true).cwiseAbs().maxCoeff();
+  return start == samples.end() ? samples.back() : *start;
 }
 
-TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsFromDriftingOverRepetitions) {
+double posture_change_over_the_session(const CartesianSessionResult& r) {
+  return (r.log.samples().back().q_true - first_move_start(r).q_true).cwiseAbs().maxCoeff();
+}
+
+double swivel_change_over_the_session(const CartesianSessionResult& r) {
+  return std::abs(r.log.samples().back().swivel_rad - first_move_start(r).swivel_rad);
+}
+
+TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsAndTheElbowSwivelFromDriftingOverRepetitions) {
   CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
   setup.exercise.repetitions = 6;
   const CartesianSessionResult pulled = run(setup);
@@ -116,8 +125,15 @@ TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsFromDriftingOverRepetit
   const double without_pull = posture_change_over_the_session(free);
   std::printf("largest joint change from the start to the end: %.2f° with the posture pull, %.2f° without\n",
               core::rad_to_deg(with_pull), core::rad_to_deg(without_pull));
+  std::printf("elbow swivel change from the start to the end: %.2f° with the posture pull, %.2f° without\n",
+              core::rad_to_deg(swivel_change_over_the_session(pulled)),
+              core::rad_to_deg(swivel_change_over_the_session(free)));
   EXPECT_LT(with_pull, core::deg_to_rad(1.5));
   EXPECT_GT(without_pull, 2.0 * with_pull);
+  // The swivel angle is the human-meaningful part of that posture: the elbow comes back to where
+  // it hung at the start.
+  EXPECT_LT(swivel_change_over_the_session(pulled), core::deg_to_rad(0.5));
+  EXPECT_GT(swivel_change_over_the_session(free), 3.0 * swivel_change_over_the_session(pulled));
 }
 
 // Eq. (25) estimates the time-delay error TDE leaves (here mostly the lag of its 5 Hz filter) and

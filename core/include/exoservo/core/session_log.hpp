@@ -33,6 +33,7 @@ struct TickSample {
   double prediction_error = 0.0;                                                ///< ‖φ γ̂ − z‖, m/s
   Matrix3 R_ref = Matrix3::Identity();  ///< the hand orientation the task holds (camera frame)
   double orientation_error_rad = 0.0;   ///< angle from R_ref to the true hand orientation
+  double swivel_rad = 0.0;              ///< the true elbow swivel angle (kinematics/swivel_angle.hpp)
 };
 
 class SessionLog {

@@ -76,6 +76,12 @@ struct Metrics {
   double prediction_error_first_move = 0.0;  ///< mean ‖φ γ̂ − z‖ over the first move, m/s
   double prediction_error_last_move = 0.0;   ///< ... over the last move
   long cartesian_ticks = 0;                  ///< ticks the Cartesian figures are computed over
+  /// The true elbow swivel angle (the arm's redundancy) at the first measurement, at the end, and
+  /// its range in between, deg: what the null-space posture pull keeps human-like.
+  double swivel_start_deg = 0.0;
+  double swivel_end_deg = 0.0;
+  double swivel_min_deg = 0.0;
+  double swivel_max_deg = 0.0;
 };
 
 Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info);
