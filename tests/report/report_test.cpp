@@ -70,18 +70,31 @@ TEST(Metrics, JsonHasTheDesignSchema) {
   EXPECT_EQ(j["safety"]["stopped"], false);
 }
 
-TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
+// A Cartesian session's log of n ticks, `fill` setting each one.
+template <typename Fill>
+core::SessionLog cartesian_log(std::size_t n, Fill&& fill) {
   core::SessionLog log;
-  log.reserve(4);
-  for (double angle : {0.0, 0.02, 0.0, 0.02}) {  // rad
+  log.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
     core::TickSample s;
-    s.phase = 2;
-    s.orientation_error_rad = angle;
+    s.phase = 2;  // exercising
+    fill(k, s);
     log.push(s);
   }
+  return log;
+}
+
+RunInfo cartesian_info(const std::string& task) {
   RunInfo i = info();
   i.cartesian = true;
-  i.task = "pose";
+  i.task = task;
+  return i;
+}
+
+TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
+  const core::SessionLog log =
+      cartesian_log(4, [](std::size_t k, core::TickSample& s) { s.orientation_error_rad = k % 2 == 0 ? 0.0 : 0.02; });
+  RunInfo i = cartesian_info("pose");
   const Metrics m = compute_metrics(log, i);
   EXPECT_NEAR(m.orientation_rms_deg, core::rad_to_deg(0.02) / std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(m.orientation_max_deg, core::rad_to_deg(0.02), 1e-12);
@@ -92,20 +105,14 @@ TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
 }
 
 TEST(Metrics, TheElbowSwivelIsReportedFromTheFirstMeasurementOn) {
-  core::SessionLog log;
-  log.reserve(5);
-  const std::pair<int, double> ticks[] = {{0, 0.5}, {1, 0.1}, {2, -0.05}, {2, 0.2}, {2, 0.12}};  // phase, rad
-  for (const auto& [phase, swivel] : ticks) {
-    core::TickSample s;
-    s.phase = phase;
-    s.swivel_rad = swivel;
-    log.push(s);
-  }
-  RunInfo i = info();
-  i.cartesian = true;
-  i.task = "position";
+  const double swivel[] = {0.5, 0.1, -0.05, 0.2, 0.12};  // rad
+  const core::SessionLog log = cartesian_log(5, [&swivel](std::size_t k, core::TickSample& s) {
+    s.phase = k == 0 ? 0 : 2;  // the first tick waits for the camera
+    s.swivel_rad = swivel[k];
+  });
+  const RunInfo i = cartesian_info("position");
   const Metrics m = compute_metrics(log, i);
-  // Before the first measurement (phase 0) the loop waits for the camera: 0.5 rad is not counted.
+  // Before the first measurement there is no task: its 0.5 rad is not counted.
   EXPECT_NEAR(m.swivel_start_deg, core::rad_to_deg(0.1), 1e-12);
   EXPECT_NEAR(m.swivel_end_deg, core::rad_to_deg(0.12), 1e-12);
   EXPECT_NEAR(m.swivel_min_deg, core::rad_to_deg(-0.05), 1e-12);
