@@ -18,6 +18,7 @@ inline constexpr const char* kOther = "#1f77b4";
 inline constexpr const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"};
 
 /// Fixed-point with `decimals` digits, or %g with that many significant digits when decimals < 0.
+/// A value that rounds to zero prints without a sign ("0.0", not "-0.0").
 inline std::string num(double v, int decimals = 3) {
   char buf[40];
   if (decimals >= 0) {
@@ -25,7 +26,9 @@ inline std::string num(double v, int decimals = 3) {
   } else {
     std::snprintf(buf, sizeof buf, "%.*g", -decimals, v);
   }
-  return buf;
+  const std::string text = buf;
+  const bool zero = text.find_first_not_of("-0.") == std::string::npos;
+  return zero && text.front() == '-' ? text.substr(1) : text;
 }
 
 /// f(sample) for every sample that `keep` accepts.
