@@ -164,6 +164,18 @@ TEST(Html, ReportIsSelfContained) {
   EXPECT_EQ(html.find("<script"), std::string::npos);
 }
 
+TEST(Html, AFigureThatRoundsToZeroHasNoSign) {
+  // The swivel starts at −1e−5°, a rounding residue: the summary says 0.0, not −0.0.
+  const core::SessionLog log = cartesian_log(3, [](std::size_t k, core::TickSample& s) {
+    s.t = 0.001 * static_cast<double>(k);
+    s.swivel_rad = k == 0 ? -2e-7 : -0.02;
+  });
+  const RunInfo i = cartesian_info("position");
+  const std::string html = html_report(log, i, compute_metrics(log, i));
+  EXPECT_NE(html.find("<td>0.0 → -1.1, -1.1 … 0.0</td>"), std::string::npos);
+  EXPECT_EQ(html.find("-0.0"), std::string::npos);
+}
+
 TEST(OutputFiles, AnExistingNonEmptyFolderIsRefusedAndLeftAlone) {
   const std::string dir = ::testing::TempDir() + "/out_" + std::to_string(getpid());
   std::filesystem::remove_all(dir);
