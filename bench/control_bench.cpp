@@ -1,4 +1,4 @@
-// The adaptive visual TDE controller's update() with the model evaluation (FK, Jacobian and its
+// The adaptive visual TDE controller's update() and adapt() with the model evaluation (FK, Jacobian and its
 // derivative, pseudo-inverse and its derivative, M0 and the bias, TDE, adaptation): issue 5's goal
 // is a median of at most 10 µs. Read the median of --benchmark_repetitions; beside it, the
 // joint-space SMC of issue 3 (the same machine, the same run) for scale.
@@ -16,30 +16,36 @@ void BM_AdaptiveTdeUpdate(benchmark::State& state, control::CartesianTask task) 
   const control::NominalModel nominal = testing::default_nominal(robot);
   control::CartesianExercise exercise =
       control::load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), robot);
-  exercise.task = task;
   const control::AdaptiveTdeFile file =
       control::load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
   control::AdaptiveTdeController controller(
-      nominal, control::adaptive_tde_config(file, nominal, robot, exercise, core::Isometry3::Identity(), 0.0005));
-  kinematics::Frames frames;
-  kinematics::forward_kinematics(nominal.model, exercise.rest, frames);
-  control::CartesianInput in;
+      nominal, control::adaptive_tde_config(file, nominal, robot, task, exercise.rest, 0.0005));
+  // The tick's work for the law: one evaluation of the estimated model, the law (23, 27) and the
+  // adaptation (22), with a camera anchor that changes at 30 Hz.
+  adaptive::EstimatedKinematics model(nominal.model, core::Isometry3::Identity());
+  model.evaluate(exercise.rest);
+  adaptive::CameraAnchor anchor;
+  anchor.T_cam_tool = model.T_cam_tool();
+  anchor.kinematics = model.anchor_at(exercise.rest);
+  control::ControlInput in;
   in.state.q = exercise.rest;
   in.state.dq = core::Vector7::Constant(0.1);
-  in.T_cam_ee = frames.T_base_tool;
-  in.reference.x = frames.T_base_tool.translation() + core::Vector3(0.01, 0.0, 0.0);
-  in.reference.dx = core::Vector3(0.05, 0.02, 0.0);
-  in.reference.R = frames.T_base_tool.linear();
-  in.camera.valid = true;
-  in.camera.x = frames.T_base_tool.translation();
-  in.camera.q = exercise.rest;
-  controller.reset(exercise.rest, frames.T_base_tool);
+  in.T_cam_tool = model.T_cam_tool();
+  in.cartesian_reference.x = model.T_cam_tool().translation() + core::Vector3(0.01, 0.0, 0.0);
+  in.cartesian_reference.dx = core::Vector3(0.05, 0.02, 0.0);
+  in.cartesian_reference.R = model.T_cam_tool().linear();
+  in.camera.anchor = &anchor;
+  controller.reset(in, model);
   core::Vector7 tau;
+  kinematics::Vector5 gamma = model.gamma();
   long k = 0;
   for (auto _ : state) {
     in.state.q[3] = exercise.rest[3] + 1e-4 * static_cast<double>(k % 100);  // a moving arm
-    in.camera.t_capture = static_cast<double>((k++) / 66) / 30.0;            // a new frame at 30 Hz
-    benchmark::DoNotOptimize(controller.update(in, tau));
+    anchor.t_capture = static_cast<double>((k++) / 66) / 30.0;               // a new frame at 30 Hz
+    model.evaluate(in.state.q);
+    benchmark::DoNotOptimize(controller.update(in, model, tau));
+    controller.adapt(in, model, gamma);
+    model.set_gamma(gamma);
     benchmark::DoNotOptimize(tau);
   }
 }
@@ -49,13 +55,15 @@ BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, pose_6d, control::CartesianTask::kPose);
 void BM_SmcUpdate(benchmark::State& state) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const control::NominalModel nominal = testing::default_nominal(robot);
-  auto controller = control::load_controller(testing::shipped_file("controllers", "smc"), nominal);
+  auto controller = control::load_joint_controller(testing::shipped_file("controllers", "smc"), nominal);
+  adaptive::EstimatedKinematics model(nominal.model, core::Isometry3::Identity());
   control::ControlInput in;
   in.state.q = core::Vector7::Constant(0.4);
-  in.reference.q = core::Vector7::Constant(0.45);
+  in.joint_reference.q = core::Vector7::Constant(0.45);
   core::Vector7 tau;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(controller->update(in, tau));
+    model.evaluate(in.state.q);
+    benchmark::DoNotOptimize(controller->update(in, model, tau));
     benchmark::DoNotOptimize(tau);
   }
 }

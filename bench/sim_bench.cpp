@@ -6,7 +6,7 @@
 
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/exercise.hpp"
-#include "exoservo/control/therapy_tick.hpp"
+#include "exoservo/control/session_tick.hpp"
 #include "exoservo/kinematics/anthropometrics.hpp"
 #include "exoservo/sim/plant.hpp"
 #include "models.hpp"
@@ -25,18 +25,22 @@ void BM_PlantAndController(benchmark::State& state, const char* controller_name)
   const control::NominalModel nominal = testing::default_nominal(robot);
   const control::Exercise exercise =
       control::load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), robot);
-  control::JointTherapyTick tick(
-      control::exercise_trajectory(exercise),
-      control::load_controller(testing::shipped_file("controllers", controller_name), nominal),
-      control::SafetySupervisor(nominal.model, control::SupervisorLimits{}), kDt);
+  const control::TherapyTask task = control::TherapyTask::joint(exercise);
+  control::SessionTick tick(task,
+                            control::load_controller(testing::shipped_file("controllers", controller_name), nominal,
+                                                     task, robot, kDt),
+                            control::SafetySupervisor(nominal.model, control::SupervisorLimits{}),
+                            adaptive::CameraFusion(adaptive::FusionConfig{}),
+                            adaptive::EstimatedKinematics(nominal.model, core::Isometry3::Identity()), {});
   sim::SimulatedExoskeleton plant(sim::make_true_model(robot, subject, plant_config, 1), plant_config, subject, kDt,
                                   exercise.rest, 1);
-  core::TickSample sample;
+  core::MeasurementMailbox mailbox;
+  control::TickRecord record;
   long k = 0;
   for (auto _ : state) {
-    tick(static_cast<double>(k++) * kDt, plant, sample);
+    tick(static_cast<double>(k++) * kDt, plant, mailbox, record);
     plant.advance();
-    benchmark::DoNotOptimize(sample);
+    benchmark::DoNotOptimize(record);
   }
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * kDt, benchmark::Counter::kIsRate);
@@ -51,17 +55,18 @@ BENCHMARK_CAPTURE(BM_PlantAndController, smc, "smc");
 // single tick would not be representative). The figure is the loop's own rate (the session's
 // wall clock around the loop, as `exoservo sim` reports it), without building the plant.
 void BM_CartesianSession(benchmark::State& state, sim::CameraMode mode) {
-  sim::CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", mode);
-  setup.exercise.targets.resize(1);
+  sim::SessionSetup setup = testing::session_setup("reaching", "s1", mode);
+  control::CartesianExercise exercise =
+      control::load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), setup.robot);
+  exercise.targets.resize(1);
+  setup.task = control::TherapyTask::cartesian(exercise);
   double simulated = 0.0;
   double loop_wall = 0.0;
   for (auto _ : state) {
-    testing::CartesianController c = testing::cartesian_controller(setup, "adaptive-tde");
-    const sim::CartesianSessionResult r =
-        sim::run_cartesian_session(setup, std::move(c.controller), c.T_base_cam_nominal);
-    simulated += static_cast<double>(r.log.samples().size()) * setup.dt;
-    loop_wall += r.wall_seconds;
-    benchmark::DoNotOptimize(r.log.samples().back());
+    const sim::SessionResult r = sim::run_session(setup, testing::controller_for(setup, "adaptive-tde"));
+    simulated += static_cast<double>(r.log.size()) * setup.dt;
+    loop_wall += r.loop.wall_seconds;
+    benchmark::DoNotOptimize(r.log.records().back());
   }
   state.counters["sim_s_per_wall_s"] = simulated / loop_wall;
 }

@@ -3,13 +3,15 @@ exoservo_add_module(control
   SOURCES
     src/adaptive_tde_controller.cpp
     src/cartesian_exercise.cpp
-    src/cartesian_tick.cpp
     src/controller_file.cpp
     src/exercise.cpp
     src/joint_controllers.cpp
     src/supervisor.cpp
     src/supervisor_file.cpp
-    src/therapy_tick.cpp
+    src/session_loop.cpp
+    src/session_phase.cpp
+    src/session_tick.cpp
+    src/therapy_task.cpp
     src/trajectory.cpp
   PUBLIC_DEPS exoservo::kinematics exoservo::adaptive
   PRIVATE_DEPS fmt::fmt)

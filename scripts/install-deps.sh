@@ -6,8 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
-  # core / kinematics
-  libeigen3-dev libyaml-cpp-dev
+  # core / kinematics (Boost: header-only lockfree::spsc_queue for the loop's mailbox)
+  libeigen3-dev libyaml-cpp-dev libboost-dev
   # apps
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # vision

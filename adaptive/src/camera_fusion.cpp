@@ -50,16 +50,16 @@ Vector7 CameraFusion::joints_at(double t) const noexcept {
   return best;
 }
 
-bool CameraFusion::measure(double t_now, const core::PoseMeasurement& m) noexcept {
+bool CameraFusion::measure(double t_now, const core::PoseMeasurement& m, const EstimatedKinematics& model) noexcept {
   if (!m.valid() || !m.T_cam_tag.matrix().allFinite() || t_now - m.t_capture > config_.max_age ||
       m.t_capture > t_now + 1e-9 || filled_ == 0) {
     ++rejected_;
     return false;
   }
   has_anchor_ = true;
-  anchor_pose_ = m.T_cam_tag;
-  anchor_q_ = joints_at(m.t_capture);
-  anchor_capture_ = m.t_capture;
+  anchor_.t_capture = m.t_capture;
+  anchor_.T_cam_tool = m.T_cam_tag;
+  anchor_.kinematics = model.anchor_at(joints_at(m.t_capture));
   last_valid_arrival_ = t_now;
   ++used_;
   set_state(t_now, FusionState::kTracking);
@@ -67,7 +67,20 @@ bool CameraFusion::measure(double t_now, const core::PoseMeasurement& m) noexcep
 }
 
 double CameraFusion::staleness(double t) const noexcept {
-  return has_anchor_ ? t - anchor_capture_ : std::numeric_limits<double>::infinity();
+  return has_anchor_ ? t - anchor_.t_capture : std::numeric_limits<double>::infinity();
+}
+
+Isometry3 CameraFusion::estimate(double t, const EstimatedKinematics& model) noexcept {
+  update_state(t);
+  const Isometry3& predicted_now = model.T_cam_tool();
+  if (!has_anchor_) {
+    return predicted_now;
+  }
+  const Isometry3 predicted_anchor = model.pose_at_anchor(anchor_.kinematics);
+  Isometry3 T = Isometry3::Identity();
+  T.translation() = anchor_.T_cam_tool.translation() + (predicted_now.translation() - predicted_anchor.translation());
+  T.linear() = anchor_.T_cam_tool.linear() * predicted_anchor.linear().transpose() * predicted_now.linear();
+  return T;
 }
 
 void CameraFusion::update_state(double t) noexcept {

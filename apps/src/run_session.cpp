@@ -16,8 +16,7 @@
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
-#include "exoservo/sim/cartesian_session.hpp"
-#include "exoservo/sim/simulation.hpp"
+#include "exoservo/sim/session.hpp"
 #include "progress_bar.hpp"
 #include "session_config.hpp"
 
@@ -38,140 +37,21 @@ std::string fresh_run_dir(const std::string& parent) {
 
 namespace {
 
-// What both kinds of session share once they have run: the info, the metrics, the three files.
-void finish(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
-            const core::SessionLog& log, RunOutcome& out) {
-  report::RunInfo& info = out.info;
-  info.seed = request.seed;
-  info.dt = config.dt;
-  for (const auto& joint : robot.joints) {
-    info.joint_names.push_back(joint.name);
-  }
-  out.metrics = report::compute_metrics(log, info);
-  out.moving_error_deg.resize(info.moving_joints.size());
-  for (const core::TickSample& sample : log.samples()) {
-    out.t.push_back(sample.t);
-    for (std::size_t i = 0; i < info.moving_joints.size(); ++i) {
-      const int j = info.moving_joints[i];
-      out.moving_error_deg[i].push_back(core::rad_to_deg(sample.q_ref[j] - sample.q_true[j]));
-    }
-    const bool no_reference = info.cartesian && sample.phase == 0;  // still waiting for the camera
-    out.cartesian_error_mm.push_back(no_reference ? std::numeric_limits<double>::quiet_NaN()
-                                                  : 1000.0 * (sample.x_ref - sample.x_true).norm());
-  }
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
-  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
-  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(log, info, out.metrics));
-  report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, info));
-}
-
-void record_camera(const std::array<int, 7>& counts, int frames, int detections, const std::vector<double>& latency,
-                   report::RunInfo& info) {
-  info.camera_frames = frames;
-  info.camera_detections = detections;
-  info.camera_latency_ms = latency;
-  for (std::size_t i = 0; i < counts.size(); ++i) {
-    if (counts[i] > 0) {
-      info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)), counts[i]);
+void record_camera(const sim::SessionResult& result, report::RunInfo& info) {
+  info.camera_frames = result.camera_frames;
+  info.camera_detections = result.camera_detections;
+  info.camera_latency_ms = result.camera_latency_ms;
+  for (std::size_t i = 0; i < result.camera_status_counts.size(); ++i) {
+    if (result.camera_status_counts[i] > 0) {
+      info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)),
+                                        result.camera_status_counts[i]);
     }
   }
 }
 
-RunOutcome run_joint(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
-                     const control::NominalModel& nominal, const std::string& exercise_path,
-                     const std::string& controller_path) {
-  sim::SessionSetup setup;
-  setup.robot = robot;
-  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
-  setup.exercise = control::load_exercise(exercise_path, robot);
-  setup.plant = config.plant;
-  setup.supervisor = config.supervisor;
-  setup.nominal_model = nominal.model;
-  setup.seed = request.seed;
-  setup.dt = config.dt;
-  setup.settle_time = config.settle_s;
-  setup.camera = config.camera;
-  setup.T_base_cam_nominal = config.T_base_cam_nominal;
-  auto controller = control::load_controller(controller_path, nominal);
-  const std::string controller_name = controller->name();
-  report::prepare_output_dir(request.out_dir);
-
-  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, controller_name, setup.subject.name),
-                  request.show_progress);
-  const sim::SessionResult result =
-      sim::run_joint_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
-  bar.finish();
-
-  RunOutcome out;
-  out.out_dir = request.out_dir;
-  report::RunInfo& info = out.info;
-  info.controller = controller_name;
-  info.exercise = setup.exercise.name;
-  info.subject = setup.subject.name;
-  info.moving_joints = control::moving_joints(setup.exercise);
-  info.stopped = result.stopped;
-  for (const control::SafetyEvent& e : result.events) {
-    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
-  }
-  info.tick_us = result.tick_us;
-  info.wall_seconds = result.wall_seconds;
-  record_camera(result.camera_status_counts, result.camera_frames, result.camera_detections, result.camera_latency_ms,
-                info);
-  info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
-  finish(request, config, robot, result.log, out);
-  return out;
-}
-
-RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config, const kinematics::RobotModel& robot,
-                         const control::NominalModel& nominal, const std::string& exercise_path,
-                         const std::string& controller_path) {
-  sim::CartesianSessionSetup setup;
-  setup.robot = robot;
-  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
-  setup.exercise = control::load_cartesian_exercise(exercise_path, robot);
-  setup.plant = config.plant;
-  setup.uncertainty = config.uncertainty;
-  setup.supervisor = config.supervisor;
-  setup.nominal_model = nominal.model;
-  setup.camera = config.camera;
-  if (setup.camera.mode == sim::CameraMode::kOff) {
-    throw InputError("a Cartesian exercise needs the camera: --camera sim or ideal");
-  }
-  setup.fusion = config.fusion;
-  setup.tick.settle_time = config.cartesian_settle_s;
-  setup.seed = request.seed;
-  setup.dt = config.dt;
-  const control::AdaptiveTdeFile file = control::load_adaptive_tde_file(controller_path);
-  const core::Isometry3 T_base_cam_nominal =
-      sim::miscalibrate(setup.camera.T_base_cam, config.uncertainty, request.seed);
-  const control::AdaptiveTdeConfig controller_config =
-      control::adaptive_tde_config(file, nominal, robot, setup.exercise, T_base_cam_nominal.inverse(), config.dt);
-  auto controller = std::make_unique<control::AdaptiveTdeController>(nominal, controller_config);
-  report::prepare_output_dir(request.out_dir);
-
-  ProgressBar bar(fmt::format("{} · {} · {}", setup.exercise.name, file.name, setup.subject.name),
-                  request.show_progress);
-  const sim::CartesianSessionResult result =
-      sim::run_cartesian_session(setup, std::move(controller), T_base_cam_nominal, [&bar](double f) { bar.update(f); });
-  bar.finish();
-
-  RunOutcome out;
-  out.out_dir = request.out_dir;
-  report::RunInfo& info = out.info;
-  info.controller = file.name;
-  info.exercise = setup.exercise.name;
-  info.subject = setup.subject.name;
-  info.cartesian = true;
-  info.task = setup.exercise.task == control::CartesianTask::kPosition ? "position" : "pose";
-  info.moves = result.moves;
-  const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
-  info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
-  info.camera_scale = config.uncertainty.camera_scale;
-  info.stopped = result.stopped || result.camera_lost;
-  for (const control::SafetyEvent& e : result.events) {
-    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
-  }
-  std::vector<std::pair<double, std::string>> notes;  // in time order
+// The fusion's changes of state and the path's start, in time order, as the report's notes.
+std::vector<std::string> session_notes(const sim::SessionResult& result) {
+  std::vector<std::pair<double, std::string>> notes;
   for (const adaptive::FusionEvent& e : result.fusion_events) {
     notes.emplace_back(
         e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
@@ -180,19 +60,77 @@ RunOutcome run_cartesian(const RunRequest& request, const SessionConfig& config,
     notes.emplace_back(result.exercise_start, fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
   }
   std::stable_sort(notes.begin(), notes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> out;
   for (auto& [t, text] : notes) {
-    info.notes.push_back(std::move(text));
+    out.push_back(std::move(text));
   }
   if (!result.finished) {
-    info.notes.push_back(result.camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
+    out.push_back(result.camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
   }
-  info.tick_us = result.tick_us;
-  info.wall_seconds = result.wall_seconds;
-  record_camera(result.camera_status_counts, result.camera_frames, result.camera_detections, result.camera_latency_ms,
-                info);
-  info.measured_source = "camera (fused with the encoders)";
-  finish(request, config, robot, result.log, out);
   return out;
+}
+
+// What the run tells the report: names, the task, the events, the timing, the camera.
+report::RunInfo run_info(const RunRequest& request, const SessionConfig& config, const sim::SessionSetup& setup,
+                         const std::string& controller_name, const sim::SessionResult& result) {
+  report::RunInfo info;
+  info.controller = controller_name;
+  info.exercise = setup.task.name();
+  info.subject = setup.subject.name;
+  info.seed = request.seed;
+  info.dt = config.dt;
+  for (const auto& joint : setup.robot.joints) {
+    info.joint_names.push_back(joint.name);
+  }
+  info.stopped = result.stopped || result.camera_lost;
+  for (const control::SafetyEvent& e : result.events) {
+    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+  }
+  info.tick_us = result.loop.tick_us;
+  info.wall_seconds = result.loop.wall_seconds;
+  record_camera(result, info);
+  if (!setup.task.is_cartesian()) {
+    info.moving_joints = setup.task.moving_joints();
+    info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
+    return info;
+  }
+  info.cartesian = true;
+  info.task = setup.task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
+  info.moves = result.moves;
+  const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
+  info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
+  info.camera_scale = setup.uncertainty.camera_scale;
+  info.notes = session_notes(result);
+  info.measured_source = "camera (fused with the encoders)";
+  return info;
+}
+
+// The session a request describes, every file read and checked.
+sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& config,
+                                const kinematics::RobotModel& robot, const control::NominalModel& nominal,
+                                const std::string& exercise_path) {
+  sim::SessionSetup setup;
+  setup.robot = robot;
+  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
+  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
+  setup.task = cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
+                         : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  setup.plant = config.plant;
+  // The arm's and camera's uncertainty is what seed 001's adaptation handles: drawn for Cartesian
+  // exercises; joint-space therapy (seed 000) runs the arm and camera as the files give them.
+  setup.uncertainty = cartesian ? config.uncertainty : sim::KinematicUncertainty::none();
+  setup.supervisor = config.supervisor;
+  setup.nominal_model = nominal.model;
+  setup.camera = config.camera;
+  if (cartesian && setup.camera.mode == sim::CameraMode::kOff) {
+    throw InputError("a Cartesian exercise needs the camera: --camera sim or ideal");
+  }
+  setup.fusion = config.fusion;
+  setup.tick.settle_time = config.cartesian_settle_s;
+  setup.seed = request.seed;
+  setup.dt = config.dt;
+  setup.settle_time = config.settle_s;
+  return setup;
 }
 
 }  // namespace
@@ -207,16 +145,39 @@ RunOutcome run_session(const RunRequest& request) {
   }
   const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
-  const std::string controller_path = resolve_config_file("controllers", request.controller);
-  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
-  if (cartesian != control::is_cartesian_controller(controller_path)) {
-    throw InputError("controller '" + request.controller + "' is a " + (cartesian ? "joint-space" : "Cartesian") +
-                     " law and exercise '" + request.exercise + "' is a " + (cartesian ? "Cartesian" : "joint-space") +
-                     " exercise: use " + (cartesian ? "adaptive-tde or adaptive-tde-norec" : "pid, ctc or smc"));
-  }
-  RunOutcome out = cartesian ? run_cartesian(request, config, robot, nominal, exercise_path, controller_path)
-                             : run_joint(request, config, robot, nominal, exercise_path, controller_path);
+  const sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
+  std::unique_ptr<control::Controller> controller = control::load_controller(
+      resolve_config_file("controllers", request.controller), nominal, setup.task, robot, config.dt);
+  const std::string controller_name = controller->name();
+  report::prepare_output_dir(request.out_dir);
+
+  ProgressBar bar(fmt::format("{} · {} · {}", setup.task.name(), controller_name, setup.subject.name),
+                  request.show_progress);
+  const sim::SessionResult result =
+      sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
+  bar.finish();
+
+  RunOutcome out;
   out.request = request;
+  out.out_dir = request.out_dir;
+  out.info = run_info(request, config, setup, controller_name, result);
+  const report::SessionView log(result.log.records(), result.truth);
+  out.metrics = report::compute_metrics(log, out.info);
+  out.moving_error_deg.resize(out.info.moving_joints.size());
+  for (const report::Row s : log) {
+    out.t.push_back(s.rec.t);
+    for (std::size_t i = 0; i < out.info.moving_joints.size(); ++i) {
+      const int j = out.info.moving_joints[i];
+      out.moving_error_deg[i].push_back(core::rad_to_deg(s.rec.q_ref[j] - s.truth.q[j]));
+    }
+    const bool no_reference = out.info.cartesian && s.rec.phase == control::SessionPhase::kAcquiring;
+    out.cartesian_error_mm.push_back(no_reference ? std::numeric_limits<double>::quiet_NaN()
+                                                  : 1000.0 * (s.truth.x_ref - s.truth.x).norm());
+  }
+  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
+  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(log, out.info, out.metrics));
+  report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, out.info));
   return out;
 }
 

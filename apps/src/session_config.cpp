@@ -94,7 +94,6 @@ SessionConfig load_session_config(const std::string& path) {
   c.nominal = parse_nominal(root.at("nominal"));
   c.supervisor = control::parse_supervisor_limits(root.at("supervisor"));
   c.camera = parse_camera(root.at("camera"));
-  c.T_base_cam_nominal = c.camera.T_base_cam;  // joint sessions: the calibration is exact
   c.uncertainty = sim::parse_uncertainty(root.at("uncertainty"));
   const ConfigNode fusion = root.at("fusion");
   fusion.allow_only({"max_age_s", "loss_timeout_s", "encoder_only_s"});

@@ -8,7 +8,7 @@
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/sim/camera_rig.hpp"
-#include "exoservo/sim/cartesian_session.hpp"
+#include "exoservo/sim/uncertainty.hpp"
 #include "exoservo/sim/plant_config.hpp"
 
 namespace exoservo::apps {
@@ -31,8 +31,7 @@ struct SessionConfig {
   sim::PlantConfig plant;
   NominalSpec nominal;
   control::SupervisorLimits supervisor;
-  sim::CameraRigConfig camera;  ///< the true placement; the loop's calibration is camera_nominal
-  core::Isometry3 T_base_cam_nominal = core::Isometry3::Identity();
+  sim::CameraRigConfig camera;  ///< the true placement (the loop's calibration is drawn from `uncertainty`)
   sim::KinematicUncertainty uncertainty;
   adaptive::FusionConfig fusion;
   double cartesian_settle_s = 1.0;

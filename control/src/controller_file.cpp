@@ -19,7 +19,7 @@ constexpr double kMaxGain = 1e6;
 
 }  // namespace
 
-std::unique_ptr<JointController> parse_controller(const ConfigNode& root, const NominalModel& nominal) {
+std::unique_ptr<JointController> parse_joint_controller(const ConfigNode& root, const NominalModel& nominal) {
   root.allow_only({"controller", "description", "source", "gains"});
   const ConfigNode kind = root.at("controller");
   const std::string law = kind.as_string();
@@ -102,18 +102,33 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   return file;
 }
 
-std::unique_ptr<JointController> load_controller(const std::string& path, const NominalModel& nominal) {
-  return parse_controller(ConfigNode::load_file(path), nominal);
+std::unique_ptr<JointController> load_joint_controller(const std::string& path, const NominalModel& nominal) {
+  return parse_joint_controller(ConfigNode::load_file(path), nominal);
+}
+
+std::unique_ptr<Controller> load_controller(const std::string& path, const NominalModel& nominal,
+                                            const TherapyTask& task, const kinematics::RobotModel& robot, double dt) {
+  const bool cartesian = is_cartesian_controller(path);
+  if (cartesian != task.is_cartesian()) {
+    throw InputError("controller '" + path + "' is a " + (cartesian ? "Cartesian" : "joint-space") +
+                     " law and exercise '" + task.name() + "' is a " + (cartesian ? "joint-space" : "Cartesian") +
+                     " exercise: use " + (cartesian ? "pid, ctc or smc" : "adaptive-tde or adaptive-tde-norec"));
+  }
+  if (!cartesian) {
+    return load_joint_controller(path, nominal);
+  }
+  const AdaptiveTdeFile file = load_adaptive_tde_file(path);
+  return std::make_unique<AdaptiveTdeController>(
+      nominal, adaptive_tde_config(file, nominal, robot, task.cartesian_task(), task.rest(), dt));
 }
 
 AdaptiveTdeConfig adaptive_tde_config(const AdaptiveTdeFile& file, const NominalModel& nominal,
-                                      const kinematics::RobotModel& robot, const CartesianExercise& exercise,
-                                      const Isometry3& T_cam_base, double dt) {
+                                      const kinematics::RobotModel& robot, CartesianTask task,
+                                      const Vector7& q_posture, double dt) {
   AdaptiveTdeConfig c;
   c.name = file.name;
   c.gains = file.gains;
-  c.task = exercise.task;
-  c.T_cam_base = T_cam_base;
+  c.task = task;
   const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
   c.gamma_lower = gamma0;
   c.gamma_upper = gamma0;
@@ -125,7 +140,7 @@ AdaptiveTdeConfig adaptive_tde_config(const AdaptiveTdeFile& file, const Nominal
     c.gamma_lower[i] -= file.tool_bound_m;
     c.gamma_upper[i] += file.tool_bound_m;
   }
-  c.q_posture = exercise.rest;
+  c.q_posture = q_posture;
   for (int j = 0; j < core::kDof; ++j) {
     c.armature[j] = robot.joints[static_cast<std::size_t>(j)].armature;
   }

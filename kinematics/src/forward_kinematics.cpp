@@ -32,6 +32,20 @@ void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frame
   frames.T_base_tool.translation() = o + R * model.T_link7_tool.translation();
 }
 
+Vector3 tool_position(const RobotModel& model, const Frames& frames) noexcept {
+  Vector3 o = Vector3::Zero();
+  Matrix3 R = Matrix3::Identity();
+  for (int i = 0; i < kDof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const DhRow& dh = model.joints[k].dh;
+    const double ca = std::cos(dh.alpha);
+    const double sa = std::sin(dh.alpha);
+    o += R * Vector3(dh.a, -sa * dh.d, ca * dh.d);
+    R = frames.R_base[k];
+  }
+  return o + R * model.T_link7_tool.translation();
+}
+
 Isometry3 frame_pose(const Frames& frames, int link) noexcept {
   Isometry3 T = Isometry3::Identity();
   if (link >= 1 && link <= kDof) {

@@ -10,7 +10,7 @@ namespace exoservo::report::html {
 namespace {
 
 // From the first camera measurement on: before it there is no reference (phase 0: acquiring).
-bool measured(const core::TickSample& s) { return s.phase != 0; }
+bool measured(const Row s) { return s.rec.phase != control::SessionPhase::kAcquiring; }
 
 const std::array<const char*, 5> kGammaNames = {"d_e (upper arm)", "d_w (forearm)", "tool x", "tool y", "tool z"};
 
@@ -60,14 +60,14 @@ std::string summary(const RunInfo& info, const Metrics& m) {
   return html;
 }
 
-std::string path_projections(const core::SessionLog& log) {
+std::string path_projections(const SessionView& log) {
   static const char* const kAxis[] = {"x (mm)", "y (mm)", "z (mm)"};
   const std::array<std::array<int, 2>, 3> planes = {{{0, 1}, {0, 2}, {1, 2}}};
   std::string html = "<h2>Hand path, camera frame (Fig. 4A)</h2>\n<div class=\"panels\">\n";
   for (const auto& [a, b] : planes) {
     const auto coord = [&log](int axis, bool reference) {
       return column_if(
-          log, [axis, reference](const core::TickSample& s) { return (reference ? s.x_ref : s.x_true)[axis] * 1000; },
+          log, [axis, reference](const Row s) { return (reference ? s.truth.x_ref : s.truth.x)[axis] * 1000; },
           measured);
     };
     PlotOptions o{std::string(kAxis[a]).substr(0, 1) + "–" + std::string(kAxis[b]).substr(0, 1) + " projection",
@@ -82,14 +82,14 @@ std::string path_projections(const core::SessionLog& log) {
   return html + "</div>\n";
 }
 
-std::string error_panels(const core::SessionLog& log, const RunInfo& info) {
+std::string error_panels(const SessionView& log, const RunInfo& info) {
   const std::vector<double> t = column_if(
-      log, [](const core::TickSample& s) { return s.t; }, measured);
+      log, [](const Row s) { return s.rec.t; }, measured);
   std::vector<Series> axes;
   for (int i = 0; i < 3; ++i) {
     axes.push_back({std::string(1, static_cast<char>('x' + i)), t,
                     column_if(
-                        log, [i](const core::TickSample& s) { return (s.x_true[i] - s.x_ref[i]) * 1000; }, measured),
+                        log, [i](const Row s) { return (s.truth.x[i] - s.truth.x_ref[i]) * 1000; }, measured),
                     kPalette[i], false});
   }
   std::string html = "<h2>Cartesian error (Fig. 4B)</h2>\n<div class=\"panels\">\n";
@@ -97,18 +97,18 @@ std::string error_panels(const core::SessionLog& log, const RunInfo& info) {
   html +=
       line_plot({{"true", t,
                   column_if(
-                      log, [](const core::TickSample& s) { return (s.x_true - s.x_ref).norm() * 1000; }, measured),
+                      log, [](const Row s) { return (s.truth.x - s.truth.x_ref).norm() * 1000; }, measured),
                   kActual, false},
                  {"as measured", t,
                   column_if(
-                      log, [](const core::TickSample& s) { return (s.x_measured - s.x_ref).norm() * 1000; }, measured),
+                      log, [](const Row s) { return (s.rec.x_measured - s.rec.x_ref).norm() * 1000; }, measured),
                   kOther, true}},
                 {"Error norm", "t (s)", "mm"});
   if (info.task == "pose") {
     html += line_plot(
         {{"true", t,
           column_if(
-              log, [](const core::TickSample& s) { return s.orientation_error_rad * 180.0 / core::kPi; }, measured),
+              log, [](const Row s) { return s.truth.orientation_error_rad * 180.0 / core::kPi; }, measured),
           kActual, false}},
         {"Orientation error: angle from the held orientation", "t (s)", "deg"});
   }
@@ -117,13 +117,13 @@ std::string error_panels(const core::SessionLog& log, const RunInfo& info) {
 
 // One panel of a 7-vector over time, one line per joint.
 template <typename F>
-std::string joint_panel(const core::SessionLog& log, const std::vector<double>& t, F&& get, const std::string& title,
+std::string joint_panel(const SessionView& log, const std::vector<double>& t, F&& get, const std::string& title,
                         const std::string& unit) {
   std::vector<Series> series;
   for (int j = 0; j < core::kDof; ++j) {
     series.push_back({"joint " + std::to_string(j + 1), t,
                       column_if(
-                          log, [j, &get](const core::TickSample& s) { return get(s)[j]; }, measured),
+                          log, [j, &get](const Row s) { return get(s)[j]; }, measured),
                       kPalette[j], false});
   }
   PlotOptions o{title, "t (s)", unit};
@@ -132,12 +132,12 @@ std::string joint_panel(const core::SessionLog& log, const std::vector<double>& 
   return line_plot(series, o);
 }
 
-std::string gamma_panel(const core::SessionLog& log, const std::vector<double>& t, const RunInfo& info) {
+std::string gamma_panel(const SessionView& log, const std::vector<double>& t, const RunInfo& info) {
   std::string html;
   for (int i = 0; i < 5; ++i) {
     std::vector<Series> series{{"γ̂", t,
                                 column_if(
-                                    log, [i](const core::TickSample& s) { return s.gamma_hat[i] * 1000; }, measured),
+                                    log, [i](const Row s) { return s.rec.gamma_hat[i] * 1000; }, measured),
                                 kOther, false}};
     if (info.gamma_true.size() == 5) {
       series.push_back(
@@ -157,10 +157,10 @@ std::string gamma_panel(const core::SessionLog& log, const std::vector<double>& 
 
 }  // namespace
 
-std::string cartesian_sections(const core::SessionLog& log, const RunInfo& info, const Metrics& m) {
+std::string cartesian_sections(const SessionView& log, const RunInfo& info, const Metrics& m) {
   std::string html = summary(info, m);
   const std::vector<double> t = column_if(
-      log, [](const core::TickSample& s) { return s.t; }, measured);
+      log, [](const Row s) { return s.rec.t; }, measured);
   if (t.empty()) {
     return html + "<p class=\"stop\">The camera never measured the hand: nothing to plot.</p>\n";
   }
@@ -168,16 +168,16 @@ std::string cartesian_sections(const core::SessionLog& log, const RunInfo& info,
   html += error_panels(log, info);
   html += "<h2>Joint torques (Fig. 5)</h2>\n<div class=\"panels\">\n";
   html += joint_panel(
-      log, t, [](const core::TickSample& s) -> const core::Vector7& { return s.tau_sent; }, "Sent torque", "N·m");
+      log, t, [](const Row s) -> const core::Vector7& { return s.rec.tau_sent; }, "Sent torque", "N·m");
   html += "</div>\n<h2>Estimated kinematic parameters &gamma;&#770; (Fig. 6)</h2>\n<div class=\"panels\">\n";
   html += gamma_panel(log, t, info);
   html +=
       "</div>\n<h2>Time delay estimate &#292; and recursive estimate &epsilon;&#770; (Fig. 7)</h2>\n"
       "<div class=\"panels\">\n";
   html += joint_panel(
-      log, t, [](const core::TickSample& s) -> const core::Vector7& { return s.H_hat; }, "Ĥ (eq. 24)", "rad/s²");
+      log, t, [](const Row s) -> const core::Vector7& { return s.rec.H_hat; }, "Ĥ (eq. 24)", "rad/s²");
   html += joint_panel(
-      log, t, [](const core::TickSample& s) -> const core::Vector7& { return s.eps_hat; }, "ε̂ (eq. 25)", "rad/s²");
+      log, t, [](const Row s) -> const core::Vector7& { return s.rec.eps_hat; }, "ε̂ (eq. 25)", "rad/s²");
   return html + "</div>\n";
 }
 

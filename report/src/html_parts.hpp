@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "exoservo/core/session_log.hpp"
 #include "exoservo/report/metrics.hpp"
 
 namespace exoservo::report::html {
@@ -33,10 +32,10 @@ inline std::string num(double v, int decimals = 3) {
 
 /// f(sample) for every sample that `keep` accepts.
 template <typename F, typename K>
-std::vector<double> column_if(const core::SessionLog& log, F&& f, K&& keep) {
+std::vector<double> column_if(const SessionView& log, F&& f, K&& keep) {
   std::vector<double> out;
-  out.reserve(log.samples().size());
-  for (const core::TickSample& s : log.samples()) {
+  out.reserve(log.size());
+  for (const Row s : log) {
     if (keep(s)) {
       out.push_back(f(s));
     }
@@ -45,11 +44,11 @@ std::vector<double> column_if(const core::SessionLog& log, F&& f, K&& keep) {
 }
 
 template <typename F>
-std::vector<double> column(const core::SessionLog& log, F&& f) {
-  return column_if(log, std::forward<F>(f), [](const core::TickSample&) { return true; });
+std::vector<double> column(const SessionView& log, F&& f) {
+  return column_if(log, std::forward<F>(f), [](const Row) { return true; });
 }
 
 /// The panels of Brahmi et al. Figs. 4–7 for a Cartesian session, with their summary table.
-std::string cartesian_sections(const core::SessionLog& log, const RunInfo& info, const Metrics& m);
+std::string cartesian_sections(const SessionView& log, const RunInfo& info, const Metrics& m);
 
 }  // namespace exoservo::report::html

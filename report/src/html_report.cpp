@@ -55,7 +55,7 @@ std::string safety_events(const RunInfo& info) {
 }
 
 // Rahman et al. Figs. 5–11 for each moving joint, and the tool's Cartesian error.
-std::string joint_sections(const core::SessionLog& log, const RunInfo& info, const Metrics& m,
+std::string joint_sections(const SessionView& log, const RunInfo& info, const Metrics& m,
                            const std::vector<double>& t) {
   std::string html =
       "<h2>Summary</h2>\n<table><tr><th>joint</th><th>name</th><th>RMS error (deg)</th>"
@@ -75,32 +75,32 @@ std::string joint_sections(const core::SessionLog& log, const RunInfo& info, con
     const std::string name =
         "joint " + std::to_string(j + 1) + " (" + info.joint_names.at(static_cast<std::size_t>(j)) + ")";
     html += "<h2>" + html_escape(name) + "</h2>\n<div class=\"panels\">\n";
-    html += line_plot({{"reference", t, column(log, [j](const core::TickSample& s) { return s.q_ref[j] * kRadToDeg; }),
+    html += line_plot({{"reference", t, column(log, [j](const Row s) { return s.rec.q_ref[j] * kRadToDeg; }),
                         kReference, true},
-                       {"actual", t, column(log, [j](const core::TickSample& s) { return s.q_true[j] * kRadToDeg; }),
+                       {"actual", t, column(log, [j](const Row s) { return s.truth.q[j] * kRadToDeg; }),
                         kActual, false}},
                       {"Position", "t (s)", "deg"});
     html += line_plot({{"reference − actual", t,
-                        column(log, [j](const core::TickSample& s) { return (s.q_ref[j] - s.q_true[j]) * kRadToDeg; }),
+                        column(log, [j](const Row s) { return (s.rec.q_ref[j] - s.truth.q[j]) * kRadToDeg; }),
                         kOther, false}},
                       {"Tracking error", "t (s)", "deg"});
     html += line_plot(
-        {{"reference", t, column(log, [j](const core::TickSample& s) { return s.dq_ref[j] * kRadToDeg; }), kReference,
+        {{"reference", t, column(log, [j](const Row s) { return s.rec.dq_ref[j] * kRadToDeg; }), kReference,
           true},
-         {"measured", t, column(log, [j](const core::TickSample& s) { return s.dq[j] * kRadToDeg; }), kOther, false},
-         {"actual", t, column(log, [j](const core::TickSample& s) { return s.dq_true[j] * kRadToDeg; }), kActual,
+         {"measured", t, column(log, [j](const Row s) { return s.rec.dq[j] * kRadToDeg; }), kOther, false},
+         {"actual", t, column(log, [j](const Row s) { return s.truth.dq[j] * kRadToDeg; }), kActual,
           false}},
         {"Velocity", "t (s)", "deg/s"});
     html += line_plot(
-        {{"sent", t, column(log, [j](const core::TickSample& s) { return s.tau_sent[j]; }), kOther, false},
-         {"at the joint", t, column(log, [j](const core::TickSample& s) { return s.tau_joint[j]; }), kActual, false}},
+        {{"sent", t, column(log, [j](const Row s) { return s.rec.tau_sent[j]; }), kOther, false},
+         {"at the joint", t, column(log, [j](const Row s) { return s.truth.tau_joint[j]; }), kActual, false}},
         {"Torque", "t (s)", "N·m"});
     html += "</div>\n";
   }
   html += "<h2>Tool position</h2>\n<div class=\"panels\">\n";
   html += line_plot(
       {{"‖x_ref − x_true‖", t,
-        column(log, [](const core::TickSample& s) { return (s.x_ref - s.x_true).norm() * 1000.0; }), kOther, false}},
+        column(log, [](const Row s) { return (s.truth.x_ref - s.truth.x).norm() * 1000.0; }), kOther, false}},
       {"Cartesian error of the tool", "t (s)", "mm"});
   html += "</div>\n";
   return html;
@@ -108,8 +108,8 @@ std::string joint_sections(const core::SessionLog& log, const RunInfo& info, con
 
 }  // namespace
 
-std::string html_report(const core::SessionLog& log, const RunInfo& info, const Metrics& m) {
-  const std::vector<double> t = column(log, [](const core::TickSample& s) { return s.t; });
+std::string html_report(const SessionView& log, const RunInfo& info, const Metrics& m) {
+  const std::vector<double> t = column(log, [](const Row s) { return s.rec.t; });
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>exoservo: " +
                      html_escape(info.exercise + " / " + info.controller + " / " + info.subject) +
                      "</title>\n<style>body{font-family:sans-serif;margin:24px;max-width:1600px}"

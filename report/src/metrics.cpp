@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "exoservo/core/error.hpp"
+
 namespace exoservo::report {
 namespace {
 
@@ -21,6 +23,14 @@ nlohmann::json seven(const core::Vector7& v) {
 
 }  // namespace
 
+SessionView::SessionView(const std::vector<control::TickRecord>& records, const std::vector<core::TruthSample>& truth)
+    : records_(records), truth_(truth) {
+  if (records.size() != truth.size()) {
+    throw InputError("report: " + std::to_string(records.size()) + " tick records but " +
+                     std::to_string(truth.size()) + " truth samples");
+  }
+}
+
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) {
     return 0.0;
@@ -31,14 +41,14 @@ double percentile(std::vector<double> values, double p) {
   return values[index];
 }
 
-Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
+Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
   Metrics m;
-  const auto& samples = log.samples();
+  const auto& samples = log;
   m.ticks = static_cast<long>(samples.size());
   if (samples.empty()) {
     return m;
   }
-  m.duration_s = samples.back().t - samples.front().t + info.dt;
+  m.duration_s = samples.back().rec.t - samples.front().rec.t + info.dt;
   core::Vector7 sum_sq = core::Vector7::Zero();
   double cart_sq = 0.0;
   double cart_meas_sq = 0.0;
@@ -50,29 +60,29 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
   core::Vector7 tau_low = core::Vector7::Zero();
   long counted = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
-    const core::TickSample& s = samples[k];
-    if (info.cartesian && s.phase == 0) {
+    const Row s = samples[k];
+    if (info.cartesian && s.rec.phase == control::SessionPhase::kAcquiring) {
       continue;  // waiting for the camera: no reference yet
     }
     ++counted;
-    const core::Vector7 e = s.q_ref - s.q_true;  // DESIGN.md: reference minus actual
+    const core::Vector7 e = s.rec.q_ref - s.truth.q;  // DESIGN.md: reference minus actual
     sum_sq += e.cwiseAbs2();
     m.max_abs_error_deg = m.max_abs_error_deg.cwiseMax(e.cwiseAbs() * kRadToDeg);
-    const double ex = (s.x_ref - s.x_true).norm();
+    const double ex = (s.truth.x_ref - s.truth.x).norm();
     cart_sq += ex * ex;
     m.cartesian_max_m = std::max(m.cartesian_max_m, ex);
-    cart_meas_sq += (s.x_ref - s.x_measured).squaredNorm();
-    orientation_sq += s.orientation_error_rad * s.orientation_error_rad;
-    m.orientation_max_deg = std::max(m.orientation_max_deg, s.orientation_error_rad * kRadToDeg);
-    torque_sq += s.tau_sent.squaredNorm();
-    m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.tau_sent.cwiseAbs());
+    cart_meas_sq += (s.rec.x_ref - s.rec.x_measured).squaredNorm();
+    orientation_sq += s.truth.orientation_error_rad * s.truth.orientation_error_rad;
+    m.orientation_max_deg = std::max(m.orientation_max_deg, s.truth.orientation_error_rad * kRadToDeg);
+    torque_sq += s.rec.tau_sent.squaredNorm();
+    m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.rec.tau_sent.cwiseAbs());
     if (counted > 1) {
-      change_sq += (s.tau_sent - samples[k - 1].tau_sent).squaredNorm();
-      tau_low = low_pass * tau_low + (1.0 - low_pass) * s.tau_sent;
+      change_sq += (s.rec.tau_sent - samples[k - 1].rec.tau_sent).squaredNorm();
+      tau_low = low_pass * tau_low + (1.0 - low_pass) * s.rec.tau_sent;
     } else {
-      tau_low = s.tau_sent;  // start the low-pass where the torque is, not at zero
+      tau_low = s.rec.tau_sent;  // start the low-pass where the torque is, not at zero
     }
-    high_sq += (s.tau_sent - tau_low).squaredNorm();
+    high_sq += (s.rec.tau_sent - tau_low).squaredNorm();
   }
   m.cartesian_ticks = counted;
   const double n = static_cast<double>(std::max<long>(counted, 1));
@@ -87,9 +97,9 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
     const auto mean_over = [&](double a, double b) {
       double sum = 0.0;
       int count = 0;
-      for (const core::TickSample& s : samples) {
-        if (s.t >= a && s.t <= b) {
-          sum += s.prediction_error;
+      for (const Row s : samples) {
+        if (s.rec.t >= a && s.rec.t <= b) {
+          sum += s.rec.prediction_error;
           ++count;
         }
       }
@@ -100,18 +110,18 @@ Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info) {
       m.prediction_error_last_move = mean_over(info.moves.back().first, info.moves.back().second);
     }
     const auto first_measured =
-        std::find_if(samples.begin(), samples.end(), [](const core::TickSample& s) { return s.phase != 0; });
-    const core::TickSample& start = first_measured != samples.end() ? *first_measured : samples.front();
-    m.swivel_start_deg = start.swivel_rad * kRadToDeg;
-    m.swivel_end_deg = samples.back().swivel_rad * kRadToDeg;
+        std::find_if(samples.begin(), samples.end(), [](const Row s) { return s.rec.phase != control::SessionPhase::kAcquiring; });
+    const Row start = first_measured != samples.end() ? *first_measured : samples.front();
+    m.swivel_start_deg = start.truth.swivel_rad * kRadToDeg;
+    m.swivel_end_deg = samples.back().truth.swivel_rad * kRadToDeg;
     m.swivel_min_deg = m.swivel_max_deg = m.swivel_start_deg;
     for (auto s = first_measured; s != samples.end(); ++s) {
-      m.swivel_min_deg = std::min(m.swivel_min_deg, s->swivel_rad * kRadToDeg);
-      m.swivel_max_deg = std::max(m.swivel_max_deg, s->swivel_rad * kRadToDeg);
+      m.swivel_min_deg = std::min(m.swivel_min_deg, (*s).truth.swivel_rad * kRadToDeg);
+      m.swivel_max_deg = std::max(m.swivel_max_deg, (*s).truth.swivel_rad * kRadToDeg);
     }
     for (int i = 0; i < 5; ++i) {
-      m.gamma_hat_start.push_back(start.gamma_hat[i]);
-      m.gamma_hat_final.push_back(samples.back().gamma_hat[i]);
+      m.gamma_hat_start.push_back(start.rec.gamma_hat[i]);
+      m.gamma_hat_final.push_back(samples.back().rec.gamma_hat[i]);
     }
   }
   m.tick_us_p50 = percentile(info.tick_us, 50);
@@ -205,7 +215,7 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   return j.dump(2) + "\n";
 }
 
-std::string log_csv(const core::SessionLog& log, int stride) {
+std::string log_csv(const SessionView& log, int stride) {
   std::string out = "t_s";
   const auto add_columns = [&out](const char* prefix, const char* unit) {
     for (int j = 1; j <= core::kDof; ++j) {
@@ -231,34 +241,36 @@ std::string log_csv(const core::SessionLog& log, int stride) {
     std::snprintf(buf, sizeof buf, ",%.9g", v);
     out += buf;
   };
-  const auto& samples = log.samples();
+  const auto& samples = log;
   for (std::size_t k = 0; k < samples.size(); k += static_cast<std::size_t>(std::max(1, stride))) {
-    const core::TickSample& s = samples[k];
-    std::snprintf(buf, sizeof buf, "%.6f", s.t);
+    const Row s = samples[k];
+    std::snprintf(buf, sizeof buf, "%.6f", s.rec.t);
     out += buf;
     for (const core::Vector7* v :
-         {&s.q_ref, &s.q, &s.q_true, &s.dq_ref, &s.dq, &s.dq_true, &s.tau_command, &s.tau_sent, &s.tau_joint}) {
+         {&s.rec.q_ref, &s.rec.q, &s.truth.q, &s.rec.dq_ref, &s.rec.dq, &s.truth.dq, &s.rec.tau_command, &s.rec.tau_sent, &s.truth.tau_joint}) {
       for (int j = 0; j < core::kDof; ++j) {
         put((*v)[j]);
       }
     }
-    for (const core::Vector3* v : {&s.x_ref, &s.x_true, &s.x_measured}) {
+    for (const core::Vector3* v : {&s.rec.x_ref, &s.truth.x, &s.rec.x_measured}) {
       for (int j = 0; j < 3; ++j) {
         put((*v)[j]);
       }
     }
-    out += "," + std::to_string(s.safety_state) + "," + std::to_string(s.phase) + "," + std::to_string(s.fusion_state);
+    // The enums as their numbers (report/README.md lists them).
+    out += "," + std::to_string(static_cast<int>(s.rec.safety)) + "," + std::to_string(static_cast<int>(s.rec.phase)) +
+           "," + std::to_string(static_cast<int>(s.rec.fusion));
     for (int i = 0; i < 5; ++i) {
-      put(s.gamma_hat[i]);
+      put(s.rec.gamma_hat[i]);
     }
-    for (const core::Vector7* v : {&s.H_hat, &s.eps_hat}) {
+    for (const core::Vector7* v : {&s.rec.H_hat, &s.rec.eps_hat}) {
       for (int j = 0; j < core::kDof; ++j) {
         put((*v)[j]);
       }
     }
-    put(s.prediction_error);
-    put(s.orientation_error_rad * kRadToDeg);
-    put(s.swivel_rad * kRadToDeg);
+    put(s.rec.prediction_error);
+    put(s.truth.orientation_error_rad * kRadToDeg);
+    put(s.truth.swivel_rad * kRadToDeg);
     out += "\n";
   }
   return out;

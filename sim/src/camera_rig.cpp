@@ -38,7 +38,7 @@ void CameraRig::use_tracker_intrinsics(const vision::CameraModel& camera) {
   }
 }
 
-void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& prior) {
+void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::MeasurementMailbox& mailbox) {
   if (config_.mode == CameraMode::kOff || t + 1e-12 < next_capture_) {
     return;
   }
@@ -55,7 +55,8 @@ void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::opti
     m = camera_->ideal(T_cam_ee, t);
     m.T_cam_tag.translation() *= ideal_scale_;
   } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {
-    m = tracker_->track(*frame, prior);
+    const std::optional<core::PosePrior> prior = mailbox.prior();
+    m = tracker_->track(*frame, prior ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
   } else {
     m.t_capture = t;
     m.status = core::MeasurementStatus::kDropped;
@@ -68,14 +69,12 @@ void CameraRig::tick(double t, const core::Isometry3& T_base_ee, const std::opti
   in_flight_.push_back({t + config_.simulated.latency_s, m});
 }
 
-std::optional<core::PoseMeasurement> CameraRig::take_arrived(double t) {
-  std::optional<core::PoseMeasurement> newest;
+void CameraRig::deliver(double t, core::MeasurementMailbox& mailbox) {
   while (!in_flight_.empty() && in_flight_.front().arrival <= t + 1e-12) {
     latencies_ms_.push_back((t - in_flight_.front().measurement.t_capture) * 1000.0);
-    newest = in_flight_.front().measurement;
+    mailbox.post(in_flight_.front().measurement);
     in_flight_.pop_front();
   }
-  return newest;
 }
 
 }  // namespace exoservo::sim

@@ -146,45 +146,77 @@ core::PoseMeasurement valid_at(double t_capture, const Vector3& position = Vecto
   return m;
 }
 
-// A hand pose that moves with the joints: position (q1, 2 q2, 0), turned by q1 about z.
-core::Isometry3 pose_of_joints(const Vector7& q) {
-  core::Isometry3 T = core::Isometry3::Identity();
-  T.translation() = Vector3(q[0], 2.0 * q[1], 0.0);
-  T.linear() = Eigen::AngleAxisd(q[0], Vector3::UnitZ()).toRotationMatrix();
-  return T;
+// The loop's estimated model of the shipped arm, the camera 1 m in front of the base.
+EstimatedKinematics arm_model() {
+  core::Isometry3 T_cam_base = core::Isometry3::Identity();
+  T_cam_base.translation() = Vector3(0.1, -0.2, 1.0);
+  T_cam_base.linear() = Eigen::AngleAxisd(0.4, Vector3(1, 2, 3).normalized()).toRotationMatrix();
+  return EstimatedKinematics(testing::shipped_robot(), T_cam_base);
+}
+
+Vector7 joints_at(double t) { return Vector7::Constant(0.3) + Vector7::Constant(t); }
+
+// The hand pose at q through the plain forward kinematics (not the anchor's shortcut).
+core::Isometry3 pose_by_fk(const EstimatedKinematics& model, const Vector7& q) {
+  kinematics::Frames f;
+  kinematics::forward_kinematics(model.model(), q, f);
+  return model.T_cam_base() * f.T_base_tool;
 }
 
 TEST(CameraFusion, PredictsFromTheLastMeasurementPlusTheJointsMotionSinceItsCapture) {
   CameraFusion fusion(FusionConfig{});
+  EstimatedKinematics model = arm_model();
   for (int k = 0; k <= 200; ++k) {  // 0.1 s, joints moving at 1 rad/s
     const double t = k * 0.0005;
-    fusion.record(t, Vector7::Constant(t));
+    fusion.record(t, joints_at(t));
   }
-  // 75 ms late; the camera sees the hand 5 m off and turned 0.3 rad about x from where the
+  // 75 ms late; the camera sees the hand 5 cm off and turned 0.3 rad about x from where the
   // estimated kinematics put it (a mis-calibrated camera, a wrong model).
-  core::PoseMeasurement m = valid_at(0.025, Vector3(5.0, 5.0, 5.0));
+  const core::Isometry3 at_capture = pose_by_fk(model, joints_at(0.025));
+  core::PoseMeasurement m = valid_at(0.025, at_capture.translation() + Vector3(0.05, 0.0, 0.0));
   const Eigen::AngleAxisd camera_error(0.3, Vector3::UnitX());
-  m.T_cam_tag.linear() = camera_error * pose_of_joints(Vector7::Constant(0.025)).linear();
-  ASSERT_TRUE(fusion.measure(0.1, m));
+  m.T_cam_tag.linear() = camera_error * at_capture.linear();
+  ASSERT_TRUE(fusion.measure(0.1, m, model));
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
-  const core::Isometry3 T = fusion.estimate(0.1, pose_of_joints(Vector7::Constant(0.1)), pose_of_joints);
-  // The measurement plus what the joints did between 0.025 s and now: (0.075, 0.15, 0), and a
-  // further 0.075 rad about the hand's z, seen through the same camera error.
-  EXPECT_LT((T.translation() - Vector3(5.075, 5.15, 5.0)).norm(), 1e-9);
-  const core::Matrix3 R_expected = camera_error * Eigen::AngleAxisd(0.1, Vector3::UnitZ()).toRotationMatrix();
-  EXPECT_LT((T.linear() - R_expected).norm(), 1e-9);
+  // γ̂ moves after the measurement arrived: the anchor's prediction must follow it.
+  kinematics::Vector5 gamma = model.gamma();
+  gamma[kinematics::kForearm] += 0.02;
+  gamma[kinematics::kToolY] -= 0.01;
+  model.set_gamma(gamma);
+  model.evaluate(joints_at(0.1));
+  const core::Isometry3 T = fusion.estimate(0.1, model);
+  // The measurement plus what the joints did between 0.025 s and now, both through the current γ̂,
+  // and the rotation carried in the hand's frame, so the camera's error stays as it was.
+  const core::Isometry3 now = pose_by_fk(model, joints_at(0.1));
+  const core::Isometry3 then = pose_by_fk(model, joints_at(0.025));
+  EXPECT_LT((T.translation() - (m.T_cam_tag.translation() + now.translation() - then.translation())).norm(), 1e-12);
+  const core::Matrix3 R_expected = m.T_cam_tag.linear() * then.linear().transpose() * now.linear();
+  EXPECT_LT((T.linear() - R_expected).norm(), 1e-12);
   EXPECT_NEAR(fusion.staleness(0.1), 0.075, 1e-12);
+}
+
+TEST(EstimatedKinematics, TheAnchorsPoseUnderANewGammaIsWhatForwardKinematicsGivesToTheLastBit) {
+  EstimatedKinematics model = arm_model();
+  const Vector7 q = joints_at(0.2);
+  const AnchorKinematics anchor = model.anchor_at(q);
+  for (int i = 0; i < 5; ++i) {
+    kinematics::Vector5 gamma = model.gamma();
+    gamma[i] *= 1.1;
+    model.set_gamma(gamma);
+    EXPECT_EQ(model.pose_at_anchor(anchor).matrix(), pose_by_fk(model, q).matrix()) << "parameter " << i;
+  }
 }
 
 TEST(CameraFusion, RejectsInvalidStaleAndFutureMeasurements) {
   CameraFusion fusion(FusionConfig{});
+  const EstimatedKinematics model = arm_model();
   fusion.record(0.0, Vector7::Zero());
   core::PoseMeasurement bad = valid_at(0.0);
   bad.status = core::MeasurementStatus::kAmbiguous;
-  EXPECT_FALSE(fusion.measure(0.1, bad));
-  EXPECT_FALSE(fusion.measure(0.3, valid_at(0.0)));  // 0.3 s old > max_age 0.25
-  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.2)));  // captured in the future
-  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.05, Vector3(NAN, 0, 0))));
+  EXPECT_FALSE(fusion.measure(0.1, bad, model));
+  EXPECT_FALSE(fusion.measure(0.3, valid_at(0.0), model));  // 0.3 s old > max_age 0.25
+  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.2), model));  // captured in the future
+  EXPECT_FALSE(fusion.measure(0.1, valid_at(0.05, Vector3(NAN, 0, 0)), model));
   EXPECT_EQ(fusion.rejected(), 4);
   EXPECT_EQ(fusion.state(), FusionState::kWaiting);
 }
@@ -194,21 +226,22 @@ TEST(CameraFusion, CameraSilenceGoesToEncodersOnlyThenLostAndEveryChangeIsAnEven
   config.loss_timeout = 0.3;
   config.encoder_only_time = 2.0;
   CameraFusion fusion(config);
+  const EstimatedKinematics model = arm_model();
   double t = 0.0;
   const auto advance_to = [&](double until) {
     for (; t <= until + 1e-12; t += 0.0005) {
       fusion.record(t, Vector7::Zero());
-      fusion.estimate(t, pose_of_joints(Vector7::Zero()), pose_of_joints);
+      fusion.estimate(t, model);
     }
   };
   advance_to(0.1);
-  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075)));
+  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075), model));
   advance_to(0.1 + 0.29);
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
   advance_to(0.1 + 0.31);
   EXPECT_EQ(fusion.state(), FusionState::kEncoderOnly);
   // A measurement in encoder-only mode brings it back.
-  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075)));
+  ASSERT_TRUE(fusion.measure(t, valid_at(t - 0.075), model));
   EXPECT_EQ(fusion.state(), FusionState::kTracking);
   const double silent_from = t;
   advance_to(silent_from + 0.3 + 1.99);

@@ -22,10 +22,17 @@ ControlInput input_at(const Vector7& q, const Vector7& dq, const Vector7& q_ref,
   ControlInput in;
   in.state.q = q;
   in.state.dq = dq;
-  in.reference.q = q_ref;
-  in.reference.dq = dq_ref;
-  in.reference.ddq = ddq_ref;
+  in.joint_reference.q = q_ref;
+  in.joint_reference.dq = dq_ref;
+  in.joint_reference.ddq = ddq_ref;
   return in;
+}
+
+// The tick's evaluation of the model the laws read (the nominal model at q).
+adaptive::EstimatedKinematics evaluated(const NominalModel& n, const Vector7& q) {
+  adaptive::EstimatedKinematics model(n.model, core::Isometry3::Identity());
+  model.evaluate(q);
+  return model;
 }
 
 // The model part of eqs. (4) and (21): V + G + F at the measured state.
@@ -49,12 +56,12 @@ TEST(Controllers, PidIsKpEPlusKiIntegralPlusKdEdotWithEqualsSixSign) {
   Vector7 tau;
   ControlInput in = input_at(q, Vector7::Zero(), q_ref, Vector7::Constant(0.2), Vector7::Zero());
   in.dt = 0.001;
-  ASSERT_EQ(pid.update(in, tau), ControlStatus::kOk);
+  ASSERT_EQ(pid.update(in, evaluated(nominal(), in.state.q), tau), ControlStatus::kOk);
   EXPECT_NEAR(tau[0], 100 * 0.1 + 10 * 0.1 * 0.001 + 5 * 0.2, 1e-12);
-  pid.update(in, tau);  // the integral grows
+  pid.update(in, evaluated(nominal(), in.state.q), tau);  // the integral grows
   EXPECT_NEAR(tau[0], 100 * 0.1 + 10 * 0.2 * 0.001 + 5 * 0.2, 1e-12);
-  pid.reset();
-  pid.update(in, tau);
+  pid.reset(in, evaluated(nominal(), in.state.q));
+  pid.update(in, evaluated(nominal(), in.state.q), tau);
   EXPECT_NEAR(tau[0], 100 * 0.1 + 10 * 0.1 * 0.001 + 5 * 0.2, 1e-12);
 }
 
@@ -70,7 +77,7 @@ TEST(Controllers, ComputedTorqueIsEquationFour) {
   const Vector7 ddq_ref = rnd.vector(3.0);
   ControlInput in = input_at(q, dq, q_ref, dq_ref, ddq_ref);
   Vector7 tau;
-  ASSERT_EQ(ctc.update(in, tau), ControlStatus::kOk);
+  ASSERT_EQ(ctc.update(in, evaluated(n, q), tau), ControlStatus::kOk);
   const Vector7 E = q_ref - q;
   const Vector7 v = ddq_ref + 40 * (dq_ref - dq) + 400 * E + 100 * E * in.dt;
   EXPECT_LT((tau - (mass(n, q) * v + model_torque(n, q, dq))).norm(), 1e-9);
@@ -87,7 +94,7 @@ TEST(Controllers, SlidingModeIsEquationTwentyOneWithEqualsEightSign) {
   const Vector7 dq_ref = rnd.vector(0.5);
   const Vector7 ddq_ref = rnd.vector(3.0);
   Vector7 tau;
-  ASSERT_EQ(smc.update(input_at(q, dq, q_ref, dq_ref, ddq_ref), tau), ControlStatus::kOk);
+  ASSERT_EQ(smc.update(input_at(q, dq, q_ref, dq_ref, ddq_ref), evaluated(n, q), tau), ControlStatus::kOk);
   const Vector7 e = q - q_ref;  // eq. (8)
   const Vector7 e_dot = dq - dq_ref;
   const Vector7 sigma = 15 * e + e_dot;
@@ -115,7 +122,7 @@ TEST(Controllers, AllThreePushTowardTheReference) {
       SmcGains{Vector7::Constant(10), Vector7::Constant(100), Vector7::Constant(1.0)}, n));
   for (auto& law : laws) {
     Vector7 tau;
-    law->update(in, tau);
+    law->update(in, evaluated(n, q), tau);
     // The commanded acceleration M⁻¹ τ points toward the reference on joint 4.
     const Vector7 acceleration = mass(n, q).ldlt().solve(tau);
     EXPECT_GT(acceleration[3], 0.0) << law->name();
@@ -124,16 +131,16 @@ TEST(Controllers, AllThreePushTowardTheReference) {
 
 TEST(Controllers, ShippedFilesBuildTheirLawWithSeed000Gains) {
   const NominalModel n = nominal();
-  EXPECT_EQ(load_controller(testing::shipped_file("controllers", "pid"), n)->name(), "pid");
-  EXPECT_EQ(load_controller(testing::shipped_file("controllers", "ctc"), n)->name(), "ctc");
-  EXPECT_EQ(load_controller(testing::shipped_file("controllers", "smc"), n)->name(), "smc");
+  EXPECT_EQ(load_joint_controller(testing::shipped_file("controllers", "pid"), n)->name(), "pid");
+  EXPECT_EQ(load_joint_controller(testing::shipped_file("controllers", "ctc"), n)->name(), "ctc");
+  EXPECT_EQ(load_joint_controller(testing::shipped_file("controllers", "smc"), n)->name(), "smc");
 }
 
 TEST(Controllers, BadControllerFilesAreRejected) {
   const NominalModel n = nominal();
   const auto message = [&](const std::string& text) {
     try {
-      load_controller(testing::write_temp_file("controller", text), n);
+      load_joint_controller(testing::write_temp_file("controller", text), n);
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

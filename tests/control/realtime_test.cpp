@@ -1,12 +1,11 @@
-// The control tick allocates nothing: controllers, supervisor, reference, the shared tick body,
+// The control tick allocates nothing: controllers, supervisor, reference, the one tick body,
 // and the simulated plant's step (DESIGN.md, Real-time rules). Checked with the counting malloc.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
-#include "exoservo/control/cartesian_tick.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/exercise.hpp"
-#include "exoservo/control/therapy_tick.hpp"
+#include "exoservo/control/session_tick.hpp"
 #include "exoservo/sim/plant.hpp"
 #include "models.hpp"
 
@@ -28,59 +27,71 @@ class ControlRealTime : public ::testing::Test {
 };
 
 TEST_F(ControlRealTime, EveryControllerUpdateAllocatesNothing) {
+  adaptive::EstimatedKinematics model(nominal_.model, Isometry3::Identity());
   for (const char* name : {"pid", "ctc", "smc"}) {
-    auto controller = load_controller(testing::shipped_file("controllers", name), nominal_);
+    auto controller = load_joint_controller(testing::shipped_file("controllers", name), nominal_);
     ControlInput in;
     in.state.q = Vector7::Constant(0.4);
-    in.reference.q = Vector7::Constant(0.45);
+    in.joint_reference.q = Vector7::Constant(0.45);
     Vector7 tau;
     AllocationGuard guard;
     for (int k = 0; k < 10; ++k) {
-      controller->update(in, tau);
+      model.evaluate(in.state.q);
+      controller->update(in, model, tau);
     }
     EXPECT_EQ(guard.count(), 0) << name;
   }
 }
 
+SessionTick make_tick(const TherapyTask& task, std::unique_ptr<Controller> controller, const NominalModel& nominal,
+                      double settle_time) {
+  SessionTickConfig config;
+  config.settle_time = settle_time;
+  return SessionTick(task, std::move(controller), SafetySupervisor(nominal.model, SupervisorLimits{}),
+                     adaptive::CameraFusion(adaptive::FusionConfig{}),
+                     adaptive::EstimatedKinematics(nominal.model, Isometry3::Identity()), config);
+}
+
 TEST_F(ControlRealTime, TheTickBodyAndThePlantStepAllocateNothing) {
-  const Exercise ex = load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), nominal_.model);
-  JointTherapyTick tick(exercise_trajectory(ex), load_controller(testing::shipped_file("controllers", "smc"), nominal_),
-                        SafetySupervisor(nominal_.model, SupervisorLimits{}), 0.0005);
+  const TherapyTask task =
+      TherapyTask::joint(load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), nominal_.model));
+  SessionTick tick =
+      make_tick(task, load_joint_controller(testing::shipped_file("controllers", "smc"), nominal_), nominal_, 1.0);
   sim::PlantConfig config;
   config.encoder_counts_per_rev = Vector7::Constant(8192);
   const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1-spastic"));
-  sim::SimulatedExoskeleton plant(nominal_.model, config, subject, 0.0005, ex.rest, 1);
-  core::TickSample sample;
+  sim::SimulatedExoskeleton plant(nominal_.model, config, subject, 0.0005, task.rest(), 1);
+  core::MeasurementMailbox mailbox;
+  TickRecord record;
   plant.advance();  // MuJoCo sizes its arena on the first step
   AllocationGuard guard;
   for (int k = 0; k < 100; ++k) {
-    tick(k * 0.0005, plant, sample);
+    tick(k * 0.0005, plant, mailbox, record);
     plant.advance();
   }
   EXPECT_EQ(guard.count(), 0);
-  EXPECT_TRUE(sample.tau_sent.allFinite());
+  EXPECT_TRUE(record.tau_sent.allFinite());
 }
 
-// The Cartesian tick with adaptive-tde: fusion, prediction, controller (model, pseudo-inverse,
-// TDE, adaptation) and supervisor, over the acquiring, settling and exercising phases.
+// The same tick with adaptive-tde: the mailbox, fusion, prediction, controller (model,
+// pseudo-inverse, TDE, adaptation) and supervisor, over the acquiring, settling and exercising
+// phases.
 TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing) {
   const CartesianExercise ex = load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), nominal_.model);
-  const AdaptiveTdeFile file = load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
-  for (const CartesianTask task : {CartesianTask::kPosition, CartesianTask::kPose}) {
+  for (const CartesianTask kind : {CartesianTask::kPosition, CartesianTask::kPose}) {
     CartesianExercise exercise = ex;
-    exercise.task = task;
-    auto controller = std::make_unique<AdaptiveTdeController>(
-        nominal_, adaptive_tde_config(file, nominal_, nominal_.model, exercise, Isometry3::Identity(), 0.0005));
-    CartesianTickConfig config;
-    config.settle_time = 0.01;
-    CartesianTherapyTick tick(exercise, std::move(controller), SafetySupervisor(nominal_.model, SupervisorLimits{}),
-                              adaptive::CameraFusion(adaptive::FusionConfig{}), nominal_.model, config);
+    exercise.task = kind;
+    const TherapyTask task = TherapyTask::cartesian(exercise);
+    SessionTick tick = make_tick(
+        task, load_controller(testing::shipped_file("controllers", "adaptive-tde"), nominal_, task, nominal_.model, 0.0005),
+        nominal_, 0.01);
     sim::PlantConfig plant_config;
     const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1"));
     sim::SimulatedExoskeleton plant(nominal_.model, plant_config, subject, 0.0005, exercise.rest, 1);
     plant.advance();
     kinematics::Frames frames;
-    core::TickSample sample;
+    core::MeasurementMailbox mailbox;
+    TickRecord record;
     AllocationGuard guard;
     for (int k = 0; k < 400; ++k) {
       const double t = k * 0.0005;
@@ -90,14 +101,15 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
         m.status = core::MeasurementStatus::kValid;
         m.t_capture = t - 0.005;
         m.T_cam_tag = frames.T_base_tool;
-        tick.offer(t, m);
+        mailbox.post(m);
       }
-      tick(t, plant, sample);
+      tick(t, plant, mailbox, record);
       plant.advance();
     }
-    EXPECT_EQ(guard.count(), 0) << (task == CartesianTask::kPose ? "pose" : "position");
-    EXPECT_EQ(tick.phase(), CartesianPhase::kExercising);
-    EXPECT_TRUE(sample.tau_sent.allFinite());
+    EXPECT_EQ(guard.count(), 0) << (kind == CartesianTask::kPose ? "pose" : "position");
+    EXPECT_EQ(tick.phases().phase(), SessionPhase::kExercising);
+    EXPECT_TRUE(record.tau_sent.allFinite());
+    EXPECT_TRUE(mailbox.prior().has_value());  // the loop published its prediction for the tracker
   }
 }
 

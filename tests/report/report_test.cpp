@@ -14,15 +14,30 @@
 namespace exoservo::report {
 namespace {
 
-core::SessionLog synthetic_log(int n) {
-  core::SessionLog log;
-  log.reserve(static_cast<std::size_t>(n));
+// A log as the report reads it: the loop's records and the truth beside them.
+struct Tick {
+  control::TickRecord rec;
+  core::TruthSample truth;
+};
+struct Log {
+  std::vector<control::TickRecord> records;
+  std::vector<core::TruthSample> truth;
+  void push(const Tick& s) {
+    records.push_back(s.rec);
+    truth.push_back(s.truth);
+  }
+  operator SessionView() const { return SessionView(records, truth); }  // NOLINT: a test convenience
+};
+
+Log synthetic_log(int n) {
+  Log log;
   for (int k = 0; k < n; ++k) {
-    core::TickSample s;
-    s.t = k * 0.001;
-    s.q_ref[3] = 0.01 * (k % 2 == 0 ? 1 : -1);   // ±0.01 rad error on joint 4
-    s.x_ref = core::Vector3(0.003, 0.004, 0.0);  // 5 mm from the origin
-    s.tau_sent[0] = k % 2 == 0 ? 1.0 : 3.0;      // alternating: change of 2 N·m every tick
+    Tick s;
+    s.rec.t = s.truth.t = k * 0.001;
+    s.rec.phase = control::SessionPhase::kExercising;
+    s.rec.q_ref[3] = 0.01 * (k % 2 == 0 ? 1 : -1);                      // ±0.01 rad error on joint 4
+    s.rec.x_ref = s.truth.x_ref = core::Vector3(0.003, 0.004, 0.0);  // 5 mm from the origin
+    s.rec.tau_sent[0] = k % 2 == 0 ? 1.0 : 3.0;                        // alternating: 2 N·m every tick
     log.push(s);
   }
   return log;
@@ -72,12 +87,11 @@ TEST(Metrics, JsonHasTheDesignSchema) {
 
 // A Cartesian session's log of n ticks, `fill` setting each one.
 template <typename Fill>
-core::SessionLog cartesian_log(std::size_t n, Fill&& fill) {
-  core::SessionLog log;
-  log.reserve(n);
+Log cartesian_log(std::size_t n, Fill&& fill) {
+  Log log;
   for (std::size_t k = 0; k < n; ++k) {
-    core::TickSample s;
-    s.phase = 2;  // exercising
+    Tick s;
+    s.rec.phase = control::SessionPhase::kExercising;
     fill(k, s);
     log.push(s);
   }
@@ -92,8 +106,8 @@ RunInfo cartesian_info(const std::string& task) {
 }
 
 TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
-  const core::SessionLog log =
-      cartesian_log(4, [](std::size_t k, core::TickSample& s) { s.orientation_error_rad = k % 2 == 0 ? 0.0 : 0.02; });
+  const Log log =
+      cartesian_log(4, [](std::size_t k, Tick& s) { s.truth.orientation_error_rad = k % 2 == 0 ? 0.0 : 0.02; });
   RunInfo i = cartesian_info("pose");
   const Metrics m = compute_metrics(log, i);
   EXPECT_NEAR(m.orientation_rms_deg, core::rad_to_deg(0.02) / std::sqrt(2.0), 1e-12);
@@ -106,9 +120,10 @@ TEST(Metrics, PoseTasksReportTheOrientationErrorAndPositionTasksDoNot) {
 
 TEST(Metrics, TheElbowSwivelIsReportedFromTheFirstMeasurementOn) {
   const double swivel[] = {0.5, 0.1, -0.05, 0.2, 0.12};  // rad
-  const core::SessionLog log = cartesian_log(5, [&swivel](std::size_t k, core::TickSample& s) {
-    s.phase = k == 0 ? 0 : 2;  // the first tick waits for the camera
-    s.swivel_rad = swivel[k];
+  const Log log = cartesian_log(5, [&swivel](std::size_t k, Tick& s) {
+    // The first tick waits for the camera.
+    s.rec.phase = k == 0 ? control::SessionPhase::kAcquiring : control::SessionPhase::kExercising;
+    s.truth.swivel_rad = swivel[k];
   });
   const RunInfo i = cartesian_info("position");
   const Metrics m = compute_metrics(log, i);
@@ -156,7 +171,7 @@ TEST(Svg, DecimationKeepsThePeak) {
 
 TEST(Html, ReportIsSelfContained) {
   const RunInfo i = info();
-  const core::SessionLog log = synthetic_log(50);
+  const Log log = synthetic_log(50);
   const std::string html = html_report(log, i, compute_metrics(log, i));
   EXPECT_NE(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
@@ -166,14 +181,20 @@ TEST(Html, ReportIsSelfContained) {
 
 TEST(Html, AFigureThatRoundsToZeroHasNoSign) {
   // The swivel starts at −1e−5°, a rounding residue: the summary says 0.0, not −0.0.
-  const core::SessionLog log = cartesian_log(3, [](std::size_t k, core::TickSample& s) {
-    s.t = 0.001 * static_cast<double>(k);
-    s.swivel_rad = k == 0 ? -2e-7 : -0.02;
+  const Log log = cartesian_log(3, [](std::size_t k, Tick& s) {
+    s.rec.t = s.truth.t = 0.001 * static_cast<double>(k);
+    s.truth.swivel_rad = k == 0 ? -2e-7 : -0.02;
   });
   const RunInfo i = cartesian_info("position");
   const std::string html = html_report(log, i, compute_metrics(log, i));
   EXPECT_NE(html.find("<td>0.0 → -1.1, -1.1 … 0.0</td>"), std::string::npos);
   EXPECT_EQ(html.find("-0.0"), std::string::npos);
+}
+
+TEST(SessionView, RecordsAndTruthOfDifferentLengthsAreRefused) {
+  Log log = synthetic_log(3);
+  log.truth.pop_back();
+  EXPECT_THROW(SessionView(log.records, log.truth), InputError);
 }
 
 TEST(OutputFiles, AnExistingNonEmptyFolderIsRefusedAndLeftAlone) {

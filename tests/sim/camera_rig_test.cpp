@@ -43,12 +43,15 @@ TEST(CameraRig, LookAtPutsTheTargetOnTheOpticalAxisWithTheRequestedUp) {
 
 TEST(CameraRig, FramesComeAtTheCameraRateAndArriveAfterTheLatency) {
   CameraRig camera(rig(CameraMode::kIdeal), 1);
+  core::MeasurementMailbox mailbox;
   const double dt = 0.0005;
   int arrivals = 0;
+  core::PoseMeasurement taken;
   for (int k = 0; k <= 2000; ++k) {  // one second
     const double t = k * dt;
-    camera.tick(t, hand(), std::nullopt);
-    if (const auto m = camera.take_arrived(t)) {
+    camera.deliver(t, mailbox);
+    camera.capture(t, hand(), mailbox);
+    if (const auto* m = mailbox.take(taken) ? &taken : nullptr) {
       ++arrivals;
       EXPECT_NEAR(t - m->t_capture, 0.075, dt);  // Kinect latency of the default config
       EXPECT_TRUE(m->valid());
@@ -64,12 +67,15 @@ TEST(CameraRig, FramesComeAtTheCameraRateAndArriveAfterTheLatency) {
 
 TEST(CameraRig, RenderedFramesAreTrackedFromThePlantsPose) {
   CameraRig camera(rig(CameraMode::kRendered), 2);
+  core::MeasurementMailbox mailbox;  // no prior in it: the tracker searches the whole frame
   const double dt = 0.0005;
   int valid = 0;
+  core::PoseMeasurement taken;
   for (int k = 0; k <= 1000; ++k) {
     const double t = k * dt;
-    camera.tick(t, hand(), std::nullopt);
-    if (const auto m = camera.take_arrived(t); m && m->valid()) {
+    camera.deliver(t, mailbox);
+    camera.capture(t, hand(), mailbox);
+    if (const auto* m = mailbox.take(taken) ? &taken : nullptr; m && m->valid()) {
       ++valid;
       const Isometry3 truth = camera.config().T_base_cam.inverse() * hand();
       EXPECT_LT((m->T_cam_tag.translation() - truth.translation()).norm(), 0.01);
@@ -82,9 +88,12 @@ TEST(CameraRig, RenderedFramesAreTrackedFromThePlantsPose) {
 
 TEST(CameraRig, OffMeansNoFrames) {
   CameraRig camera(rig(CameraMode::kOff), 3);
-  camera.tick(0.0, hand(), std::nullopt);
+  core::MeasurementMailbox mailbox;
+  camera.capture(0.0, hand(), mailbox);
+  camera.deliver(1.0, mailbox);
   EXPECT_EQ(camera.frames(), 0);
-  EXPECT_FALSE(camera.take_arrived(1.0).has_value());
+  core::PoseMeasurement m;
+  EXPECT_FALSE(mailbox.take(m));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Cartesian sessions end to end (plant → camera → fusion → adaptive-tde → supervisor → plant):
 // the same seed gives the same log, camera loss follows the documented fallback, and the shipped
 // controller tracks the reaching task on a plant that is not its model.
-#include "exoservo/sim/cartesian_session.hpp"
+#include "exoservo/sim/session.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,32 +16,41 @@
 namespace exoservo::sim {
 namespace {
 
-CartesianSessionResult run(CartesianSessionSetup setup, const std::string& controller = "adaptive-tde",
-                           double null_space_gain = -1.0) {
-  testing::CartesianController c = testing::cartesian_controller(setup, controller, null_space_gain);
-  return run_cartesian_session(setup, std::move(c.controller), c.T_base_cam_nominal);
+SessionResult run(const SessionSetup& setup, const std::string& controller = "adaptive-tde",
+                  double null_space_gain = -1.0) {
+  return run_session(setup, testing::controller_for(setup, controller, null_space_gain));
 }
 
-double true_rms_error(const CartesianSessionResult& r) {
+SessionSetup setup_for(const std::string& exercise, const std::string& subject, int repetitions = -1) {
+  SessionSetup s = testing::session_setup(exercise, subject, CameraMode::kIdeal);
+  if (repetitions > 0) {
+    s.task = testing::cartesian_task(exercise, repetitions);
+  }
+  return s;
+}
+
+bool measured(const control::TickRecord& r) { return r.phase != control::SessionPhase::kAcquiring; }
+
+double true_rms_error(const SessionResult& r) {
   double sum = 0.0;
   long n = 0;
-  for (const core::TickSample& s : r.log.samples()) {
-    if (s.phase != 0) {
-      sum += (s.x_ref - s.x_true).squaredNorm();
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    if (measured(r.log.records()[k])) {
+      sum += (r.truth[k].x_ref - r.truth[k].x).squaredNorm();
       ++n;
     }
   }
   return std::sqrt(sum / static_cast<double>(std::max(n, 1L)));
 }
 
-bool same_log(const core::SessionLog& a, const core::SessionLog& b) {
-  if (a.samples().size() != b.samples().size()) {
+bool same_log(const SessionResult& a, const SessionResult& b) {
+  if (a.log.size() != b.log.size()) {
     return false;
   }
-  for (std::size_t k = 0; k < a.samples().size(); ++k) {
-    const core::TickSample& x = a.samples()[k];
-    const core::TickSample& y = b.samples()[k];
-    if (x.tau_sent != y.tau_sent || x.q_true != y.q_true || x.x_measured != y.x_measured ||
+  for (std::size_t k = 0; k < a.log.size(); ++k) {
+    const control::TickRecord& x = a.log.records()[k];
+    const control::TickRecord& y = b.log.records()[k];
+    if (x.tau_sent != y.tau_sent || a.truth[k].q != b.truth[k].q || x.x_measured != y.x_measured ||
         x.gamma_hat != y.gamma_hat) {
       return false;
     }
@@ -50,21 +59,20 @@ bool same_log(const core::SessionLog& a, const core::SessionLog& b) {
 }
 
 TEST(CartesianSession, TheSameSeedGivesTheSameLogAndAnotherSeedDoesNot) {
-  CartesianSessionSetup setup = testing::cartesian_setup("hand-to-mouth", "s2", CameraMode::kIdeal);
-  setup.exercise.repetitions = 1;
-  const CartesianSessionResult a = run(setup);
-  const CartesianSessionResult b = run(setup);
-  EXPECT_TRUE(same_log(a.log, b.log));
+  SessionSetup setup = setup_for("hand-to-mouth", "s2", 1);
+  const SessionResult a = run(setup);
+  const SessionResult b = run(setup);
+  EXPECT_TRUE(same_log(a, b));
   setup.seed = 2;
-  const CartesianSessionResult c = run(setup);
-  EXPECT_FALSE(same_log(a.log, c.log));
+  const SessionResult c = run(setup);
+  EXPECT_FALSE(same_log(a, c));
   // Another seed draws another plant: other true lengths, another calibration error.
   EXPECT_NE(kinematics::kinematic_parameters(a.true_model), kinematics::kinematic_parameters(c.true_model));
 }
 
 TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel) {
-  const CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s3", CameraMode::kIdeal);
-  const CartesianSessionResult r = run(setup);
+  const SessionSetup setup = setup_for("reaching", "s3");
+  const SessionResult r = run(setup);
   EXPECT_TRUE(r.finished);
   EXPECT_FALSE(r.stopped);
   // The plant differs: true lengths and tool offset, camera placement and scale.
@@ -77,16 +85,16 @@ TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel
 }
 
 TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAsTheCalibrationSays) {
-  const CartesianSessionResult r = run(testing::cartesian_setup("reach-to-shelf", "s1", CameraMode::kIdeal));
+  const SessionResult r = run(setup_for("reach-to-shelf", "s1"));
   EXPECT_TRUE(r.finished);
   const double calibration_error_rad =
       Eigen::AngleAxisd(r.T_base_cam_true.linear().transpose() * r.T_base_cam_nominal.linear()).angle();
   ASSERT_GT(calibration_error_rad, core::deg_to_rad(1.0));
   double sum = 0.0;
   long n = 0;
-  for (const core::TickSample& s : r.log.samples()) {
-    if (s.phase != 0) {
-      sum += s.orientation_error_rad * s.orientation_error_rad;
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    if (measured(r.log.records()[k])) {
+      sum += r.truth[k].orientation_error_rad * r.truth[k].orientation_error_rad;
       ++n;
     }
   }
@@ -98,27 +106,25 @@ TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAs
 // The position task leaves four joints free. When the hand is back where it began, after several
 // repetitions, the joints must be too, not wherever the redundancy let them wander, and so must
 // the elbow's swivel angle.
-const core::TickSample& first_move_start(const CartesianSessionResult& r) {
-  const auto& samples = r.log.samples();
+const core::TruthSample& first_move_start(const SessionResult& r) {
   const double t_start = r.moves.front().first;
   const auto start =
-      std::find_if(samples.begin(), samples.end(), [t_start](const core::TickSample& s) { return s.t >= t_start; });
-  return start == samples.end() ? samples.back() : *start;
+      std::find_if(r.truth.begin(), r.truth.end(), [t_start](const core::TruthSample& s) { return s.t >= t_start; });
+  return start == r.truth.end() ? r.truth.back() : *start;
 }
 
-double posture_change_over_the_session(const CartesianSessionResult& r) {
-  return (r.log.samples().back().q_true - first_move_start(r).q_true).cwiseAbs().maxCoeff();
+double posture_change_over_the_session(const SessionResult& r) {
+  return (r.truth.back().q - first_move_start(r).q).cwiseAbs().maxCoeff();
 }
 
-double swivel_change_over_the_session(const CartesianSessionResult& r) {
-  return std::abs(r.log.samples().back().swivel_rad - first_move_start(r).swivel_rad);
+double swivel_change_over_the_session(const SessionResult& r) {
+  return std::abs(r.truth.back().swivel_rad - first_move_start(r).swivel_rad);
 }
 
 TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsAndTheElbowSwivelFromDriftingOverRepetitions) {
-  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
-  setup.exercise.repetitions = 6;
-  const CartesianSessionResult pulled = run(setup);
-  const CartesianSessionResult free = run(setup, "adaptive-tde", 0.0);  // k_n = 0
+  const SessionSetup setup = setup_for("reaching", "s1", 6);
+  const SessionResult pulled = run(setup);
+  const SessionResult free = run(setup, "adaptive-tde", 0.0);  // k_n = 0
   ASSERT_TRUE(pulled.finished);
   ASSERT_TRUE(free.finished);
   const double with_pull = posture_change_over_the_session(pulled);
@@ -143,16 +149,16 @@ TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsAndTheElbowSwivelFromDr
 // shipped k4 keeps the price small: here +5 % torque above 10 Hz and +0.6 % chattering, where
 // k4 = 0.05 would cost +13 % and +5.5 % and fail.
 TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostInFastTorque) {
-  const CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s2", CameraMode::kIdeal);
-  const CartesianSessionResult with = run(setup, "adaptive-tde");
-  const CartesianSessionResult without = run(setup, "adaptive-tde-norec");
+  const SessionSetup setup = setup_for("reaching", "s2");
+  const SessionResult with = run(setup, "adaptive-tde");
+  const SessionResult without = run(setup, "adaptive-tde-norec");
   ASSERT_TRUE(with.finished);
   ASSERT_TRUE(without.finished);
   report::RunInfo info;
   info.dt = setup.dt;
   info.cartesian = true;
-  const report::Metrics a = report::compute_metrics(with.log, info);
-  const report::Metrics b = report::compute_metrics(without.log, info);
+  const report::Metrics a = report::compute_metrics(report::SessionView(with.log.records(), with.truth), info);
+  const report::Metrics b = report::compute_metrics(report::SessionView(without.log.records(), without.truth), info);
   std::printf("true RMS error %.2f vs %.2f mm; torque above 10 Hz %.3f vs %.3f N·m; chattering %.3f vs %.3f N·m\n",
               a.cartesian_rms_m * 1e3, b.cartesian_rms_m * 1e3, a.torque_high_frequency_rms_nm,
               b.torque_high_frequency_rms_nm, a.chattering_nm, b.chattering_nm);
@@ -162,9 +168,9 @@ TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostIn
 }
 
 TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
-  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
+  SessionSetup setup = setup_for("reaching", "s1");
   setup.camera.blackouts = {{5.0, 5.6}};  // longer than loss_timeout (0.3 s), shorter than 2 s more
-  const CartesianSessionResult r = run(setup);
+  const SessionResult r = run(setup);
   EXPECT_TRUE(r.finished);
   EXPECT_FALSE(r.camera_lost);
   ASSERT_EQ(r.fusion_events.size(), 3u);
@@ -175,9 +181,9 @@ TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
 }
 
 TEST(CartesianSession, ALongBlackoutHoldsThePostureAndReportsTheLoss) {
-  CartesianSessionSetup setup = testing::cartesian_setup("reaching", "s1", CameraMode::kIdeal);
+  SessionSetup setup = setup_for("reaching", "s1");
   setup.camera.blackouts = {{5.0, 100.0}};
-  const CartesianSessionResult r = run(setup);
+  const SessionResult r = run(setup);
   EXPECT_TRUE(r.camera_lost);
   EXPECT_FALSE(r.finished);
   ASSERT_GE(r.fusion_events.size(), 3u);
@@ -185,17 +191,16 @@ TEST(CartesianSession, ALongBlackoutHoldsThePostureAndReportsTheLoss) {
   // Encoder-only for at most 2 s after the timeout, then holding: the joints stay where they were.
   const double lost_at = r.fusion_events.back().t;
   EXPECT_LT(lost_at, 5.0 + 0.3 + 2.0 + 0.05);
-  const auto& samples = r.log.samples();
-  const core::TickSample* at_loss = nullptr;
-  for (const core::TickSample& s : samples) {
+  const core::TruthSample* at_loss = nullptr;
+  for (const core::TruthSample& s : r.truth) {
     if (s.t >= lost_at && at_loss == nullptr) {
       at_loss = &s;
     }
   }
   ASSERT_NE(at_loss, nullptr);
-  EXPECT_EQ(samples.back().phase, static_cast<int>(control::CartesianPhase::kHolding));
-  EXPECT_LT((samples.back().q_true - at_loss->q_true).cwiseAbs().maxCoeff(), core::deg_to_rad(2.0));
-  EXPECT_LT(samples.back().dq_true.norm(), 0.05);
+  EXPECT_EQ(r.log.records().back().phase, control::SessionPhase::kHolding);
+  EXPECT_LT((r.truth.back().q - at_loss->q).cwiseAbs().maxCoeff(), core::deg_to_rad(2.0));
+  EXPECT_LT(r.truth.back().dq.norm(), 0.05);
 }
 
 }  // namespace

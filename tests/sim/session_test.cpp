@@ -4,10 +4,9 @@
 
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/joint_controllers.hpp"
-#include "exoservo/control/therapy_tick.hpp"
 #include "exoservo/kinematics/anthropometrics.hpp"
 #include "exoservo/sim/plant.hpp"
-#include "exoservo/sim/simulation.hpp"
+#include "exoservo/sim/session.hpp"
 #include "models.hpp"
 #include "sim_defaults.hpp"
 
@@ -22,14 +21,13 @@ using testing::default_nominal;
 using testing::default_plant;
 
 SessionSetup setup_for(const std::string& exercise, const std::string& subject_name) {
-  SessionSetup s;
-  s.robot = testing::shipped_robot();
-  s.subject = subject(subject_name);
-  s.plant = default_plant();
-  s.nominal_model = default_nominal(s.robot).model;
-  s.exercise = control::load_exercise(testing::shipped_file("exercises", exercise), s.robot);
+  SessionSetup s = testing::session_setup(exercise, subject_name, CameraMode::kOff);
   s.settle_time = 0.5;
   return s;
+}
+
+control::Exercise exercise_file(const std::string& name) {
+  return control::load_exercise(testing::shipped_file("exercises", name), testing::shipped_robot());
 }
 
 TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts) {
@@ -55,6 +53,7 @@ TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts
   const double kv = 20;
   const double ki = 200;
   control::ComputedTorqueController ctc({Vector7::Constant(kp), Vector7::Constant(kv), Vector7::Constant(ki)}, nominal);
+  adaptive::EstimatedKinematics estimated(model, core::Isometry3::Identity());
   // The linear error dynamics, integrated finely: state (∫E, E, Ė), E(0) = e0, Ė(0) = 0.
   double integral = 0;
   double E = 0.05;
@@ -63,10 +62,11 @@ TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts
   for (int k = 0; k < 4000; ++k) {
     control::ControlInput in;
     in.state = plant.read();
-    in.reference.q = q_ref;
+    in.joint_reference.q = q_ref;
     in.dt = kDt;
     Vector7 tau;
-    ctc.update(in, tau);
+    estimated.evaluate(in.state.q);
+    ctc.update(in, estimated, tau);
     plant.write(tau);
     plant.advance();
     for (int s = 0; s < 50; ++s) {
@@ -86,18 +86,20 @@ TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts
 TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
   SessionSetup s = setup_for("elbow-flexion-slow", "s1");
   const control::NominalModel nominal = default_nominal(s.robot);
-  auto law = control::load_controller(testing::shipped_file("controllers", "smc"), nominal);
+  auto law = control::load_joint_controller(testing::shipped_file("controllers", "smc"), nominal);
+  adaptive::EstimatedKinematics estimated(nominal.model, core::Isometry3::Identity());
+  const control::Exercise exercise = exercise_file("elbow-flexion-slow");
   auto* smc = dynamic_cast<control::SlidingModeController*>(law.get());
   ASSERT_NE(smc, nullptr);
   const control::SmcGains gains{(Vector7() << 15, 15, 15, 15, 15, 10, 10).finished(),
                                 (Vector7() << 350, 300, 330, 550, 2200, 3000, 3700).finished(),
                                 (Vector7() << 1.75, 1.5, 1.65, 2.75, 11, 15, 18.5).finished()};
   // Start 20° off on the elbow: Σ = 15 · 0.35 rad/s, outside the 2.75 rad/s layer.
-  Vector7 q0 = s.exercise.rest;
+  Vector7 q0 = exercise.rest;
   q0[3] -= core::deg_to_rad(20);
   const kinematics::RobotModel true_model = make_true_model(s.robot, s.subject, s.plant, 1);
   SimulatedExoskeleton plant(true_model, s.plant, s.subject, kDt, q0, 1);
-  const control::JointTrajectory reference = control::exercise_trajectory(s.exercise);
+  const control::JointTrajectory reference = control::exercise_trajectory(exercise);
   // Reaching: Σ starts outside; from some time on it never leaves again (the boundary layer is
   // invariant once reached, Slotine & Li §7.2). The delay and lag allow a brief overshoot at
   // the edge on the way in, so "reached" is the last time Σ was outside.
@@ -108,10 +110,11 @@ TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
     control::ControlInput in;
     in.state = plant.read();
     in.state.t = t;
-    in.reference = reference.sample(t);
+    in.joint_reference = reference.sample(t);
     in.dt = kDt;
     Vector7 tau;
-    smc->update(in, tau);
+    estimated.evaluate(in.state.q);
+    smc->update(in, estimated, tau);
     plant.write(tau);
     plant.advance();
     const bool inside = (smc->sliding_surface().cwiseAbs().array() <= gains.phi.array()).all();
@@ -129,25 +132,27 @@ TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
 TEST(Session, TheSameSeedGivesABitIdenticalLogAndAnotherSeedDoesNot) {
   const auto run = [](std::uint64_t seed) {
     SessionSetup s = setup_for("wrist-deviation", "s2");
-    s.exercise.repetitions = 1;  // a short session: determinism does not need length
-    s.exercise.waypoints.resize(1);
+    control::Exercise e = exercise_file("wrist-deviation");
+    e.repetitions = 1;  // a short session: determinism does not need length
+    e.waypoints.resize(1);
+    s.task = control::TherapyTask::joint(e);
     s.seed = seed;
-    const control::NominalModel nominal = default_nominal(s.robot);
-    return run_joint_session(s, control::load_controller(testing::shipped_file("controllers", "ctc"), nominal));
+    return run_session(s, testing::controller_for(s, "ctc"));
   };
   const SessionResult a = run(7);
   const SessionResult b = run(7);
   const SessionResult c = run(8);
-  ASSERT_EQ(a.log.samples().size(), b.log.samples().size());
-  ASSERT_GT(a.log.samples().size(), 1000u);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  ASSERT_GT(a.log.size(), 1000u);
   bool identical = true;
   bool differs = false;
-  for (std::size_t k = 0; k < a.log.samples().size(); ++k) {
-    const core::TickSample& x = a.log.samples()[k];
-    const core::TickSample& y = b.log.samples()[k];
-    identical = identical && x.t == y.t && x.q == y.q && x.q_true == y.q_true && x.dq == y.dq &&
-                x.tau_sent == y.tau_sent && x.tau_joint == y.tau_joint && x.x_true == y.x_true;
-    differs = differs || x.q_true != c.log.samples()[k].q_true;
+  for (std::size_t k = 0; k < a.log.size(); ++k) {
+    const control::TickRecord& x = a.log.records()[k];
+    const control::TickRecord& y = b.log.records()[k];
+    identical = identical && x.t == y.t && x.q == y.q && a.truth[k].q == b.truth[k].q && x.dq == y.dq &&
+                x.tau_sent == y.tau_sent && a.truth[k].tau_joint == b.truth[k].tau_joint &&
+                a.truth[k].x == b.truth[k].x;
+    differs = differs || a.truth[k].q != c.truth[k].q;
   }
   EXPECT_TRUE(identical);
   EXPECT_TRUE(differs);
@@ -157,14 +162,12 @@ class DefaultPlant : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DefaultPlant, EachSeed000ControllerCompletesTheSlowElbowExerciseWithoutAStop) {
   SessionSetup s = setup_for("elbow-flexion-slow", "s1");
-  const control::NominalModel nominal = default_nominal(s.robot);
-  const SessionResult r =
-      run_joint_session(s, control::load_controller(testing::shipped_file("controllers", GetParam()), nominal));
+  const SessionResult r = run_session(s, testing::controller_for(s, GetParam()));
   EXPECT_FALSE(r.stopped);
   EXPECT_TRUE(r.events.empty());
   double max_error = 0;
-  for (const core::TickSample& sample : r.log.samples()) {
-    max_error = std::max(max_error, std::abs(sample.q_ref[3] - sample.q_true[3]));
+  for (std::size_t k = 0; k < r.log.size(); ++k) {
+    max_error = std::max(max_error, std::abs(r.log.records()[k].q_ref[3] - r.truth[k].q[3]));
   }
   EXPECT_LT(core::rad_to_deg(max_error), 2.0) << GetParam();  // seed 000: ≤ 1° for all three
 }
@@ -176,16 +179,14 @@ TEST(Session, ADisturbanceBeyondTheActuatorsStopsTheExerciseSafely) {
   s.plant.disturbance = true;
   s.plant.disturbance_std = Vector7::Constant(40.0);  // far more than any joint can resist
   s.plant.disturbance_bandwidth_hz = 5.0;
-  const control::NominalModel nominal = default_nominal(s.robot);
-  const SessionResult r =
-      run_joint_session(s, control::load_controller(testing::shipped_file("controllers", "pid"), nominal));
+  const SessionResult r = run_session(s, testing::controller_for(s, "pid"));
   EXPECT_TRUE(r.stopped);
   ASSERT_FALSE(r.events.empty());
   // After the stop the supervisor's torque is finite and ends at zero.
-  for (const core::TickSample& sample : r.log.samples()) {
-    ASSERT_TRUE(sample.tau_sent.allFinite());
+  for (const control::TickRecord& record : r.log.records()) {
+    ASSERT_TRUE(record.tau_sent.allFinite());
   }
-  EXPECT_EQ(r.log.samples().back().tau_sent, Vector7::Zero());
+  EXPECT_EQ(r.log.records().back().tau_sent, Vector7::Zero());
 }
 
 }  // namespace

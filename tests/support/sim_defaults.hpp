@@ -8,7 +8,7 @@
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/kinematics/anthropometrics.hpp"
-#include "exoservo/sim/cartesian_session.hpp"
+#include "exoservo/sim/session.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/simulated_camera.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
@@ -37,17 +37,23 @@ inline control::NominalModel default_nominal(const kinematics::RobotModel& robot
   return n;
 }
 
-/// A Cartesian session on the shipped files: the Kinect above the hand, the hand cuff, the
-/// default uncertainty (camera scale 0.5 %), fusion and supervisor limits.
-inline sim::CartesianSessionSetup cartesian_setup(const std::string& exercise, const std::string& subject,
-                                                  sim::CameraMode mode) {
-  sim::CartesianSessionSetup s;
+/// A session on the shipped files: the Kinect above the hand, the hand cuff, the default
+/// uncertainty (camera scale 0.5 %) for a Cartesian exercise and none for a joint one, fusion and
+/// supervisor limits.
+inline sim::SessionSetup session_setup(const std::string& exercise, const std::string& subject, sim::CameraMode mode) {
+  sim::SessionSetup s;
   s.robot = shipped_robot();
   s.subject = sim::load_subject(shipped_file("subjects", subject));
   s.plant = default_plant();
-  s.uncertainty.camera_scale = 0.005;
   s.nominal_model = default_nominal(s.robot).model;
-  s.exercise = control::load_cartesian_exercise(shipped_file("exercises", exercise), s.robot);
+  const std::string path = shipped_file("exercises", exercise);
+  const bool cartesian = control::exercise_space(path) == "cartesian";
+  s.task = cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(path, s.robot))
+                     : control::TherapyTask::joint(control::load_exercise(path, s.robot));
+  s.uncertainty.camera_scale = 0.005;
+  if (!cartesian) {
+    s.uncertainty = sim::KinematicUncertainty::none();
+  }
   s.camera.mode = mode;
   s.camera.camera = vision::load_camera(shipped_file("cameras", "kinect-v1"));
   s.camera.bundle = vision::load_bundle(shipped_file("bundles", "hand-cuff"));
@@ -59,24 +65,33 @@ inline sim::CartesianSessionSetup cartesian_setup(const std::string& exercise, c
   return s;
 }
 
-/// The shipped controller file `name` for this setup, and the calibration the loop believes.
-struct CartesianController {
-  std::unique_ptr<control::CartesianController> controller;
-  core::Isometry3 T_base_cam_nominal;
-};
-/// `null_space_gain` < 0 keeps the file's k_n.
-inline CartesianController cartesian_controller(const sim::CartesianSessionSetup& s, const std::string& name,
-                                                double null_space_gain = -1.0) {
+/// The shipped controller file `name` for this setup's task. `null_space_gain` < 0 keeps the
+/// file's k_n (Cartesian laws only).
+inline std::unique_ptr<control::Controller> controller_for(const sim::SessionSetup& s, const std::string& name,
+                                                           double null_space_gain = -1.0) {
   const control::NominalModel nominal = default_nominal(s.robot);
-  const core::Isometry3 T_base_cam_nominal = sim::miscalibrate(s.camera.T_base_cam, s.uncertainty, s.seed);
-  control::AdaptiveTdeFile file = control::load_adaptive_tde_file(shipped_file("controllers", name));
-  if (null_space_gain >= 0.0) {
-    file.gains.null_space_gain = null_space_gain;
+  const std::string path = shipped_file("controllers", name);
+  if (null_space_gain < 0.0 || !s.task.is_cartesian()) {
+    return control::load_controller(path, nominal, s.task, s.robot, s.dt);
   }
-  return {std::make_unique<control::AdaptiveTdeController>(
-              nominal,
-              control::adaptive_tde_config(file, nominal, s.robot, s.exercise, T_base_cam_nominal.inverse(), s.dt)),
-          T_base_cam_nominal};
+  control::AdaptiveTdeFile file = control::load_adaptive_tde_file(path);
+  file.gains.null_space_gain = null_space_gain;
+  return std::make_unique<control::AdaptiveTdeController>(
+      nominal, control::adaptive_tde_config(file, nominal, s.robot, s.task.cartesian_task(), s.task.rest(), s.dt));
+}
+
+/// A Cartesian exercise file with its repetitions changed.
+inline control::TherapyTask cartesian_task(const std::string& exercise, int repetitions = -1,
+                                           control::CartesianTask kind = control::CartesianTask::kPosition,
+                                           bool override_kind = false) {
+  control::CartesianExercise e = control::load_cartesian_exercise(shipped_file("exercises", exercise), shipped_robot());
+  if (repetitions > 0) {
+    e.repetitions = repetitions;
+  }
+  if (override_kind) {
+    e.task = kind;
+  }
+  return control::TherapyTask::cartesian(e);
 }
 
 }  // namespace exoservo::testing

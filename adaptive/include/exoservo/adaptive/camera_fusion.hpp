@@ -1,7 +1,7 @@
 // Camera/encoder fusion. The camera's measurements arrive at 30 Hz and 60–90 ms late; the loop
 // runs at 2 kHz. Between and behind frames the current hand pose is predicted from the last
 // measurement plus the motion the joints made since its capture, through the estimated
-// kinematics T̂(q) = T_cam_base T_base_tool(q; γ̂):
+// kinematics T̂(q) = T_cam_base T_base_tool(q; γ̂) (the tick's EstimatedKinematics):
 //   x̂(t) = x_cam(t_c) + [p̂(q(t)) − p̂(q(t_c))],   R̂(t) = R_cam(t_c) R̂(q(t_c))ᵀ R̂(q(t)),
 // the rotation carried in the hand's own frame, so a constant error of the calibrated camera
 // rotation cancels (the measured frame is the tool frame: the bundle's origin and axes, as
@@ -15,13 +15,10 @@
 #include <array>
 #include <cstddef>
 
+#include "exoservo/adaptive/estimated_kinematics.hpp"
 #include "exoservo/core/pose_measurement.hpp"
 
 namespace exoservo::adaptive {
-
-using core::Isometry3;
-using core::Vector3;
-using core::Vector7;
 
 enum class FusionState : int {
   kWaiting = 0,  ///< no valid measurement yet
@@ -36,6 +33,14 @@ struct FusionConfig {
   double max_age = 0.25;           ///< s; an older measurement (capture to now) is ignored on arrival
   double loss_timeout = 0.3;       ///< s without a valid measurement before encoder-only mode
   double encoder_only_time = 2.0;  ///< s of encoder-only estimate before "lost"
+};
+
+/// The last measurement the fusion used: the measured pose, when it was captured, and the
+/// estimated kinematics at the joints of that moment (what the adaptation's filter samples).
+struct CameraAnchor {
+  double t_capture = 0.0;
+  Isometry3 T_cam_tool = Isometry3::Identity();  ///< as measured
+  AnchorKinematics kinematics;
 };
 
 struct FusionEvent {
@@ -54,31 +59,16 @@ class CameraFusion {
   /// Records the joints at loop time t (every tick, before estimate()).
   void record(double t, const Vector7& q) noexcept;
   /// A measurement that has just arrived (its pose T_cam_tag, camera frame). Returns false when
-  /// it is invalid, not finite, too old or from the future, and so not used.
-  bool measure(double t_now, const core::PoseMeasurement& m) noexcept;
-  /// The estimate at t from `predicted_now`, the hand's pose at the current joints through the
-  /// estimated kinematics (camera frame). `pose_of` maps joints to that pose; it is called with
-  /// the joints at the anchor's capture time.
-  template <typename PoseOf>
-  Isometry3 estimate(double t, const Isometry3& predicted_now, PoseOf&& pose_of) noexcept {
-    update_state(t);
-    if (!has_anchor_) {
-      return predicted_now;
-    }
-    const Isometry3 predicted_anchor = pose_of(anchor_q_);
-    Isometry3 T = Isometry3::Identity();
-    T.translation() = anchor_pose_.translation() + (predicted_now.translation() - predicted_anchor.translation());
-    T.linear() = anchor_pose_.linear() * predicted_anchor.linear().transpose() * predicted_now.linear();
-    return T;
-  }
+  /// it is invalid, not finite, too old or from the future, and so not used. `model` gives the
+  /// kinematics at the joints of its capture time.
+  bool measure(double t_now, const core::PoseMeasurement& m, const EstimatedKinematics& model) noexcept;
+  /// The fused hand pose at t: `model` evaluated at the current joints, anchored on the last
+  /// measurement (the prediction alone before the first).
+  Isometry3 estimate(double t, const EstimatedKinematics& model) noexcept;
 
   FusionState state() const noexcept { return state_; }
-  /// The last measurement used (camera frame) and the joints at its capture.
-  bool has_anchor() const noexcept { return has_anchor_; }
-  Vector3 anchor_position() const noexcept { return anchor_pose_.translation(); }
-  const Isometry3& anchor_pose() const noexcept { return anchor_pose_; }
-  const Vector7& anchor_joints() const noexcept { return anchor_q_; }
-  double anchor_capture_time() const noexcept { return anchor_capture_; }
+  /// The last measurement used, or nullptr before the first.
+  const CameraAnchor* anchor() const noexcept { return has_anchor_ ? &anchor_ : nullptr; }
   /// Age of the anchor measurement at t (capture to t), s; infinite before the first.
   double staleness(double t) const noexcept;
   std::size_t event_count() const noexcept { return events_recorded_; }
@@ -97,9 +87,7 @@ class CameraFusion {
   std::size_t head_ = 0;
   std::size_t filled_ = 0;
   bool has_anchor_ = false;
-  Isometry3 anchor_pose_ = Isometry3::Identity();
-  Vector7 anchor_q_ = Vector7::Zero();
-  double anchor_capture_ = 0.0;
+  CameraAnchor anchor_;
   double last_valid_arrival_ = 0.0;
   FusionState state_ = FusionState::kWaiting;
   std::array<FusionEvent, kMaxEvents> events_{};

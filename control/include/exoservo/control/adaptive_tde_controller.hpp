@@ -5,8 +5,9 @@
 //   U = −Ĵᵀ (k1 e_x + k2 ė̂_x + k3 ŝ_x) + η̈_r − f − Ĥ − ε̂ (23), τ = M0 U (27)
 //   Ĥ by TDE (24), ε̂ recursive (25, sign corrected, with forgetting), γ̂ adapted (22, sign
 //   corrected; the filter fed the camera's samples, its tracking term the camera's own error)
-// with Ĵ the Jacobian of the estimated kinematics expressed in the camera frame through the
-// calibrated camera rotation.
+// with Ĵ the Jacobian of the estimated kinematics (the tick's adaptive::EstimatedKinematics)
+// expressed in the camera frame through the calibrated camera rotation. update() is the control
+// law, step by step as the paper numbers it; adapt() is eq. (22), run after the command is sent.
 //
 // Dimensions. k1, k2, k3 act on task-space vectors (e_x, ė̂_x, ŝ_x), so they are m×m with m the
 // task's dimension (3 for the hand position, 6 for its pose). §4.1's "k3 = 18 I_{7×7}" cannot
@@ -20,29 +21,28 @@
 // drift; in the 6-D task its projection is exactly the swivel.
 #pragma once
 
-#include <memory>
-
 #include "exoservo/adaptive/filtered_regressor.hpp"
 #include "exoservo/adaptive/kinematic_adaptation.hpp"
 #include "exoservo/adaptive/time_delay_estimation.hpp"
-#include "exoservo/control/cartesian_controller.hpp"
+#include "exoservo/control/cartesian_exercise.hpp"
+#include "exoservo/control/controller.hpp"
 #include "exoservo/kinematics/pseudo_inverse.hpp"
 
 namespace exoservo::control {
 
-using kinematics::Vector5;
-
+/// The law's gains. No defaults: the shipped controller files (config/controllers/adaptive-tde*.yaml)
+/// are the one place they are set, with the paper's §4.1 values beside the ones used and why.
 struct AdaptiveTdeGains {
-  double k1 = 20.0;  ///< seed 001 §4.1
-  double k2 = 70.0;
-  double k3 = 18.0;
-  double beta = 10.0;
-  double k4 = 0.5;                  ///< 0: no recursive action ("adaptive-tde-norec")
+  double k1 = 0.0;
+  double k2 = 0.0;
+  double k3 = 0.0;
+  double beta = 0.0;
+  double k4 = 0.0;                  ///< 0: no recursive action ("adaptive-tde-norec")
   double k4_forgetting_time = 0.0;  ///< τ of ε̂'s forgetting, s (0: eq. 25 as printed)
-  Vector5 k_f = Vector5::Constant(0.01);
-  double lambda = 5.0;  ///< Λ of the filter (6), 1/s: not given in the paper
-  double tde_cutoff_hz = 20.0;
-  double null_space_gain = 2.0;  ///< k_n, 1/s
+  Vector5 k_f = Vector5::Zero();
+  double lambda = 0.0;  ///< Λ of the filter (6), 1/s: not given in the paper
+  double tde_cutoff_hz = 0.0;
+  double null_space_gain = 0.0;  ///< k_n, 1/s
   /// M̄ of τ = M̄ U (27) and f = M̄⁻¹(...) is the nominal M0 plus this fraction of the motors'
   /// reflected rotor inertia (catalogue values, AdaptiveTdeConfig::armature).
   double armature_fraction = 0.0;
@@ -53,7 +53,6 @@ struct AdaptiveTdeConfig {
   std::string name = "adaptive-tde";
   AdaptiveTdeGains gains;
   CartesianTask task = CartesianTask::kPosition;
-  Isometry3 T_cam_base = Isometry3::Identity();  ///< the calibration (nominal)
   Vector5 gamma_lower = Vector5::Zero();
   Vector5 gamma_upper = Vector5::Zero();
   Vector7 q_posture = Vector7::Zero();
@@ -61,35 +60,31 @@ struct AdaptiveTdeConfig {
   double dt = 0.0005;
 };
 
-class AdaptiveTdeController final : public CartesianController {
+class AdaptiveTdeController final : public Controller {
  public:
-  /// `nominal` supplies M0, C0, G0 and the starting γ̂ (its upper-arm and forearm lengths and tool
-  /// offset). Throws InputError on non-positive gains or bounds that exclude the start.
+  /// `nominal` supplies the starting γ̂ (its upper-arm and forearm lengths and tool offset); M0, C0
+  /// and G0 come from the tick's estimated model. Throws InputError on non-positive gains or bounds
+  /// that exclude the start.
   AdaptiveTdeController(const NominalModel& nominal, AdaptiveTdeConfig config);
-
   const std::string& name() const noexcept override { return config_.name; }
-  void reset(const Vector7& q, const Isometry3& T_cam_ee) noexcept override;
-  ControlStatus update(const CartesianInput& input, Vector7& tau) noexcept override;
-  Isometry3 predicted_pose(const Vector7& q) noexcept override;
+  TaskSpace space() const noexcept override { return TaskSpace::kCartesian; }
+  void reset(const ControlInput& input, const adaptive::EstimatedKinematics& model) noexcept override;
+  ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                       Vector7& tau) noexcept override;
+  void adapt(const ControlInput& input, const adaptive::EstimatedKinematics& model, Vector5& gamma) noexcept override;
   AdaptiveDiagnostics diagnostics() const noexcept override;
   void set_posture(const Vector7& q_posture) noexcept { config_.q_posture = q_posture; }
 
  private:
   template <int M>
-  ControlStatus step(const CartesianInput& in, Vector7& tau) noexcept;
-  void apply_gamma() noexcept;
-  /// R_cam_base W(q): the position regressor in the camera frame (its directions need no γ̂).
-  kinematics::Matrix35 camera_position_regressor(const Vector7& q) noexcept;
+  ControlStatus control_law(const ControlInput& in, const adaptive::EstimatedKinematics& model, Vector7& tau) noexcept;
 
-  NominalModel nominal_;
-  kinematics::RobotModel model_;  // nominal, with γ̂'s lengths and tool offset (updated in place)
   AdaptiveTdeConfig config_;
+  Vector7 armature_extra_;  // the fraction of the rotor inertia added to M0's diagonal
   adaptive::FilteredRegressor filter_;
   adaptive::KinematicAdaptation adaptation_;
   adaptive::TimeDelayEstimator tde_;
   adaptive::RecursiveErrorEstimator recursive_;
-  kinematics::Frames frames_;
-  kinematics::Frames sample_frames_;
   double sample_t_capture_ = -1.0;  // the camera sample the filter holds
   kinematics::Matrix35 sample_W_ = kinematics::Matrix35::Zero();
   Vector3 sample_x_ = Vector3::Zero();

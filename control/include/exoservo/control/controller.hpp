@@ -1,16 +1,23 @@
-// The controllers' common interface (ros2_control's split): construction configures and may
-// allocate or throw; update() runs once per tick, is noexcept, allocates nothing and returns a
-// status. Everything that crosses the interface is a fixed-size value.
+// The control laws' one interface (ros2_control's split): construction configures and may
+// allocate or throw; reset(), update() and adapt() run in the tick, are noexcept, allocate nothing
+// and return a status. Joint-space laws (seed 000) follow the joint reference, Cartesian ones
+// (seed 001) the hand reference in the camera frame; both read the tick's one evaluation of the
+// estimated model (adaptive::EstimatedKinematics) instead of running kinematics of their own.
 #pragma once
 
-#include <memory>
 #include <string>
 
+#include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/control/trajectory.hpp"
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
 
 namespace exoservo::control {
+
+using core::Isometry3;
+using core::Matrix3;
+using core::Vector3;
+using kinematics::Vector5;
 
 /// What a controller knows of the robot: a nominal model that differs from the real one.
 struct NominalModel {
@@ -21,22 +28,58 @@ struct NominalModel {
   double coulomb_smoothing = 0.02;
 };
 
+/// Which reference a law follows.
+enum class TaskSpace { kJoint, kCartesian };
+
+/// The hand reference in the camera frame: x_d, ẋ_d, ẍ_d and, for the pose task, the orientation.
+struct CartesianReference {
+  Vector3 x = Vector3::Zero();
+  Vector3 dx = Vector3::Zero();
+  Vector3 ddx = Vector3::Zero();
+  Matrix3 R = Matrix3::Identity();  ///< desired hand orientation (pose task); held constant
+};
+
+/// The camera's last word, as the adaptation needs it (held between frames).
+struct CameraSample {
+  const adaptive::CameraAnchor* anchor = nullptr;  ///< the fusion's; nullptr before the first
+  Vector3 x_reference = Vector3::Zero();           ///< x_d at the anchor's capture, camera frame
+};
+
 struct ControlInput {
-  core::RobotState state;      ///< measured: t, q, dq, last applied tau
-  TrajectorySample reference;  ///< q_d, q̇_d, q̈_d
-  double dt = 0.0005;          ///< tick period, s
+  core::RobotState state;             ///< measured: t, q, dq, last applied tau
+  TrajectorySample joint_reference;   ///< q_d, q̇_d, q̈_d (joint tasks)
+  CartesianReference cartesian_reference;  ///< (Cartesian tasks)
+  Isometry3 T_cam_tool = Isometry3::Identity();  ///< the fused hand pose (camera frame)
+  CameraSample camera;
+  double dt = 0.0005;  ///< tick period, s
 };
 
 enum class ControlStatus { kOk, kNonFinite };
 
-class JointController {
+/// What an adaptive controller exposes for the log and the report.
+struct AdaptiveDiagnostics {
+  Vector7 H_hat = Vector7::Zero();
+  Vector7 eps_hat = Vector7::Zero();
+  double prediction_error = 0.0;  ///< ‖φ γ̂ − z‖, m/s
+  double manipulability = 0.0;
+};
+
+class Controller {
  public:
-  virtual ~JointController() = default;
+  virtual ~Controller() = default;
   virtual const std::string& name() const noexcept = 0;
-  /// Clears integrators and filters; called before the first tick.
-  virtual void reset() noexcept = 0;
-  /// Writes the joint torque command (N·m). Real-time safe.
-  virtual ControlStatus update(const ControlInput& input, Vector7& tau) noexcept = 0;
+  virtual TaskSpace space() const noexcept = 0;
+  /// Clears integrators, filters and estimators; called when the law takes over the arm.
+  virtual void reset(const ControlInput& input, const adaptive::EstimatedKinematics& model) noexcept = 0;
+  /// The control law: the joint torque command, N·m. `model` is evaluated at input.state.q.
+  virtual ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                               Vector7& tau) noexcept = 0;
+  /// The adaptation law, after the command has been sent: writes the new estimate of the kinematic
+  /// parameters into `gamma` (which holds the current one), for the tick to apply. Laws that do not
+  /// adapt leave it.
+  virtual void adapt(const ControlInput& /*input*/, const adaptive::EstimatedKinematics& /*model*/,
+                     Vector5& /*gamma*/) noexcept {}
+  virtual AdaptiveDiagnostics diagnostics() const noexcept { return {}; }
 };
 
 }  // namespace exoservo::control

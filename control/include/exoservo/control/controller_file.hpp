@@ -6,6 +6,8 @@
 
 #include "exoservo/control/adaptive_tde_controller.hpp"
 #include "exoservo/control/controller.hpp"
+#include "exoservo/control/joint_controllers.hpp"
+#include "exoservo/control/therapy_task.hpp"
 
 namespace exoservo::core {
 class ConfigNode;
@@ -13,10 +15,17 @@ class ConfigNode;
 
 namespace exoservo::control {
 
-/// Builds the controller a file describes. Gains are range-checked; an unknown key, a missing gain
-/// or a negative value is a ConfigError naming the file, key and value.
-std::unique_ptr<JointController> load_controller(const std::string& path, const NominalModel& nominal);
-std::unique_ptr<JointController> parse_controller(const core::ConfigNode& root, const NominalModel& nominal);
+/// Builds the law a controller file describes for a task: pid, ctc and smc for joint tasks,
+/// adaptive-tde for Cartesian ones (its bounds, posture and task from the task, its rotor inertia
+/// from `robot`, the robot file's model). Gains are range-checked; an unknown key, a missing gain
+/// or a negative value is a ConfigError naming the file, key and value; a law for the other kind
+/// of task is an InputError that names the laws that fit.
+std::unique_ptr<Controller> load_controller(const std::string& path, const NominalModel& nominal,
+                                            const TherapyTask& task, const kinematics::RobotModel& robot, double dt);
+
+/// A joint-space law (pid, ctc, smc) from its file (what load_controller builds for joint tasks).
+std::unique_ptr<JointController> load_joint_controller(const std::string& path, const NominalModel& nominal);
+std::unique_ptr<JointController> parse_joint_controller(const core::ConfigNode& root, const NominalModel& nominal);
 
 /// Whether a controller file holds a joint-space law (pid, ctc, smc) or a Cartesian one
 /// (adaptive-tde); throws ConfigError on an unknown law.
@@ -32,11 +41,11 @@ struct AdaptiveTdeFile {
 };
 AdaptiveTdeFile load_adaptive_tde_file(const std::string& path);
 
-/// The controller's configuration for an exercise: the file's gains, γ̂'s bounds around the
-/// nominal kinematics, the exercise's task and rest posture (the null-space target), the robot
-/// file's rotor inertia, and the camera calibration the loop believes.
+/// The controller's configuration for a task: the file's gains, γ̂'s bounds around the nominal
+/// kinematics, the task (position or pose) and its rest posture (the null-space target), the robot
+/// file's rotor inertia.
 AdaptiveTdeConfig adaptive_tde_config(const AdaptiveTdeFile& file, const NominalModel& nominal,
-                                      const kinematics::RobotModel& robot, const CartesianExercise& exercise,
-                                      const Isometry3& T_cam_base, double dt);
+                                      const kinematics::RobotModel& robot, CartesianTask task,
+                                      const Vector7& q_posture, double dt);
 
 }  // namespace exoservo::control

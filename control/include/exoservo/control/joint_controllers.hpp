@@ -1,10 +1,10 @@
 // The joint-space controllers of Rahman et al. (seed 000): PID, computed torque with an integral
 // term (eq. 4) and sliding mode with a boundary layer (eq. 21). Sign conventions follow the paper:
-// eq. (6) defines E = θ_d − θ for PID/CTC, eq. (8) defines e = θ − θ_d for SMC.
+// eq. (6) defines E = θ_d − θ for PID/CTC, eq. (8) defines e = θ − θ_d for SMC. CTC and SMC
+// evaluate M, V and G on the tick's estimated model (the nominal one: joint tasks adapt nothing).
 #pragma once
 
 #include "exoservo/control/controller.hpp"
-#include "exoservo/kinematics/forward_kinematics.hpp"
 
 namespace exoservo::control {
 
@@ -15,12 +15,23 @@ struct PidGains {
 };
 
 /// τ = Kp E + Ki ∫E dt + Kv Ė, E = θ_d − θ (seed 000 §IV, Fig. 7 gains). No model.
+class JointController : public Controller {
+ public:
+  TaskSpace space() const noexcept final { return TaskSpace::kJoint; }
+  void reset(const ControlInput& /*input*/, const adaptive::EstimatedKinematics& /*model*/) noexcept final { clear(); }
+
+ protected:
+  /// Clears the law's integrators.
+  virtual void clear() noexcept = 0;
+};
+
 class PidController final : public JointController {
  public:
   explicit PidController(const PidGains& gains);
   const std::string& name() const noexcept override { return name_; }
-  void reset() noexcept override { integral_.setZero(); }
-  ControlStatus update(const ControlInput& input, Vector7& tau) noexcept override;
+  void clear() noexcept override { integral_.setZero(); }
+  ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                       Vector7& tau) noexcept override;
 
  private:
   std::string name_ = "pid";
@@ -40,15 +51,15 @@ class ComputedTorqueController final : public JointController {
  public:
   ComputedTorqueController(const CtcGains& gains, NominalModel nominal);
   const std::string& name() const noexcept override { return name_; }
-  void reset() noexcept override { integral_.setZero(); }
-  ControlStatus update(const ControlInput& input, Vector7& tau) noexcept override;
+  void clear() noexcept override { integral_.setZero(); }
+  ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                       Vector7& tau) noexcept override;
 
  private:
   std::string name_ = "ctc";
   CtcGains gains_;
   NominalModel nominal_;
   Vector7 integral_ = Vector7::Zero();
-  kinematics::Frames frames_;
 };
 
 struct SmcGains {
@@ -63,8 +74,9 @@ class SlidingModeController final : public JointController {
  public:
   SlidingModeController(const SmcGains& gains, NominalModel nominal);
   const std::string& name() const noexcept override { return name_; }
-  void reset() noexcept override {}
-  ControlStatus update(const ControlInput& input, Vector7& tau) noexcept override;
+  void clear() noexcept override {}
+  ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                       Vector7& tau) noexcept override;
   /// Σ of the last update (for tests and logs).
   const Vector7& sliding_surface() const noexcept { return sigma_; }
 
@@ -73,7 +85,6 @@ class SlidingModeController final : public JointController {
   SmcGains gains_;
   NominalModel nominal_;
   Vector7 sigma_ = Vector7::Zero();
-  kinematics::Frames frames_;
 };
 
 /// c sgn(θ̇) of Rahman et al. eq. (2), smoothed as NominalModel documents.

@@ -22,6 +22,11 @@ struct Frames {
 /// Fills `frames` for configuration q (rad).
 void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frames) noexcept;
 
+/// The tool position (base frame) that forward_kinematics(model, q) gives, from the rotations of
+/// `frames` computed at q with any lengths: rotations do not depend on the DH lengths d_i or the
+/// tool offset, so a model whose lengths changed since needs only this sum, not a new pass. The
+/// sum is formed as forward_kinematics forms it, so the two agree to the last bit.
+Vector3 tool_position(const RobotModel& model, const Frames& frames) noexcept;
 /// Pose of frame `link` (0 = base, 1..7) in the base frame.
 Isometry3 frame_pose(const Frames& frames, int link) noexcept;
 

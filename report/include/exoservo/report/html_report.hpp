@@ -9,7 +9,7 @@
 
 namespace exoservo::report {
 
-std::string html_report(const core::SessionLog& log, const RunInfo& info, const Metrics& metrics);
+std::string html_report(const SessionView& log, const RunInfo& info, const Metrics& metrics);
 
 /// Escapes &, <, >, " for HTML text and attributes.
 std::string html_escape(const std::string& text);

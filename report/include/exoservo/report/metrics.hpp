@@ -5,9 +5,59 @@
 #include <string>
 #include <vector>
 
-#include "exoservo/core/session_log.hpp"
+#include <cstddef>
+#include <iterator>
+
+#include "exoservo/control/tick_record.hpp"
+#include "exoservo/core/truth_sample.hpp"
 
 namespace exoservo::report {
+
+/// One tick as the report sees it: what the loop knew, and the simulator's truth beside it.
+struct Row {
+  const control::TickRecord& rec;
+  const core::TruthSample& truth;
+};
+
+/// A session's records with their truth, tick by tick. Throws InputError unless both have the
+/// same length.
+class SessionView {
+ public:
+  SessionView(const std::vector<control::TickRecord>& records, const std::vector<core::TruthSample>& truth);
+  std::size_t size() const noexcept { return records_.size(); }
+  bool empty() const noexcept { return records_.empty(); }
+  Row operator[](std::size_t k) const noexcept { return {records_[k], truth_[k]}; }
+  Row front() const noexcept { return (*this)[0]; }
+  Row back() const noexcept { return (*this)[size() - 1]; }
+
+  class Iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = Row;
+    using difference_type = std::ptrdiff_t;
+    using pointer = void;
+    using reference = Row;
+    Iterator(const SessionView* view, std::size_t k) noexcept : view_(view), k_(k) {}
+    Row operator*() const noexcept { return (*view_)[k_]; }
+    Iterator& operator++() noexcept {
+      ++k_;
+      return *this;
+    }
+    bool operator==(const Iterator& o) const noexcept { return k_ == o.k_; }
+    bool operator!=(const Iterator& o) const noexcept { return k_ != o.k_; }
+    std::size_t index() const noexcept { return k_; }
+
+   private:
+    const SessionView* view_;
+    std::size_t k_;
+  };
+  Iterator begin() const noexcept { return {this, 0}; }
+  Iterator end() const noexcept { return {this, size()}; }
+
+ private:
+  const std::vector<control::TickRecord>& records_;
+  const std::vector<core::TruthSample>& truth_;
+};
 
 struct SafetyEventRecord {
   double t = 0.0;
@@ -84,13 +134,13 @@ struct Metrics {
   double swivel_max_deg = 0.0;
 };
 
-Metrics compute_metrics(const core::SessionLog& log, const RunInfo& info);
+Metrics compute_metrics(const SessionView& log, const RunInfo& info);
 
 /// metrics.json text (schema exoservo.metrics/1).
 std::string metrics_json(const Metrics& metrics, const RunInfo& info);
 
 /// log.csv text: one row every `stride` ticks; the columns are documented in report/README.md.
-std::string log_csv(const core::SessionLog& log, int stride);
+std::string log_csv(const SessionView& log, int stride);
 
 /// Value of the p-th percentile (0..100) of `values` (nearest rank); 0 for an empty list.
 double percentile(std::vector<double> values, double p);

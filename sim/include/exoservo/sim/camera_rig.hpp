@@ -1,6 +1,8 @@
 // The simulated camera hooked to the plant: it exposes a frame of the hand at the camera's rate
-// from the plant's true tool pose, the tracker measures it (with the loop's prediction as the
-// pose prior), and the measurement reaches the loop the camera's latency later.
+// from the plant's true tool pose, the tracker measures it (with the loop's latest prediction,
+// read from the mailbox, as the pose prior), and the measurement is posted to the loop's mailbox
+// the camera's latency later. It runs on the loop's thread between ticks; a live camera and
+// tracker use the same mailbox from their own threads.
 #pragma once
 
 #include <array>
@@ -10,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "exoservo/core/pose_measurement.hpp"
+#include "exoservo/core/measurement_mailbox.hpp"
 #include "exoservo/vision/simulated_camera.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
 
@@ -38,15 +40,15 @@ class CameraRig {
  public:
   CameraRig(CameraRigConfig config, std::uint64_t seed);
 
-  /// Call every tick with the true tool (end-effector) pose in the base frame and, if the loop has
-  /// one, its predicted T_cam_ee (the tracker's prior). Exposes a frame when one is due.
-  void tick(double t, const core::Isometry3& T_base_ee, const std::optional<core::Isometry3>& predicted_T_cam_ee);
+  /// Call every tick with the true tool (end-effector) pose in the base frame; exposes a frame
+  /// when one is due, with the loop's newest prediction in `mailbox` as the tracker's prior.
+  void capture(double t, const core::Isometry3& T_base_ee, core::MeasurementMailbox& mailbox);
+  /// Posts every measurement that has arrived by t to the mailbox, oldest first.
+  void deliver(double t, core::MeasurementMailbox& mailbox);
   /// Renders with the rig's (true) intrinsics but measures with these (the calibration file's).
   void use_tracker_intrinsics(const vision::CameraModel& camera);
   /// Ideal mode: measured positions are the truth times this factor (a camera scale error).
   void set_ideal_scale(double scale) noexcept { ideal_scale_ = scale; }
-  /// The newest measurement that has arrived by t (older arrivals are superseded), once.
-  std::optional<core::PoseMeasurement> take_arrived(double t);
 
   const CameraRigConfig& config() const noexcept { return config_; }
   int frames() const noexcept { return frames_; }

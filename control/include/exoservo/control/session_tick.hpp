@@ -1,0 +1,73 @@
+// The one tick body of every session (`sim`, and `replay` and `run` to come). Each tick, in order:
+//   1. read the driver; take the camera's measurements from the mailbox into the fusion;
+//   2. evaluate the estimated model once at the measured joints (adaptive::EstimatedKinematics);
+//   3. fuse: the hand's pose now, from the last measurement and the joints' motion since;
+//   4. advance the phase machine (session_phase.hpp);
+//   5. the reference for this phase: the joint trajectory, or the path mapped into the camera frame;
+//   6. the control law (or the joint hold outside it), through the supervisor, to the driver;
+//   7. the adaptation law, after the command has gone;
+//   8. publish the prediction as the tracker's prior; record; apply the new γ̂ for the next tick.
+// One camera frame thus crosses each module once, in one direction: vision → mailbox → fusion →
+// control law → driver; the prior goes back as a value through the mailbox's other direction.
+// Real-time safe: noexcept, no allocation, no lock, no I/O.
+#pragma once
+
+#include <memory>
+
+#include "exoservo/adaptive/camera_fusion.hpp"
+#include "exoservo/adaptive/estimated_kinematics.hpp"
+#include "exoservo/control/controller.hpp"
+#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/control/session_phase.hpp"
+#include "exoservo/control/supervisor.hpp"
+#include "exoservo/control/therapy_task.hpp"
+#include "exoservo/control/tick_record.hpp"
+#include "exoservo/core/measurement_mailbox.hpp"
+
+namespace exoservo::control {
+
+struct SessionTickConfig {
+  double dt = 0.0005;
+  double settle_time = 1.0;                    ///< s at x0 before a Cartesian path starts
+  Vector7 hold_kp = Vector7::Constant(200.0);  ///< N·m/rad, joint hold while acquiring or lost
+  Vector7 hold_kd = Vector7::Constant(20.0);   ///< N·m·s/rad
+};
+
+class SessionTick {
+ public:
+  /// `model`: the loop's nominal model and calibration; the law must follow the task's space.
+  /// Throws InputError otherwise.
+  SessionTick(TherapyTask task, std::unique_ptr<Controller> controller, SafetySupervisor supervisor,
+              adaptive::CameraFusion fusion, adaptive::EstimatedKinematics model, SessionTickConfig config);
+
+  /// One tick at loop time t.
+  void operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, TickRecord& record) noexcept;
+
+  const TherapyTask& task() const noexcept { return task_; }
+  const PhaseMachine& phases() const noexcept { return phases_; }
+  const Controller& controller() const noexcept { return *controller_; }
+  const SafetySupervisor& supervisor() const noexcept { return supervisor_; }
+  const adaptive::CameraFusion& fusion() const noexcept { return fusion_; }
+  const adaptive::EstimatedKinematics& model() const noexcept { return model_; }
+  bool finished(double t) const noexcept { return phases_.finished(t); }
+
+ private:
+  void take_measurements(double t, core::MeasurementMailbox& mailbox) noexcept;
+  ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
+  Vector7 hold_torque(const core::RobotState& s) const noexcept;
+  void fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command, const Vector7& sent,
+                   TickRecord& r) const noexcept;
+
+  TherapyTask task_;
+  std::unique_ptr<Controller> controller_;
+  SafetySupervisor supervisor_;
+  adaptive::CameraFusion fusion_;
+  adaptive::EstimatedKinematics model_;
+  SessionTickConfig config_;
+  PhaseMachine phases_;
+  Vector3 x0_ = Vector3::Zero();  // Cartesian: where the hand was first seen (camera frame)
+  Matrix3 R0_ = Matrix3::Identity();
+  Vector7 q_hold_ = Vector7::Zero();
+};
+
+}  // namespace exoservo::control

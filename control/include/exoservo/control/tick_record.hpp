@@ -1,0 +1,66 @@
+// What the loop knows of one tick, as it goes to the log and the recorder: the measured state,
+// the reference, the commands, the phases and the estimators. Nothing here comes from a
+// simulator's truth (core::TruthSample holds that, beside it). Positions are in the task's frame:
+// the camera frame for a Cartesian task, the base frame for a joint one.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "exoservo/adaptive/camera_fusion.hpp"
+#include "exoservo/control/session_phase.hpp"
+#include "exoservo/control/supervisor.hpp"
+#include "exoservo/kinematics/regressor.hpp"
+
+namespace exoservo::control {
+
+struct TickRecord {
+  double t = 0.0;  ///< loop time, s
+  SessionPhase phase = SessionPhase::kAcquiring;
+  SafetyState safety = SafetyState::kRunning;
+  adaptive::FusionState fusion = adaptive::FusionState::kWaiting;
+  Vector7 q_ref = Vector7::Zero();        ///< joint reference (the held posture outside it), rad
+  Vector7 dq_ref = Vector7::Zero();       ///< rad/s
+  Vector7 q = Vector7::Zero();            ///< measured (encoders), rad
+  Vector7 dq = Vector7::Zero();           ///< measured (filtered difference), rad/s
+  Vector7 tau_command = Vector7::Zero();  ///< the law's (or the hold's) output, N·m
+  Vector7 tau_sent = Vector7::Zero();     ///< after the safety supervisor, N·m
+  Vector3 x_ref = Vector3::Zero();        ///< where the reference puts the hand (estimated model), m
+  Vector3 x_measured = Vector3::Zero();   ///< where the loop believes it is (fused camera and encoders), m
+  Matrix3 R_ref = Matrix3::Identity();    ///< the hand orientation the task holds (camera frame)
+  Vector5 gamma_hat = Vector5::Zero();    ///< γ̂ of this tick's model
+  Vector7 H_hat = Vector7::Zero();        ///< TDE estimate Ĥ (24), rad/s²
+  Vector7 eps_hat = Vector7::Zero();      ///< recursive estimate ε̂ (25), rad/s²
+  double prediction_error = 0.0;          ///< ‖φ γ̂ − z‖ (22), m/s
+};
+
+/// Where the loop's records go: memory (SessionLog), a dataset writer. record() is called in the
+/// tick: real-time safe, never blocks, never throws.
+class Recorder {
+ public:
+  virtual ~Recorder() = default;
+  virtual void record(const TickRecord& record) noexcept = 0;
+};
+
+/// Records kept in memory, the room reserved before the loop starts so the tick never allocates.
+class SessionLog final : public Recorder {
+ public:
+  void reserve(std::size_t ticks) { records_.reserve(ticks); }
+  /// Appends if there is reserved room; counts the record as dropped otherwise.
+  void record(const TickRecord& r) noexcept override {
+    if (records_.size() == records_.capacity()) {
+      ++dropped_;
+      return;
+    }
+    records_.push_back(r);
+  }
+  const std::vector<TickRecord>& records() const noexcept { return records_; }
+  std::size_t size() const noexcept { return records_.size(); }
+  std::size_t dropped() const noexcept { return dropped_; }
+
+ private:
+  std::vector<TickRecord> records_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace exoservo::control

@@ -1,0 +1,147 @@
+#include "exoservo/control/session_tick.hpp"
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/dynamics.hpp"
+
+namespace exoservo::control {
+
+SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controller, SafetySupervisor supervisor,
+                         adaptive::CameraFusion fusion, adaptive::EstimatedKinematics model, SessionTickConfig config)
+    : task_(std::move(task)),
+      controller_(std::move(controller)),
+      supervisor_(std::move(supervisor)),
+      fusion_(fusion),
+      model_(std::move(model)),
+      config_(config),
+      phases_(task_.space(), config.settle_time, task_.duration()),
+      q_hold_(task_.rest()) {
+  if (!controller_) {
+    throw InputError("session tick: no controller");
+  }
+  if (controller_->space() != task_.space()) {
+    throw InputError("session tick: controller '" + controller_->name() + "' is a " +
+                     (task_.is_cartesian() ? "joint-space" : "Cartesian") + " law and exercise '" + task_.name() +
+                     "' a " + (task_.is_cartesian() ? "Cartesian" : "joint-space") + " task");
+  }
+}
+
+void SessionTick::take_measurements(double t, core::MeasurementMailbox& mailbox) noexcept {
+  core::PoseMeasurement m;
+  while (mailbox.take(m)) {
+    fusion_.measure(t, m, model_);  // arrival time = this tick; rejected ones are counted there
+  }
+}
+
+void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox,
+                             TickRecord& record) noexcept {
+  core::RobotState state = driver.read();
+  state.t = t;
+  take_measurements(t, mailbox);
+  fusion_.record(t, state.q);
+  model_.evaluate(state.q);  // the tick's one forward kinematics pass
+  const Isometry3 T_hat = fusion_.estimate(t, model_);
+
+  const PhaseMachine::Change change = phases_.advance(t, fusion_.state());
+  if (change == PhaseMachine::Change::kLawTakesOver) {
+    x0_ = T_hat.translation();
+    R0_ = T_hat.linear();
+  } else if (change == PhaseMachine::Change::kCameraLost) {
+    q_hold_ = state.q;
+  }
+  const ControlInput in = control_input(state, T_hat);
+  if (change == PhaseMachine::Change::kLawTakesOver) {
+    controller_->reset(in, model_);
+  }
+
+  Vector7 command = Vector7::Zero();
+  ControlStatus status = ControlStatus::kOk;
+  if (phases_.law_active()) {
+    status = controller_->update(in, model_, command);
+  } else {
+    command = hold_torque(state);
+  }
+  const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk);
+  driver.write(sent);
+
+  Vector5 gamma = model_.gamma();
+  if (phases_.law_active()) {
+    controller_->adapt(in, model_, gamma);
+  }
+  mailbox.publish({t, model_.T_cam_tool()});  // the tracker's prior: this tick's prediction
+  fill_record(in, T_hat, command, sent, record);
+  record.gamma_hat = gamma;
+  model_.set_gamma(gamma);  // the adaptation's one write, for the next tick
+}
+
+ControlInput SessionTick::control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept {
+  ControlInput in;
+  in.state = state;
+  in.dt = config_.dt;
+  in.T_cam_tool = T_hat;
+  in.camera.anchor = fusion_.anchor();
+  if (!task_.is_cartesian()) {
+    in.joint_reference = task_.joint_sample(state.t);
+    return in;
+  }
+  in.joint_reference.q = q_hold_;
+  CartesianReference& ref = in.cartesian_reference;
+  ref.x = x0_;
+  ref.R = R0_;
+  const double t0 = phases_.exercise_start();
+  const bool exercising = phases_.phase() == SessionPhase::kExercising;
+  // The path's offsets are in the base frame (the patient's); the calibration's rotation maps
+  // them into the camera frame, once, here.
+  const Matrix3 R = model_.T_cam_base().linear();
+  if (exercising) {
+    const PathSample<3> p = task_.path_sample(state.t - t0);
+    ref.x = x0_ + R * p.q;
+    ref.dx = R * p.dq;
+    ref.ddx = R * p.ddq;
+  }
+  // Where the reference was when the camera captured its last measurement: the camera's own
+  // error, which (unlike the fused one) does not move when γ̂ does.
+  in.camera.x_reference = x0_;
+  if (exercising && in.camera.anchor != nullptr && in.camera.anchor->t_capture > t0) {
+    in.camera.x_reference += R * task_.path_sample(in.camera.anchor->t_capture - t0).q;
+  }
+  return in;
+}
+
+Vector7 SessionTick::hold_torque(const core::RobotState& s) const noexcept {
+  return kinematics::gravity_torque(model_.model(), model_.frames()) + config_.hold_kp.cwiseProduct(q_hold_ - s.q) -
+         config_.hold_kd.cwiseProduct(s.dq);
+}
+
+void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command,
+                              const Vector7& sent, TickRecord& r) const noexcept {
+  r.t = in.state.t;
+  r.phase = phases_.phase();
+  r.safety = supervisor_.state();
+  r.fusion = fusion_.state();
+  r.q_ref = in.joint_reference.q;
+  r.dq_ref = in.joint_reference.dq;
+  r.q = in.state.q;
+  r.dq = in.state.dq;
+  r.tau_command = command;
+  r.tau_sent = sent;
+  r.R_ref = in.cartesian_reference.R;
+  if (task_.is_cartesian()) {
+    r.x_ref = in.cartesian_reference.x;
+    r.x_measured = T_hat.translation();
+  } else {
+    // A joint task's Cartesian view, base frame, for the log only: the tool where the estimated
+    // model puts the reference, and where the loop believes it is (the fused camera once it has
+    // seen the hand, the encoders before).
+    kinematics::Frames frames;
+    kinematics::forward_kinematics(model_.model(), in.joint_reference.q, frames);
+    r.x_ref = frames.T_base_tool.translation();
+    r.x_measured = in.camera.anchor != nullptr ? Vector3(model_.T_cam_base().inverse() * T_hat.translation())
+                                               : Vector3(model_.frames().T_base_tool.translation());
+  }
+  const AdaptiveDiagnostics d = controller_->diagnostics();
+  r.H_hat = d.H_hat;
+  r.eps_hat = d.eps_hat;
+  r.prediction_error = d.prediction_error;
+}
+
+}  // namespace exoservo::control

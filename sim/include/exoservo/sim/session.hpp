@@ -1,0 +1,70 @@
+// A simulated session: the simulated exoskeleton and subject (plant.hpp), the simulated camera
+// and tracker (camera_rig.hpp), stepped between ticks by a SimulatedWorld, around the one session
+// loop (control/session_loop.hpp) on the virtual clock, as fast as the machine allows. Joint and
+// Cartesian tasks alike; deterministic: the same inputs and seed give a bit-identical log.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "exoservo/adaptive/camera_fusion.hpp"
+#include "exoservo/control/session_loop.hpp"
+#include "exoservo/control/session_tick.hpp"
+#include "exoservo/control/supervisor.hpp"
+#include "exoservo/control/therapy_task.hpp"
+#include "exoservo/core/truth_sample.hpp"
+#include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/sim/plant_config.hpp"
+#include "exoservo/sim/subject.hpp"
+#include "exoservo/sim/uncertainty.hpp"
+
+namespace exoservo::sim {
+
+struct SessionSetup {
+  kinematics::RobotModel robot;  ///< as the robot file describes it
+  Subject subject;
+  PlantConfig plant;
+  /// The arm's and camera's differences from the files (none: KinematicUncertainty::none()).
+  KinematicUncertainty uncertainty;
+  control::SupervisorLimits supervisor;
+  kinematics::RobotModel nominal_model;  ///< what the loop knows
+  control::TherapyTask task;
+  CameraRigConfig camera;  ///< intrinsics and placement as the files say (the truth is derived); kOff: none
+  adaptive::FusionConfig fusion;
+  control::SessionTickConfig tick;  ///< its dt is set from `dt`
+  std::uint64_t seed = 1;
+  double dt = 0.0005;        ///< 2 kHz (Rahman et al. §IV, Brahmi et al. §4.1)
+  double settle_time = 1.0;  ///< s simulated after the reference ends (joint tasks)
+};
+
+struct SessionResult {
+  control::SessionLog log;              ///< what the loop knew, every tick
+  std::vector<core::TruthSample> truth; ///< what only the simulator knows, every tick (same index)
+  kinematics::RobotModel true_model;
+  core::Isometry3 T_base_cam_true = core::Isometry3::Identity();
+  core::Isometry3 T_base_cam_nominal = core::Isometry3::Identity();  ///< the calibration the loop used
+  std::vector<control::SafetyEvent> events;
+  std::vector<adaptive::FusionEvent> fusion_events;
+  bool stopped = false;      ///< the supervisor stopped the exercise
+  bool camera_lost = false;  ///< the session ended holding a lost camera
+  bool finished = false;     ///< a Cartesian path ran to its end
+  double exercise_start = -1.0;
+  std::vector<std::pair<double, double>> moves;  ///< the reference's moves, loop time
+  control::LoopStats loop;
+  int camera_frames = 0;      ///< frames exposed (dropped ones included)
+  int camera_detections = 0;  ///< valid pose measurements
+  std::array<int, 7> camera_status_counts{};  ///< index: core::MeasurementStatus
+  std::vector<double> camera_latency_ms;
+  std::uint64_t mailbox_dropped = 0;  ///< measurements lost to a full mailbox
+};
+
+/// The calibration the loop believes for a setup (the truth off by the uncertainty's draw).
+core::Isometry3 nominal_calibration(const SessionSetup& setup);
+
+/// Runs `controller` (which must follow the task's space) on the setup.
+SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Controller> controller,
+                          const control::Progress& progress = {});
+
+}  // namespace exoservo::sim

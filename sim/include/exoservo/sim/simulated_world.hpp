@@ -1,0 +1,52 @@
+// Everything outside the loop in a simulated session, stepped between ticks: the plant (the
+// loop's driver), the camera rig (posting into the loop's mailbox), the virtual clock, and the
+// truth of each tick (core::TruthSample), which stays here and goes only to the report.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "exoservo/control/session_loop.hpp"
+#include "exoservo/core/clock.hpp"
+#include "exoservo/core/measurement_mailbox.hpp"
+#include "exoservo/core/truth_sample.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/sim/plant.hpp"
+
+namespace exoservo::sim {
+
+struct WorldTruth {
+  kinematics::RobotModel model;                         ///< the true arm
+  core::Isometry3 T_cam_base = core::Isometry3::Identity();  ///< the true camera placement
+  bool cartesian = false;  ///< truth in the camera frame (Cartesian task) or the base frame
+};
+
+class SimulatedWorld final : public control::TickPacer {
+ public:
+  SimulatedWorld(WorldTruth truth, const PlantConfig& plant, const Subject& subject, double dt,
+                 const core::Vector7& q0, CameraRigConfig camera, const vision::CameraModel& tracker_camera,
+                 double ideal_scale, std::uint64_t seed, std::size_t reserve_ticks);
+
+  SimulatedExoskeleton& plant() noexcept { return plant_; }
+  const core::Clock& clock() const noexcept { return clock_; }
+  core::MeasurementMailbox& mailbox() noexcept { return mailbox_; }
+  const CameraRig& camera() const noexcept { return camera_; }
+  const std::vector<core::TruthSample>& truth() const noexcept { return truth_; }
+  std::vector<core::TruthSample> take_truth() noexcept { return std::move(truth_); }
+
+  /// The camera exposes at this tick's true pose (the loop's prediction as its prior), the plant
+  /// steps under the torque the tick sent, the clock moves on, what has arrived is posted.
+  void await_next_tick(const control::TickRecord& done) override;
+
+ private:
+  WorldTruth world_;
+  SimulatedExoskeleton plant_;
+  CameraRig camera_;
+  core::VirtualClock clock_;
+  core::MeasurementMailbox mailbox_;
+  std::vector<core::TruthSample> truth_;
+  kinematics::Frames frames_;
+};
+
+}  // namespace exoservo::sim

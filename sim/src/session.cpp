@@ -1,0 +1,68 @@
+#include "exoservo/sim/session.hpp"
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/sim/plant.hpp"
+#include "exoservo/sim/simulated_world.hpp"
+
+namespace exoservo::sim {
+
+core::Isometry3 nominal_calibration(const SessionSetup& setup) {
+  return miscalibrate(setup.camera.T_base_cam, setup.uncertainty, setup.seed);
+}
+
+SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Controller> controller,
+                          const control::Progress& progress) {
+  SessionResult result;
+  result.true_model = perturb_kinematics(make_true_model(setup.robot, setup.subject, setup.plant, setup.seed),
+                                         setup.uncertainty, setup.seed);
+  result.T_base_cam_true = setup.camera.T_base_cam;
+  result.T_base_cam_nominal = nominal_calibration(setup);
+
+  control::SessionTickConfig tick_config = setup.tick;
+  tick_config.dt = setup.dt;
+  control::SessionTick tick(setup.task, std::move(controller),
+                            control::SafetySupervisor(setup.nominal_model, setup.supervisor),
+                            adaptive::CameraFusion(setup.fusion),
+                            adaptive::EstimatedKinematics(setup.nominal_model, result.T_base_cam_nominal.inverse()),
+                            tick_config);
+  const std::int64_t max_ticks = setup.task.max_ticks(setup.settle_time, tick_config.settle_time, setup.dt);
+
+  // The camera as it really is: its focal length differs from what the intrinsics file says.
+  CameraRigConfig rig = setup.camera;
+  rig.camera.fx *= 1.0 + setup.uncertainty.camera_scale;
+  rig.camera.fy *= 1.0 + setup.uncertainty.camera_scale;
+  SimulatedWorld world({result.true_model, result.T_base_cam_true.inverse(), setup.task.is_cartesian()}, setup.plant,
+                       setup.subject, setup.dt, setup.task.rest(), rig, setup.camera.camera,
+                       1.0 / (1.0 + setup.uncertainty.camera_scale), setup.seed, static_cast<std::size_t>(max_ticks));
+  result.log.reserve(static_cast<std::size_t>(max_ticks));
+  result.loop = control::run_session_loop(
+      tick, {world.clock(), world.plant(), world.mailbox(), result.log, world}, max_ticks, progress);
+
+  result.truth = world.take_truth();
+  const control::PhaseMachine& phases = tick.phases();
+  result.finished = setup.task.is_cartesian() && phases.phase() == control::SessionPhase::kExercising &&
+                    tick.finished(result.loop.end_time);
+  result.camera_lost = phases.phase() == control::SessionPhase::kHolding;
+  result.exercise_start = phases.exercise_start();
+  if (result.exercise_start >= 0.0) {
+    for (const auto& [a, b] : setup.task.moves()) {
+      result.moves.emplace_back(result.exercise_start + a, result.exercise_start + b);
+    }
+  }
+  const control::SafetySupervisor& supervisor = tick.supervisor();
+  result.stopped = supervisor.stopped();
+  for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
+    result.events.push_back(supervisor.event(i));
+  }
+  for (std::size_t i = 0; i < tick.fusion().event_count(); ++i) {
+    result.fusion_events.push_back(tick.fusion().event(i));
+  }
+  result.camera_frames = world.camera().frames();
+  result.camera_detections = world.camera().detections();
+  result.camera_status_counts = world.camera().status_counts();
+  result.camera_latency_ms = world.camera().latencies_ms();
+  result.mailbox_dropped = world.mailbox().dropped();
+  return result;
+}
+
+}  // namespace exoservo::sim

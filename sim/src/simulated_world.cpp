@@ -1,0 +1,49 @@
+#include "exoservo/sim/simulated_world.hpp"
+
+#include "exoservo/kinematics/swivel_angle.hpp"
+
+namespace exoservo::sim {
+
+SimulatedWorld::SimulatedWorld(WorldTruth truth, const PlantConfig& plant, const Subject& subject, double dt,
+                               const core::Vector7& q0, CameraRigConfig camera,
+                               const vision::CameraModel& tracker_camera, double ideal_scale, std::uint64_t seed,
+                               std::size_t reserve_ticks)
+    : world_(std::move(truth)),
+      plant_(world_.model, plant, subject, dt, q0, seed),
+      camera_(std::move(camera), seed),
+      clock_(dt) {
+  if (camera_.config().mode == CameraMode::kRendered) {
+    camera_.use_tracker_intrinsics(tracker_camera);  // renders with the truth, measures with the file
+  } else {
+    camera_.set_ideal_scale(ideal_scale);
+  }
+  truth_.reserve(reserve_ticks);
+}
+
+void SimulatedWorld::await_next_tick(const control::TickRecord& done) {
+  core::TruthSample s;
+  s.t = done.t;
+  s.q = plant_.true_position();
+  s.dq = plant_.true_velocity();
+  kinematics::forward_kinematics(world_.model, s.q, frames_);
+  const core::Isometry3 T_base_ee = frames_.T_base_tool;
+  s.swivel_rad = kinematics::swivel_angle(frames_, world_.model.gravity);
+  camera_.capture(done.t, T_base_ee, mailbox_);
+  plant_.advance();
+  s.tau_joint = plant_.joint_torque();
+  if (world_.cartesian) {
+    s.x = world_.T_cam_base * T_base_ee.translation();  // the true pose in the true camera frame
+    s.x_ref = done.x_ref;
+    s.orientation_error_rad =
+        Eigen::AngleAxisd(world_.T_cam_base.linear() * T_base_ee.linear() * done.R_ref.transpose()).angle();
+  } else {
+    s.x = T_base_ee.translation();
+    kinematics::forward_kinematics(world_.model, done.q_ref, frames_);
+    s.x_ref = frames_.T_base_tool.translation();  // where the reference puts the true tool
+  }
+  truth_.push_back(s);
+  clock_.advance();
+  camera_.deliver(clock_.now(), mailbox_);
+}
+
+}  // namespace exoservo::sim
