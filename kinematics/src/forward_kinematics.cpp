@@ -3,6 +3,15 @@
 #include <cmath>
 
 namespace exoservo::kinematics {
+namespace {
+
+// Origin of frame i in frame i−1 (the RotX(α) TransX(a) ... TransZ(d) of one DH row): the only
+// place the lengths enter the chain.
+Vector3 dh_offset(const DhRow& dh) noexcept {
+  return Vector3(dh.a, -std::sin(dh.alpha) * dh.d, std::cos(dh.alpha) * dh.d);
+}
+
+}  // namespace
 
 void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frames) noexcept {
   Matrix3 R = Matrix3::Identity();
@@ -22,7 +31,7 @@ void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frame
           st * ca,  ct * ca, -sa,
           st * sa,  ct * sa,  ca;
     // clang-format on
-    frames.p_parent[k] = Vector3(dh.a, -sa * dh.d, ca * dh.d);
+    frames.p_parent[k] = dh_offset(dh);
     o += R * frames.p_parent[k];
     R = R * Rl;
     frames.R_base[k] = R;
@@ -35,12 +44,8 @@ void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frame
 Vector3 tool_position(const RobotModel& model, const Frames& frames) noexcept {
   Vector3 o = Vector3::Zero();
   Matrix3 R = Matrix3::Identity();
-  for (int i = 0; i < kDof; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const DhRow& dh = model.joints[k].dh;
-    const double ca = std::cos(dh.alpha);
-    const double sa = std::sin(dh.alpha);
-    o += R * Vector3(dh.a, -sa * dh.d, ca * dh.d);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kDof); ++k) {
+    o += R * dh_offset(model.joints[k].dh);
     R = frames.R_base[k];
   }
   return o + R * model.T_link7_tool.translation();

@@ -51,7 +51,7 @@ LyapunovRun run_synthetic_loop(Law law) {
   const RobotModel truth = kinematics::with_kinematic_parameters(nominal, gamma_true);
   RobotModel estimate = nominal;
 
-  AdaptationGains gains;  // k1 = 20, k2 = 70, β = 10 (seed 001 §4.1)
+  AdaptationGains gains{Vector5::Zero(), 20.0, 70.0, 10.0};  // k1, k2, β of seed 001 §4.1
   // k_f = 100 as shipped: V0 then bounds ‖Δγ‖ to a few centimetres, so the estimated Jacobian
   // stays far from singular (V non-increasing bounds Δγᵀ k_f Δγ by 2 V0, nothing tighter).
   gains.k_f = Vector5::Constant(100.0);
@@ -167,8 +167,8 @@ TEST(KinematicAdaptation, TheIdentificationTermDescendsWithTheCorrectedSignAndAs
 }
 
 TEST(KinematicAdaptation, TheProjectionKeepsTheEstimateInsideItsBounds) {
-  AdaptationGains gains;
-  gains.k_f = Vector5::Constant(1e-3);  // violent
+  AdaptationGains gains{Vector5::Zero(), 20.0, 70.0, 10.0};  // k1, k2, β of seed 001 §4.1
+  gains.k_f = Vector5::Constant(1e-3);                         // violent
   const Vector5 lower = Vector5::Constant(-0.1);
   const Vector5 upper = Vector5::Constant(0.1);
   KinematicAdaptation adaptation(gains, Vector5::Zero(), lower, upper);

@@ -2,6 +2,7 @@
 
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/joint_controllers.hpp"
+#include "exoservo/control/therapy_task.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/dynamics.hpp"
 #include "models.hpp"
@@ -127,6 +128,29 @@ TEST(Controllers, AllThreePushTowardTheReference) {
     const Vector7 acceleration = mass(n, q).ldlt().solve(tau);
     EXPECT_GT(acceleration[3], 0.0) << law->name();
   }
+}
+
+TEST(Controllers, ALawForTheOtherKindOfTaskIsRefusedNamingTheLawsThatFit) {
+  const NominalModel n = nominal();
+  const kinematics::RobotModel robot = testing::shipped_robot();
+  const TherapyTask joint_task =
+      TherapyTask::joint(load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), robot));
+  const TherapyTask cartesian_task =
+      TherapyTask::cartesian(load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), robot));
+  const auto message = [&](const std::string& law, const TherapyTask& task) -> std::string {
+    try {
+      load_controller(testing::shipped_file("controllers", law), n, task, robot, 0.0005);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message("adaptive-tde", joint_task).find("pid, ctc or smc"), std::string::npos);
+  EXPECT_NE(message("smc", cartesian_task).find("adaptive-tde or adaptive-tde-norec"), std::string::npos);
+  EXPECT_EQ(message("smc", joint_task), "");
+  EXPECT_EQ(load_controller(testing::shipped_file("controllers", "adaptive-tde"), n, cartesian_task, robot, 0.0005)
+                ->space(),
+            TaskSpace::kCartesian);
 }
 
 TEST(Controllers, ShippedFilesBuildTheirLawWithSeed000Gains) {

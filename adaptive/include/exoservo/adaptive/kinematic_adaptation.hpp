@@ -15,11 +15,12 @@ using core::Vector3;
 using kinematics::Matrix35;
 using kinematics::Vector5;
 
+/// No defaults: the controller files set them (control/adaptive_tde_controller.hpp).
 struct AdaptationGains {
-  Vector5 k_f = Vector5::Constant(0.01);  ///< diagonal of k_f (eq. 22)
-  double k1 = 20.0;                       ///< k1 I (eqs. 22–23)
-  double k2 = 70.0;                       ///< k2 I
-  double beta = 10.0;                     ///< β (eq. 10)
+  Vector5 k_f = Vector5::Zero();  ///< diagonal of k_f (eq. 22)
+  double k1 = 0.0;                ///< k1 I (eqs. 22–23)
+  double k2 = 0.0;                ///< k2 I
+  double beta = 0.0;              ///< β (eq. 10)
 };
 
 class KinematicAdaptation {
