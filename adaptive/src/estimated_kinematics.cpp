@@ -3,20 +3,23 @@
 namespace exoservo::adaptive {
 
 EstimatedKinematics::EstimatedKinematics(const kinematics::RobotModel& model, const Isometry3& T_cam_base)
-    : model_(model), T_cam_base_(T_cam_base), gamma_(kinematics::kinematic_parameters(model)) {
+    : model_(model),
+      T_cam_base_(T_cam_base),
+      gamma_(kinematics::kinematic_parameters(model)),
+      lengths_(kinematics::chain_lengths(model)) {
   evaluate(Vector7::Zero());
 }
 
 void EstimatedKinematics::evaluate(const Vector7& q) noexcept {
   q_ = q;
-  kinematics::forward_kinematics(model_, q, frames_);
+  kinematics::forward_kinematics(model_, lengths_, q, frames_);
   T_cam_tool_ = T_cam_base_ * frames_.T_base_tool;
 }
 
 AnchorKinematics EstimatedKinematics::anchor_at(const Vector7& q) const noexcept {
   AnchorKinematics a;
   a.q = q;
-  kinematics::forward_kinematics(model_, q, a.frames);
+  kinematics::forward_kinematics(model_, lengths_, q, a.frames);
   a.W = T_cam_base_.linear() * kinematics::position_regressor(a.frames);
   return a;
 }
@@ -24,15 +27,13 @@ AnchorKinematics EstimatedKinematics::anchor_at(const Vector7& q) const noexcept
 Isometry3 EstimatedKinematics::pose_at_anchor(const AnchorKinematics& anchor) const noexcept {
   Isometry3 T_base_tool = Isometry3::Identity();
   T_base_tool.linear() = anchor.frames.T_base_tool.linear();
-  T_base_tool.translation() = kinematics::tool_position(model_, anchor.frames);
+  T_base_tool.translation() = kinematics::tool_position(model_, lengths_, anchor.frames);
   return T_cam_base_ * T_base_tool;
 }
 
 void EstimatedKinematics::set_gamma(const Vector5& gamma) noexcept {
   gamma_ = gamma;
-  model_.joints[kinematics::kUpperArmJoint - 1].dh.d = gamma[kinematics::kUpperArm];
-  model_.joints[kinematics::kForearmJoint - 1].dh.d = gamma[kinematics::kForearm];
-  model_.T_link7_tool.translation() = gamma.tail<3>();
+  lengths_ = kinematics::chain_lengths(model_, gamma);
 }
 
 }  // namespace exoservo::adaptive

@@ -89,9 +89,11 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   info.tick_us = result.loop.tick_us;
   info.wall_seconds = result.loop.wall_seconds;
   record_camera(result, info);
+  info.mailbox_dropped = result.mailbox_dropped;
   if (!setup.task.is_cartesian()) {
     info.moving_joints = setup.task.moving_joints();
-    info.measured_source = config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera";
+    info.measured_source =
+        config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera (fused with the encoders)";
     return info;
   }
   info.cartesian = true;

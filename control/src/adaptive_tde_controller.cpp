@@ -192,8 +192,8 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   return tau.allFinite() ? ControlStatus::kOk : ControlStatus::kNonFinite;
 }
 
-void AdaptiveTdeController::adapt(const ControlInput& in, const adaptive::EstimatedKinematics& model,
-                                  Vector5& gamma) noexcept {
+ControlStatus AdaptiveTdeController::adapt(const ControlInput& in, const adaptive::EstimatedKinematics& model,
+                                           Vector5& gamma) noexcept {
   // The filter (6–8) sees the camera's measurement and the joints at its capture, held between
   // frames (filtered_regressor.hpp says why).
   if (in.camera.anchor != nullptr && in.camera.anchor->t_capture != sample_t_capture_) {
@@ -211,7 +211,11 @@ void AdaptiveTdeController::adapt(const ControlInput& in, const adaptive::Estima
   // way this term passes through the camera's 75–110 ms delay, which bounds k_f from below
   // (docs/results.md, "Seed 001 gains").
   adaptation_.update(filter_.phi(), filter_.z(), Q, sample_error_, in.dt);  // (22)
+  if (!adaptation_.gamma_hat().allFinite()) {
+    return ControlStatus::kNonFinite;  // the box projection lets NaN through: never into the model
+  }
   gamma = adaptation_.gamma_hat();
+  return ControlStatus::kOk;
 }
 
 template ControlStatus AdaptiveTdeController::control_law<3>(const ControlInput&, const adaptive::EstimatedKinematics&,

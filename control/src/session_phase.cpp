@@ -43,6 +43,7 @@ PhaseMachine::Change PhaseMachine::advance(double t, adaptive::FusionState fusio
   }
   if (law_active() && fusion == adaptive::FusionState::kLost) {
     phase_ = SessionPhase::kHolding;
+    t_lost_ = t;
     change = Change::kCameraLost;
   }
   return change;
@@ -53,7 +54,7 @@ bool PhaseMachine::finished(double t) const noexcept {
     return false;
   }
   return (phase_ == SessionPhase::kExercising && t - t0_ > duration_ + settle_time_) ||
-         (phase_ == SessionPhase::kHolding && t - t0_ > 2.0);
+         (phase_ == SessionPhase::kHolding && t - t_lost_ > kHoldTime);
 }
 
 }  // namespace exoservo::control

@@ -60,12 +60,13 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   } else {
     command = hold_torque(state);
   }
-  const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk);
+  const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk && !adaptation_fault_);
   driver.write(sent);
 
   Vector5 gamma = model_.gamma();
-  if (phases_.law_active()) {
-    controller_->adapt(in, model_, gamma);
+  if (phases_.law_active() && controller_->adapt(in, model_, gamma) != ControlStatus::kOk) {
+    adaptation_fault_ = true;
+    gamma = model_.gamma();
   }
   mailbox.publish({t, model_.T_cam_tool()});  // the tracker's prior: this tick's prediction
   fill_record(in, T_hat, command, sent, record);
@@ -133,7 +134,7 @@ void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, co
     // model puts the reference, and where the loop believes it is (the fused camera once it has
     // seen the hand, the encoders before).
     kinematics::Frames frames;
-    kinematics::forward_kinematics(model_.model(), in.joint_reference.q, frames);
+    kinematics::forward_kinematics(model_.model(), model_.lengths(), in.joint_reference.q, frames);
     r.x_ref = frames.T_base_tool.translation();
     r.x_measured = in.camera.anchor != nullptr ? Vector3(model_.T_cam_base().inverse() * T_hat.translation())
                                                : Vector3(model_.frames().T_base_tool.translation());

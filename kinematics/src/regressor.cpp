@@ -23,6 +23,14 @@ RobotModel with_kinematic_parameters(const RobotModel& model, const Vector5& gam
   return out;
 }
 
+ChainLengths chain_lengths(const RobotModel& model, const Vector5& gamma) noexcept {
+  ChainLengths lengths = chain_lengths(model);
+  lengths.d[kUpperArmIndex] = gamma[kUpperArm];
+  lengths.d[kForearmIndex] = gamma[kForearm];
+  lengths.tool = gamma.tail<3>();
+  return lengths;
+}
+
 Matrix35 position_regressor(const Frames& frames) noexcept {
   // d_i enters the position along z_i (the TransZ(d_i) of the DH row); t along R_07.
   Matrix35 W;

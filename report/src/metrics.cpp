@@ -182,6 +182,7 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   j["vision"] = {{"frames", info.camera_frames},
                  {"detections", info.camera_detections},
                  {"latency_ms_p50", percentile(info.camera_latency_ms, 50)},
+                 {"mailbox_dropped", info.mailbox_dropped},
                  {"by_status", statuses}};
   j["timing"] = {{"tick_us_p50", m.tick_us_p50},
                  {"tick_us_p99", m.tick_us_p99},

@@ -55,8 +55,11 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
     m = camera_->ideal(T_cam_ee, t);
     m.T_cam_tag.translation() *= ideal_scale_;
   } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {
+    // The loop's newest prediction, unless the loop has stopped publishing: a stale prior would
+    // steer the tracker's region of interest to where the hand was.
     const std::optional<core::PosePrior> prior = mailbox.prior();
-    m = tracker_->track(*frame, prior ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+    const bool fresh = prior && t - prior->t <= kMaxPriorAge;
+    m = tracker_->track(*frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
   } else {
     m.t_capture = t;
     m.status = core::MeasurementStatus::kDropped;

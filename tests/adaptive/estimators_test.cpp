@@ -156,10 +156,11 @@ EstimatedKinematics arm_model() {
 
 Vector7 joints_at(double t) { return Vector7::Constant(0.3) + Vector7::Constant(t); }
 
-// The hand pose at q through the plain forward kinematics (not the anchor's shortcut).
+// The hand pose at q under the model's γ̂, through a model built with γ̂'s lengths and the plain
+// forward kinematics (not the workspace's lengths, nor the anchor's shortcut).
 core::Isometry3 pose_by_fk(const EstimatedKinematics& model, const Vector7& q) {
   kinematics::Frames f;
-  kinematics::forward_kinematics(model.model(), q, f);
+  kinematics::forward_kinematics(kinematics::with_kinematic_parameters(model.model(), model.gamma()), q, f);
   return model.T_cam_base() * f.T_base_tool;
 }
 

@@ -181,7 +181,7 @@ TEST(Cli, SimWritesMetricsLogAndReport) {
   EXPECT_GT(m["vision"]["frames"].get<int>(), 400);
   EXPECT_GT(m["vision"]["detections"].get<int>(), 300);
   EXPECT_NEAR(m["vision"]["latency_ms_p50"].get<double>(), 75.0, 1.0);
-  EXPECT_EQ(m["cartesian"]["measured_by"], "camera");
+  EXPECT_EQ(m["cartesian"]["measured_by"], "camera (fused with the encoders)");
   const std::string csv = slurp(dir + "/log.csv");
   EXPECT_EQ(csv.rfind("t_s,q_ref1_rad", 0), 0u);
   // 500 rows per simulated second (the default log rate).

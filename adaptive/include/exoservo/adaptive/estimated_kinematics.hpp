@@ -1,8 +1,9 @@
 // What the loop believes of the arm's geometry, evaluated once per tick (pinocchio's Model/Data
-// split): the loaded robot model is immutable; this workspace holds the estimate γ̂ of the
-// kinematic parameters (seed 001 eq. 5: d_e, d_w and the tool offset) and the calibration
-// T_cam_base, and `evaluate(q)` runs forward kinematics once into frames that the fusion, the
-// control law, the dynamics and the tracker's prior all read. The adaptation law (22) changes γ̂
+// split): the robot model is immutable; this workspace holds the estimate γ̂ of the kinematic
+// parameters (seed 001 eq. 5: d_e, d_w and the tool offset) as chain lengths beside it, and the
+// calibration T_cam_base, and `evaluate(q)` runs forward kinematics once into frames that the
+// fusion, the control law, the dynamics and the tracker's prior all read (the dynamics take the
+// links' positions from the frames, so they follow γ̂ too). The adaptation law (22) changes γ̂
 // only through set_gamma(), once, at the end of a tick.
 //
 // Camera measurements are anchored at older joints (their capture time). Orientations do not
@@ -51,14 +52,17 @@ class EstimatedKinematics {
   const Vector5& gamma() const noexcept { return gamma_; }
   /// The adaptation's new estimate, applied from the next evaluate(). Real-time safe.
   void set_gamma(const Vector5& gamma) noexcept;
-  /// The nominal model with γ̂'s lengths and tool offset: what the dynamics are evaluated on.
+  /// The nominal model (immutable): with frames() it gives the dynamics of the estimated arm.
   const kinematics::RobotModel& model() const noexcept { return model_; }
+  /// The chain's lengths under γ̂.
+  const kinematics::ChainLengths& lengths() const noexcept { return lengths_; }
   const Isometry3& T_cam_base() const noexcept { return T_cam_base_; }
 
  private:
-  kinematics::RobotModel model_;
+  const kinematics::RobotModel model_;
   Isometry3 T_cam_base_;
   Vector5 gamma_;
+  kinematics::ChainLengths lengths_;
   Vector7 q_ = Vector7::Zero();
   kinematics::Frames frames_;
   Isometry3 T_cam_tool_ = Isometry3::Identity();

@@ -71,7 +71,8 @@ class AdaptiveTdeController final : public Controller {
   void reset(const ControlInput& input, const adaptive::EstimatedKinematics& model) noexcept override;
   ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
                        Vector7& tau) noexcept override;
-  void adapt(const ControlInput& input, const adaptive::EstimatedKinematics& model, Vector5& gamma) noexcept override;
+  ControlStatus adapt(const ControlInput& input, const adaptive::EstimatedKinematics& model,
+                      Vector5& gamma) noexcept override;
   AdaptiveDiagnostics diagnostics() const noexcept override;
   void set_posture(const Vector7& q_posture) noexcept { config_.q_posture = q_posture; }
 

@@ -75,10 +75,13 @@ class Controller {
   virtual ControlStatus update(const ControlInput& input, const adaptive::EstimatedKinematics& model,
                                Vector7& tau) noexcept = 0;
   /// The adaptation law, after the command has been sent: writes the new estimate of the kinematic
-  /// parameters into `gamma` (which holds the current one), for the tick to apply. Laws that do not
+  /// parameters into `gamma` (which holds the current one), for the tick to apply; kNonFinite when
+  /// it is not finite (the tick then keeps the old one and stops the exercise). Laws that do not
   /// adapt leave it.
-  virtual void adapt(const ControlInput& /*input*/, const adaptive::EstimatedKinematics& /*model*/,
-                     Vector5& /*gamma*/) noexcept {}
+  virtual ControlStatus adapt(const ControlInput& /*input*/, const adaptive::EstimatedKinematics& /*model*/,
+                              Vector5& /*gamma*/) noexcept {
+    return ControlStatus::kOk;
+  }
   virtual AdaptiveDiagnostics diagnostics() const noexcept { return {}; }
 };
 

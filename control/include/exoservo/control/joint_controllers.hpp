@@ -8,13 +8,7 @@
 
 namespace exoservo::control {
 
-struct PidGains {
-  Vector7 kp = Vector7::Zero();
-  Vector7 ki = Vector7::Zero();
-  Vector7 kd = Vector7::Zero();
-};
-
-/// τ = Kp E + Ki ∫E dt + Kv Ė, E = θ_d − θ (seed 000 §IV, Fig. 7 gains). No model.
+/// A law that follows the joint reference; reset() clears its integrators.
 class JointController : public Controller {
  public:
   TaskSpace space() const noexcept final { return TaskSpace::kJoint; }
@@ -25,6 +19,13 @@ class JointController : public Controller {
   virtual void clear() noexcept = 0;
 };
 
+struct PidGains {
+  Vector7 kp = Vector7::Zero();
+  Vector7 ki = Vector7::Zero();
+  Vector7 kd = Vector7::Zero();
+};
+
+/// τ = Kp E + Ki ∫E dt + Kv Ė, E = θ_d − θ (seed 000 §IV, Fig. 7 gains). No model.
 class PidController final : public JointController {
  public:
   explicit PidController(const PidGains& gains);

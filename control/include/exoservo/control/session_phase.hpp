@@ -4,7 +4,7 @@
 //   Settling (Cartesian): from the first fused estimate x0 the law holds x_d = x0 for settle_time.
 //   Exercising: the reference runs. Joint tasks start here, at t = 0.
 //   Holding (Cartesian): the camera was lost for longer than the fusion tolerates; the joints hold
-//     their posture of that moment for the rest of the session (a therapist restarts the
+//     their posture of that moment for 2 s, then the session ends (a therapist restarts the
 //     exercise), reported as an event.
 #pragma once
 
@@ -32,8 +32,10 @@ class PhaseMachine {
   /// When the reference started (−1 before).
   double exercise_start() const noexcept { return t0_; }
   /// A Cartesian task whose path has run and whose hand has settled for settle_time, or that has
-  /// held a lost camera for 2 s. Joint tasks end by their length alone (the loop's tick count).
+  /// held its posture for kHoldTime since the camera was lost. Joint tasks end by their length
+  /// alone (the loop's tick count).
   bool finished(double t) const noexcept;
+  static constexpr double kHoldTime = 2.0;  ///< s
 
  private:
   TaskSpace space_;
@@ -42,6 +44,7 @@ class PhaseMachine {
   SessionPhase phase_;
   double t_settle_ = -1.0;
   double t0_ = -1.0;
+  double t_lost_ = -1.0;
   bool started_ = false;
 };
 

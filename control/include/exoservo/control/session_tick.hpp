@@ -5,7 +5,8 @@
 //   4. advance the phase machine (session_phase.hpp);
 //   5. the reference for this phase: the joint trajectory, or the path mapped into the camera frame;
 //   6. the control law (or the joint hold outside it), through the supervisor, to the driver;
-//   7. the adaptation law, after the command has gone;
+//   7. the adaptation law, after the command has gone (a non-finite estimate is never applied: it
+//      stops the exercise through the supervisor at the next tick);
 //   8. publish the prediction as the tracker's prior; record; apply the new γ̂ for the next tick.
 // One camera frame thus crosses each module once, in one direction: vision → mailbox → fusion →
 // control law → driver; the prior goes back as a value through the mailbox's other direction.
@@ -68,6 +69,7 @@ class SessionTick {
   Vector3 x0_ = Vector3::Zero();  // Cartesian: where the hand was first seen (camera frame)
   Matrix3 R0_ = Matrix3::Identity();
   Vector7 q_hold_ = Vector7::Zero();
+  bool adaptation_fault_ = false;  // a non-finite γ̂: the supervisor stops the exercise next tick
 };
 
 }  // namespace exoservo::control

@@ -19,14 +19,26 @@ struct Frames {
   Isometry3 T_base_tool = Isometry3::Identity();
 };
 
+/// The chain's lengths: each DH row's d and the tool offset, the parts of the model that the
+/// kinematic parameters of seed 001 estimate. Rotations never depend on them.
+struct ChainLengths {
+  std::array<double, kDof> d{};
+  Vector3 tool = Vector3::Zero();  ///< tool origin in frame 7, m
+};
+/// The model's own lengths.
+ChainLengths chain_lengths(const RobotModel& model) noexcept;
+
 /// Fills `frames` for configuration q (rad).
 void forward_kinematics(const RobotModel& model, const Vector7& q, Frames& frames) noexcept;
+/// The same with `lengths` in place of the model's: an estimated arm on an immutable model.
+void forward_kinematics(const RobotModel& model, const ChainLengths& lengths, const Vector7& q,
+                        Frames& frames) noexcept;
 
-/// The tool position (base frame) that forward_kinematics(model, q) gives, from the rotations of
-/// `frames` computed at q with any lengths: rotations do not depend on the DH lengths d_i or the
-/// tool offset, so a model whose lengths changed since needs only this sum, not a new pass. The
-/// sum is formed as forward_kinematics forms it, so the two agree to the last bit.
-Vector3 tool_position(const RobotModel& model, const Frames& frames) noexcept;
+/// The tool position (base frame) that forward_kinematics(model, lengths, q) gives, from the
+/// rotations of `frames` computed at q with any lengths: rotations do not depend on the lengths,
+/// so an estimate whose lengths changed since needs only this sum, not a new pass. The sum is
+/// formed as forward_kinematics forms it, so the two agree to the last bit.
+Vector3 tool_position(const RobotModel& model, const ChainLengths& lengths, const Frames& frames) noexcept;
 /// Pose of frame `link` (0 = base, 1..7) in the base frame.
 Isometry3 frame_pose(const Frames& frames, int link) noexcept;
 

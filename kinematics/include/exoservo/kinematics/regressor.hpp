@@ -31,6 +31,8 @@ Vector5 kinematic_parameters(const RobotModel& model) noexcept;
 
 /// The model with γ_k replaced (lengths d_3, d_5 and the tool translation).
 RobotModel with_kinematic_parameters(const RobotModel& model, const Vector5& gamma);
+/// The model's chain lengths with γ_k's in place of d_3, d_5 and the tool offset.
+ChainLengths chain_lengths(const RobotModel& model, const Vector5& gamma) noexcept;
 
 /// W(q) with p_tool = p_fixed(q) + W(q) γ_k (base frame). For the ETS-MARSE p_fixed = d_s z_1.
 Matrix35 position_regressor(const Frames& frames) noexcept;
