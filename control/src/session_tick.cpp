@@ -1,5 +1,7 @@
 #include "exoservo/control/session_tick.hpp"
 
+#include <limits>
+
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/dynamics.hpp"
 
@@ -126,16 +128,14 @@ void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, co
   r.tau_command = command;
   r.tau_sent = sent;
   r.R_ref = in.cartesian_reference.R;
+  r.x_measured = T_hat.translation();
   if (task_.is_cartesian()) {
     r.x_ref = in.cartesian_reference.x;
-    r.x_measured = T_hat.translation();
   } else {
-    // A joint task's Cartesian view, base frame, for the log only: the tool where the estimated
-    // model puts the reference, and where the loop believes it is (the fused camera once it has
-    // seen the hand, the encoders before).
-    kinematics::Frames frames;
-    kinematics::forward_kinematics(model_.model(), model_.lengths(), in.joint_reference.q, frames);
-    r.x_ref = frames.T_base_tool.translation();
+    // A joint task's reference is in joint space; its positions are logged in the base frame:
+    // where the loop believes the tool is (the fused camera once it has seen the hand, the
+    // encoders through the model before).
+    r.x_ref = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
     r.x_measured = in.camera.anchor != nullptr ? Vector3(model_.T_cam_base().inverse() * T_hat.translation())
                                                : Vector3(model_.frames().T_base_tool.translation());
   }

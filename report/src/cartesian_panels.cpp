@@ -101,7 +101,7 @@ std::string error_panels(const SessionView& log, const RunInfo& info) {
                   kActual, false},
                  {"as measured", t,
                   column_if(
-                      log, [](const Row s) { return (s.rec.x_measured - s.rec.x_ref).norm() * 1000; }, measured),
+                      log, [](const Row s) { return (s.rec.x_measured - s.truth.x_ref).norm() * 1000; }, measured),
                   kOther, true}},
                 {"Error norm", "t (s)", "mm"});
   if (info.task == "pose") {

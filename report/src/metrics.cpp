@@ -71,7 +71,7 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
     const double ex = (s.truth.x_ref - s.truth.x).norm();
     cart_sq += ex * ex;
     m.cartesian_max_m = std::max(m.cartesian_max_m, ex);
-    cart_meas_sq += (s.rec.x_ref - s.rec.x_measured).squaredNorm();
+    cart_meas_sq += (s.truth.x_ref - s.rec.x_measured).squaredNorm();
     orientation_sq += s.truth.orientation_error_rad * s.truth.orientation_error_rad;
     m.orientation_max_deg = std::max(m.orientation_max_deg, s.truth.orientation_error_rad * kRadToDeg);
     torque_sq += s.rec.tau_sent.squaredNorm();
@@ -253,7 +253,7 @@ std::string log_csv(const SessionView& log, int stride) {
         put((*v)[j]);
       }
     }
-    for (const core::Vector3* v : {&s.rec.x_ref, &s.truth.x, &s.rec.x_measured}) {
+    for (const core::Vector3* v : {&s.truth.x_ref, &s.truth.x, &s.rec.x_measured}) {
       for (int j = 0; j < 3; ++j) {
         put((*v)[j]);
       }

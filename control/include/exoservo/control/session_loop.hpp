@@ -44,7 +44,8 @@ struct LoopStats {
   double end_time = 0.0;        ///< loop time of the last tick, s
 };
 
-/// Called now and then with the fraction of max_ticks done (0..1).
+/// Called now and then with the fraction of max_ticks done (0..1), on the loop's thread between
+/// ticks: for virtual time only. A live run passes none and shows its status from another thread.
 using Progress = std::function<void(double)>;
 
 /// Runs ticks until the task has finished or max_ticks have run.

@@ -25,7 +25,9 @@ struct TickRecord {
   Vector7 dq = Vector7::Zero();           ///< measured (filtered difference), rad/s
   Vector7 tau_command = Vector7::Zero();  ///< the law's (or the hold's) output, N·m
   Vector7 tau_sent = Vector7::Zero();     ///< after the safety supervisor, N·m
-  Vector3 x_ref = Vector3::Zero();        ///< where the reference puts the hand (estimated model), m
+  /// x_d, the hand's reference (Cartesian tasks), m; NaN for joint tasks, whose reference is in
+  /// joint space (the simulator's truth gives where it puts the real tool).
+  Vector3 x_ref = Vector3::Zero();
   Vector3 x_measured = Vector3::Zero();   ///< where the loop believes it is (fused camera and encoders), m
   Matrix3 R_ref = Matrix3::Identity();    ///< the hand orientation the task holds (camera frame)
   Vector5 gamma_hat = Vector5::Zero();    ///< γ̂ of this tick's model
