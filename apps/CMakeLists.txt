@@ -6,17 +6,19 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(exoservo
   src/main.cpp
   src/command_compare.cpp
+  src/command_dataset.cpp
   src/command_detect.cpp
   src/command_fk.cpp
   src/command_lists.cpp
   src/command_model.cpp
   src/command_sim.cpp
   src/config_paths.cpp
+  src/dataset_recording.cpp
   src/parse.cpp
   src/progress_bar.cpp
   src/run_session.cpp
   src/session_config.cpp)
-target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::vision exoservo::report CLI11::CLI11 fmt::fmt
+target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::vision exoservo::datasets exoservo::report CLI11::CLI11 fmt::fmt
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(exoservo PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -35,10 +35,11 @@ void BM_PlantAndController(benchmark::State& state, const char* controller_name)
   sim::SimulatedExoskeleton plant(sim::make_true_model(robot, subject, plant_config, 1), plant_config, subject, kDt,
                                   exercise.rest, 1);
   core::MeasurementMailbox mailbox;
+  control::SessionLog log;
   control::TickRecord record;
   long k = 0;
   for (auto _ : state) {
-    tick(static_cast<double>(k++) * kDt, plant, mailbox, record);
+    tick(static_cast<double>(k++) * kDt, plant, mailbox, log, record);
     plant.advance();
     benchmark::DoNotOptimize(record);
   }

@@ -60,6 +60,10 @@ exoservo_add_test(realtime_test
   SOURCES kinematics/realtime_test.cpp control/realtime_test.cpp ${alloc_counter}
   LIBS exoservo::sim exoservo_test_support)
 
+exoservo_add_test(datasets_test
+  SOURCES datasets/dataset_test.cpp
+  LIBS exoservo::datasets)
+
 exoservo_add_test(cli_test
   SOURCES apps/cli_test.cpp
   LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ struct CompareOptions {
   std::string config;
   std::uint64_t seed = 1;
   std::string camera;
+  std::string record_dir;  ///< "": none; else one dataset per run below it
   bool quiet = false;
 };
 
@@ -216,6 +217,9 @@ int run_compare(const CompareOptions& o) {
   const auto exercises = split_names("--exercises", o.exercises);
   const auto controllers = split_names("--controllers", o.controllers);
   const auto subjects = split_names("--subjects", o.subjects);
+  if (!o.record_dir.empty()) {
+    report::check_new_or_empty(o.record_dir, "--record");
+  }
   report::prepare_output_dir(o.out_dir);
   std::vector<RunOutcome> runs;
   const std::size_t total = exercises.size() * controllers.size() * subjects.size();
@@ -234,7 +238,11 @@ int run_compare(const CompareOptions& o) {
           const std::string base = s.substr(s.find_last_of('/') + 1);
           return base.substr(0, base.rfind(".yaml") == std::string::npos ? base.size() : base.rfind(".yaml"));
         };
-        request.out_dir = o.out_dir + "/" + stem(exercise) + "--" + stem(controller) + "--" + stem(subject);
+        const std::string run_name = stem(exercise) + "--" + stem(controller) + "--" + stem(subject);
+        request.out_dir = o.out_dir + "/" + run_name;
+        if (!o.record_dir.empty()) {
+          request.record_dir = o.record_dir + "/" + run_name;
+        }
         if (!o.quiet) {
           fmt::print(stderr, "run {}/{}\n", runs.size() + 1, total);
         }
@@ -263,6 +271,7 @@ Command add_compare_command(CLI::App& app) {
   add_seed_option(*sub, o->seed, "Seed for every run");
   sub->add_option("--config", o->config, "Session file (default: the shipped sim/default.yaml)");
   sub->add_option("--camera", o->camera, "Simulated camera: sim (rendered), ideal or off (default: the session file)");
+  sub->add_option("--record", o->record_dir, "Record each run as a dataset below this folder (new or empty)");
   sub->add_flag("--quiet", o->quiet, "No progress output");
   return {sub, [o]() { return run_compare(*o); }};
 }

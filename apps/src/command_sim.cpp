@@ -28,6 +28,8 @@ Command add_sim_command(CLI::App& app) {
   sub->add_option("--camera", request->camera,
                   "Simulated camera: sim (rendered), ideal or off (default: the session file)");
   sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
+  sub->add_option("--record", request->record_dir,
+                  "Record the session as a dataset into this folder, new or empty (datasets/README.md)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [request, quiet]() {
             RunRequest r = *request;

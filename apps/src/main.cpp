@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
 
   const std::vector<Command> commands{
       add_sim_command(app),      add_compare_command(app), add_exercises_command(app), add_controllers_command(app),
-      add_subjects_command(app), add_detect_command(app),  add_model_command(app),     add_fk_command(app)};
+      add_subjects_command(app), add_detect_command(app),  add_model_command(app),     add_fk_command(app),
+      add_dataset_command(app)};
 
   try {
     app.parse(argc, argv);
@@ -46,6 +47,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "exoservo: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const exoservo::ConfigError& e) {
+    fmt::print(stderr, "exoservo: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const exoservo::DatasetError& e) {
     fmt::print(stderr, "exoservo: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

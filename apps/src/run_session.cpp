@@ -17,6 +17,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/sim/session.hpp"
+#include "dataset_recording.hpp"
 #include "progress_bar.hpp"
 #include "session_config.hpp"
 
@@ -36,6 +37,17 @@ std::string fresh_run_dir(const std::string& parent) {
 }
 
 namespace {
+
+// The calibration the loop used, as meta.yaml keeps it.
+std::string calibration_yaml(const core::Isometry3& T_base_cam) {
+  std::string s = "# the camera placement the loop believed (base frame), row-major 4x4\nT_base_cam: [";
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      s += fmt::format("{}{:.17g}", r + c == 0 ? "" : ", ", T_base_cam.matrix()(r, c));
+    }
+  }
+  return s + "]\n";
+}
 
 void record_camera(const sim::SessionResult& result, report::RunInfo& info) {
   info.camera_frames = result.camera_frames;
@@ -148,21 +160,56 @@ RunOutcome run_session(const RunRequest& request) {
   const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
   const sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
-  std::unique_ptr<control::Controller> controller = control::load_controller(
-      resolve_config_file("controllers", request.controller), nominal, setup.task, robot, config.dt);
+  const std::string controller_path = resolve_config_file("controllers", request.controller);
+  std::unique_ptr<control::Controller> controller =
+      control::load_controller(controller_path, nominal, setup.task, robot, config.dt);
   const std::string controller_name = controller->name();
+  if (!request.record_dir.empty()) {
+    report::check_new_or_empty(request.record_dir, "--record");
+  }
   report::prepare_output_dir(request.out_dir);
+  std::unique_ptr<Recording> recording;
+  if (!request.record_dir.empty()) {
+    RecordingSource source;
+    source.files = {{"robot", resolve_config_file("robots", request.robot)},
+                    {"exercise", exercise_path},
+                    {"controller", controller_path},
+                    {"subject", resolve_config_file("subjects", request.subject)},
+                    {"session", config.source},
+                    {"intrinsics", config.intrinsics_file},
+                    {"bundle", config.bundle_file}};
+    source.calibration_yaml = calibration_yaml(sim::nominal_calibration(setup));
+    source.gamma_true = kinematics::kinematic_parameters(sim::true_model(setup));
+    source.images = setup.camera.mode == sim::CameraMode::kRendered;
+    recording = std::make_unique<Recording>(request.record_dir, source);
+  }
 
   ProgressBar bar(fmt::format("{} · {} · {}", setup.task.name(), controller_name, setup.subject.name),
                   request.show_progress);
   const sim::SessionResult result =
-      sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); });
+      sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); },
+                       recording ? recording->taps() : sim::SessionTaps{});
   bar.finish();
 
   RunOutcome out;
   out.request = request;
   out.out_dir = request.out_dir;
   out.info = run_info(request, config, setup, controller_name, result);
+  if (recording) {
+    const datasets::WriterStats w = recording->close();
+    const double minutes = out.info.wall_seconds > 0 ? (result.loop.end_time + config.dt) / 60.0 : 0.0;
+    out.info.recording = {{"joint_rows", static_cast<double>(w.joints)},
+                          {"measurement_rows", static_cast<double>(w.measurements)},
+                          {"event_rows", static_cast<double>(w.events)},
+                          {"truth_rows", static_cast<double>(w.truth)},
+                          {"images", static_cast<double>(w.images)},
+                          {"rows_dropped", static_cast<double>(w.joints_dropped + w.measurements_dropped +
+                                                               w.events_dropped + w.truth_dropped)},
+                          {"images_dropped", static_cast<double>(w.images_dropped)},
+                          {"megabytes", static_cast<double>(w.bytes) / 1e6},
+                          {"megabytes_per_recorded_minute", minutes > 0 ? static_cast<double>(w.bytes) / 1e6 / minutes : 0.0}};
+    out.info.recording_dir = request.record_dir;
+  }
   const report::SessionView log(result.log.records(), result.truth);
   out.metrics = report::compute_metrics(log, out.info);
   out.moving_error_deg.resize(out.info.moving_joints.size());

@@ -19,6 +19,7 @@ struct RunRequest {
   std::uint64_t seed = 1;
   std::string out_dir;  ///< must not exist or be empty
   std::string camera;   ///< "", or sim/rendered, ideal, off: overrides the session file
+  std::string record_dir;  ///< "": no recording; else a dataset of the session (new or empty folder)
   bool show_progress = true;
 };
 

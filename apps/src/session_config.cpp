@@ -94,6 +94,8 @@ SessionConfig load_session_config(const std::string& path) {
   c.nominal = parse_nominal(root.at("nominal"));
   c.supervisor = control::parse_supervisor_limits(root.at("supervisor"));
   c.camera = parse_camera(root.at("camera"));
+  c.intrinsics_file = resolve_config_file("cameras", root.at("camera").at("intrinsics").as_string());
+  c.bundle_file = resolve_config_file("bundles", root.at("camera").at("bundle").as_string());
   c.uncertainty = sim::parse_uncertainty(root.at("uncertainty"));
   const ConfigNode fusion = root.at("fusion");
   fusion.allow_only({"max_age_s", "loss_timeout_s", "encoder_only_s"});

@@ -14,7 +14,7 @@ LoopStats run_session_loop(SessionTick& tick, SessionIo io, std::int64_t max_tic
   for (std::int64_t k = 0; k < max_ticks; ++k) {
     const double t = io.clock.now();
     const auto t0 = std::chrono::steady_clock::now();
-    tick(t, io.driver, io.mailbox, record);
+    tick(t, io.driver, io.mailbox, io.recorder, record);
     io.recorder.record(record);
     const auto t1 = std::chrono::steady_clock::now();
     stats.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());

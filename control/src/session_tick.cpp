@@ -27,18 +27,19 @@ SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controlle
   }
 }
 
-void SessionTick::take_measurements(double t, core::MeasurementMailbox& mailbox) noexcept {
+void SessionTick::take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept {
   core::PoseMeasurement m;
   while (mailbox.take(m)) {
+    recorder.measurement(t, m);
     fusion_.measure(t, m, model_);  // arrival time = this tick; rejected ones are counted there
   }
 }
 
-void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox,
+void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
                              TickRecord& record) noexcept {
   core::RobotState state = driver.read();
   state.t = t;
-  take_measurements(t, mailbox);
+  take_measurements(t, mailbox, recorder);
   fusion_.record(t, state.q);
   model_.evaluate(state.q);  // the tick's one forward kinematics pass
   const Isometry3 T_hat = fusion_.estimate(t, model_);

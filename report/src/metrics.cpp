@@ -194,6 +194,13 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
     events.push_back({{"t_s", e.t}, {"kind", e.kind}, {"joint", e.joint}, {"value", e.value}, {"limit", e.limit}});
   }
   j["safety"] = {{"stopped", info.stopped}, {"events", events}};
+  if (!info.recording_dir.empty()) {
+    nlohmann::ordered_json recording = {{"dataset", info.recording_dir}};
+    for (const auto& [key, value] : info.recording) {
+      recording[key] = value;
+    }
+    j["recording"] = recording;
+  }
   if (info.cartesian) {
     nlohmann::ordered_json notes = nlohmann::ordered_json::array();
     for (const std::string& n : info.notes) {

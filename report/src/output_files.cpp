@@ -11,15 +11,22 @@
 namespace exoservo::report {
 namespace fs = std::filesystem;
 
-void prepare_output_dir(const std::string& dir) {
+void check_new_or_empty(const std::string& dir, const std::string& option) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) {
-      throw InputError("--out " + dir + ": exists and is not a directory");
+      throw InputError(option + " " + dir + ": exists and is not a directory");
     }
     if (!fs::is_empty(dir, ec)) {
-      throw InputError("--out " + dir + ": exists and is not empty; nothing was overwritten (choose another folder)");
+      throw InputError(option + " " + dir + ": exists and is not empty; nothing was overwritten (choose another folder)");
     }
+  }
+}
+
+void prepare_output_dir(const std::string& dir) {
+  check_new_or_empty(dir, "--out");
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
     return;
   }
   fs::create_directories(dir, ec);

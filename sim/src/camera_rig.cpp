@@ -55,6 +55,9 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
     m = camera_->ideal(T_cam_ee, t);
     m.T_cam_tag.translation() *= ideal_scale_;
   } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, t)) {
+    if (frame_sink_) {
+      frame_sink_(*frame);
+    }
     // The loop's newest prediction, unless the loop has stopped publishing: a stale prior would
     // steer the tracker's region of interest to where the hand was.
     const std::optional<core::PosePrior> prior = mailbox.prior();

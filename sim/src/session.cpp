@@ -6,15 +6,44 @@
 
 namespace exoservo::sim {
 
+namespace {
+
+// The in-memory log and a recording's recorder, fed the same records.
+class TeeRecorder final : public control::Recorder {
+ public:
+  TeeRecorder(control::SessionLog& log, control::Recorder* extra) : log_(log), extra_(extra) {}
+  void record(const control::TickRecord& r) noexcept override {
+    log_.record(r);
+    if (extra_ != nullptr) {
+      extra_->record(r);
+    }
+  }
+  void measurement(double t, const core::PoseMeasurement& m) noexcept override {
+    if (extra_ != nullptr) {
+      extra_->measurement(t, m);
+    }
+  }
+
+ private:
+  control::SessionLog& log_;
+  control::Recorder* extra_;
+};
+
+}  // namespace
+
+kinematics::RobotModel true_model(const SessionSetup& setup) {
+  return perturb_kinematics(make_true_model(setup.robot, setup.subject, setup.plant, setup.seed), setup.uncertainty,
+                            setup.seed);
+}
+
 core::Isometry3 nominal_calibration(const SessionSetup& setup) {
   return miscalibrate(setup.camera.T_base_cam, setup.uncertainty, setup.seed);
 }
 
 SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Controller> controller,
-                          const control::Progress& progress) {
+                          const control::Progress& progress, const SessionTaps& taps) {
   SessionResult result;
-  result.true_model = perturb_kinematics(make_true_model(setup.robot, setup.subject, setup.plant, setup.seed),
-                                         setup.uncertainty, setup.seed);
+  result.true_model = true_model(setup);
   result.T_base_cam_true = setup.camera.T_base_cam;
   result.T_base_cam_nominal = nominal_calibration(setup);
 
@@ -34,9 +63,12 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   SimulatedWorld world({result.true_model, result.T_base_cam_true.inverse(), setup.task.is_cartesian()}, setup.plant,
                        setup.subject, setup.dt, setup.task.rest(), rig, setup.camera.camera,
                        1.0 / (1.0 + setup.uncertainty.camera_scale), setup.seed, static_cast<std::size_t>(max_ticks));
+  world.set_truth_sink(taps.truth);
+  world.set_frame_sink(taps.frames);
   result.log.reserve(static_cast<std::size_t>(max_ticks));
-  result.loop = control::run_session_loop(
-      tick, {world.clock(), world.plant(), world.mailbox(), result.log, world}, max_ticks, progress);
+  TeeRecorder recorder(result.log, taps.recorder);
+  result.loop =
+      control::run_session_loop(tick, {world.clock(), world.plant(), world.mailbox(), recorder, world}, max_ticks, progress);
 
   result.truth = world.take_truth();
   const control::PhaseMachine& phases = tick.phases();

@@ -31,6 +31,7 @@ void SimulatedWorld::await_next_tick(const control::TickRecord& done) {
   camera_.capture(done.t, T_base_ee, mailbox_);
   plant_.advance();
   s.tau_joint = plant_.joint_torque();
+  s.T_cam_tool = world_.T_cam_base * T_base_ee;
   if (world_.cartesian) {
     s.x = world_.T_cam_base * T_base_ee.translation();  // the true pose in the true camera frame
     s.x_ref = done.x_ref;
@@ -42,6 +43,9 @@ void SimulatedWorld::await_next_tick(const control::TickRecord& done) {
     s.x_ref = frames_.T_base_tool.translation();  // where the reference puts the true tool
   }
   truth_.push_back(s);
+  if (truth_sink_) {
+    truth_sink_(s);
+  }
   clock_.advance();
   camera_.deliver(clock_.now(), mailbox_);
 }

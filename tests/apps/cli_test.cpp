@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -326,6 +327,75 @@ TEST(Cli, DetectRejectsBadInputWithoutCrashing) {
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\nstderr: " << r.err;
   }
+}
+
+// `sim --record` leaves a dataset that `dataset check`, `info` and `export` read, and the
+// recording does not change the session's figures.
+TEST(Cli, SimRecordsADatasetThatTheDatasetCommandsRead) {
+  const std::string base = ::testing::TempDir() + "/cli_record_" + std::to_string(getpid());
+  std::filesystem::remove_all(base);
+  const std::string args = "sim --exercise hand-to-mouth --camera ideal --quiet --seed 4";
+  const CliRun plain = run(args + " --out " + base + "/plain");
+  const CliRun recorded = run(args + " --out " + base + "/out --record " + base + "/data");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  const nlohmann::json a = nlohmann::json::parse(slurp(base + "/plain/metrics.json"));
+  const nlohmann::json b = nlohmann::json::parse(slurp(base + "/out/metrics.json"));
+  EXPECT_EQ(a["cartesian"], b["cartesian"]);
+  EXPECT_EQ(a["torque"], b["torque"]);
+  EXPECT_EQ(b["recording"]["rows_dropped"], 0.0);
+  EXPECT_EQ(b["recording"]["joint_rows"].get<double>(), b["ticks"].get<double>());
+  const CliRun check = run("dataset check " + base + "/data");
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  const CliRun info = run("dataset info " + base + "/data");
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("complete"), std::string::npos);
+  EXPECT_NE(info.out.find("2000.00"), std::string::npos);  // the joints at the loop's rate
+  EXPECT_EQ(run("dataset export " + base + "/data --tum " + base + "/true.tum --truth").exit_code, 0);
+  EXPECT_NE(slurp(base + "/true.tum").find("# t tx ty tz qx qy qz qw"), std::string::npos);
+  // Never overwritten: the same --record again is refused before anything runs.
+  const CliRun again = run(args + " --out " + base + "/out2 --record " + base + "/data");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--record"), std::string::npos) << again.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/out2"));
+  // Not a dataset.
+  const CliRun bad = run("dataset check " + base + "/out");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no meta.yaml"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(base);
+}
+
+// A real `exoservo sim --record`, killed with SIGKILL while it records: its dataset checks.
+TEST(Cli, ARecordingKilledMidSessionStillChecks) {
+  const std::string base = ::testing::TempDir() + "/cli_killed_" + std::to_string(getpid());
+  std::filesystem::remove_all(base);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string out = base + "/out";
+    const std::string data = base + "/data";
+    execl(EXOSERVO_BINARY, EXOSERVO_BINARY, "sim", "--camera", "ideal", "--quiet", "--out", out.c_str(), "--record",
+          data.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once it has recorded a few thousand ticks (however slow this build is).
+  const std::string joints = base + "/data/joints/data.csv";
+  for (int i = 0; i < 2000; ++i) {
+    std::error_code ec;
+    if (std::filesystem::exists(joints, ec) && std::filesystem::file_size(joints, ec) > 1000000) {
+      break;
+    }
+    usleep(10000);
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the session ended before it was killed";
+  const CliRun check = run("dataset check " + base + "/data");
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("complete: false"), std::string::npos) << check.out;
+  EXPECT_FALSE(std::filesystem::exists(base + "/out/metrics.json"));  // nothing half-written there
+  std::filesystem::remove_all(base);
 }
 
 }  // namespace

@@ -62,11 +62,12 @@ TEST_F(ControlRealTime, TheTickBodyAndThePlantStepAllocateNothing) {
   const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1-spastic"));
   sim::SimulatedExoskeleton plant(nominal_.model, config, subject, 0.0005, task.rest(), 1);
   core::MeasurementMailbox mailbox;
+  SessionLog log;  // no room reserved: records are counted as dropped, nothing allocated
   TickRecord record;
   plant.advance();  // MuJoCo sizes its arena on the first step
   AllocationGuard guard;
   for (int k = 0; k < 100; ++k) {
-    tick(k * 0.0005, plant, mailbox, record);
+    tick(k * 0.0005, plant, mailbox, log, record);
     plant.advance();
   }
   EXPECT_EQ(guard.count(), 0);
@@ -91,6 +92,7 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
     plant.advance();
     kinematics::Frames frames;
     core::MeasurementMailbox mailbox;
+    SessionLog log;
     TickRecord record;
     AllocationGuard guard;
     for (int k = 0; k < 400; ++k) {
@@ -103,7 +105,7 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
         m.T_cam_tag = frames.T_base_tool;
         mailbox.post(m);
       }
-      tick(t, plant, mailbox, record);
+      tick(t, plant, mailbox, log, record);
       plant.advance();
     }
     EXPECT_EQ(guard.count(), 0) << (kind == CartesianTask::kPose ? "pose" : "position");

@@ -41,8 +41,10 @@ class SessionTick {
   SessionTick(TherapyTask task, std::unique_ptr<Controller> controller, SafetySupervisor supervisor,
               adaptive::CameraFusion fusion, adaptive::EstimatedKinematics model, SessionTickConfig config);
 
-  /// One tick at loop time t.
-  void operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, TickRecord& record) noexcept;
+  /// One tick at loop time t; every measurement taken from the mailbox is handed to `recorder`
+  /// as it was received, and the tick's record is written to `record`.
+  void operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
+                  TickRecord& record) noexcept;
 
   const TherapyTask& task() const noexcept { return task_; }
   const PhaseMachine& phases() const noexcept { return phases_; }
@@ -53,7 +55,7 @@ class SessionTick {
   bool finished(double t) const noexcept { return phases_.finished(t); }
 
  private:
-  void take_measurements(double t, core::MeasurementMailbox& mailbox) noexcept;
+  void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
   ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
   Vector7 hold_torque(const core::RobotState& s) const noexcept;
   void fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command, const Vector7& sent,

@@ -10,6 +10,7 @@
 #include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/control/session_phase.hpp"
 #include "exoservo/control/supervisor.hpp"
+#include "exoservo/core/pose_measurement.hpp"
 #include "exoservo/kinematics/regressor.hpp"
 
 namespace exoservo::control {
@@ -36,12 +37,15 @@ struct TickRecord {
   double prediction_error = 0.0;          ///< ‖φ γ̂ − z‖ (22), m/s
 };
 
-/// Where the loop's records go: memory (SessionLog), a dataset writer. record() is called in the
-/// tick: real-time safe, never blocks, never throws.
+/// Where the loop's records go: memory (SessionLog), a dataset writer. Called in the tick:
+/// real-time safe, never blocks, never throws.
 class Recorder {
  public:
   virtual ~Recorder() = default;
+  /// Each tick's record, after the tick.
   virtual void record(const TickRecord& record) noexcept = 0;
+  /// Each camera measurement as the tick took it from the mailbox (t_arrival: the tick's time).
+  virtual void measurement(double /*t_arrival*/, const core::PoseMeasurement& /*m*/) noexcept {}
 };
 
 /// Records kept in memory, the room reserved before the loop starts so the tick never allocates.

@@ -18,6 +18,8 @@ struct TruthSample {
   /// Where the reference puts the true tool (joint tasks: the true model at q_ref; Cartesian tasks:
   /// x_ref itself, the reference being a position), m.
   Vector3 x_ref = Vector3::Zero();
+  /// The true hand (tool) pose in the true camera frame.
+  Isometry3 T_cam_tool = Isometry3::Identity();
   double orientation_error_rad = 0.0;  ///< angle from the held orientation R_ref to the true hand's
   double swivel_rad = 0.0;             ///< the true elbow swivel angle (kinematics/swivel_angle.hpp)
 };

@@ -85,6 +85,8 @@ struct RunInfo {
   std::vector<double> camera_latency_ms;
   std::vector<std::pair<std::string, int>> camera_statuses;  ///< measurements by status
   std::uint64_t mailbox_dropped = 0;  ///< measurements lost to a full mailbox (never waited for)
+  std::string recording_dir;           ///< the dataset the session was recorded into ("" if none)
+  std::vector<std::pair<std::string, double>> recording;  ///< its counts and size
   // Cartesian sessions: positions in the log are camera-frame; metrics use the ticks from the
   // settling phase on (before it the loop waits for the camera and the reference is undefined).
   bool cartesian = false;

@@ -7,6 +7,9 @@ namespace exoservo::report {
 
 /// Creates `dir` (and parents). Throws InputError if it exists and is not empty, or cannot be made.
 void prepare_output_dir(const std::string& dir);
+/// Throws InputError (naming `option`) unless `dir` does not exist or is an empty folder; creates
+/// nothing.
+void check_new_or_empty(const std::string& dir, const std::string& option);
 
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`: a reader sees
 /// the old file or the whole new one, never a part. Throws InputError on failure.

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -46,6 +47,8 @@ class CameraRig {
   /// Call every tick with the true tool (end-effector) pose in the base frame; exposes a frame
   /// when one is due, with the loop's newest prediction in `mailbox` as the tracker's prior.
   void capture(double t, const core::Isometry3& T_base_ee, core::MeasurementMailbox& mailbox);
+  /// Called with each rendered frame (a recording's cam0/ stream).
+  void set_frame_sink(std::function<void(const vision::Frame&)> sink) { frame_sink_ = std::move(sink); }
   /// Posts every measurement that has arrived by t to the mailbox, oldest first.
   void deliver(double t, core::MeasurementMailbox& mailbox);
   /// Renders with the rig's (true) intrinsics but measures with these (the calibration file's).
@@ -77,6 +80,7 @@ class CameraRig {
   int detections_ = 0;
   std::array<int, 7> status_counts_{};
   std::vector<double> latencies_ms_;
+  std::function<void(const vision::Frame&)> frame_sink_;
 };
 
 }  // namespace exoservo::sim

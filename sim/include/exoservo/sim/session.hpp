@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -60,11 +61,22 @@ struct SessionResult {
   std::uint64_t mailbox_dropped = 0;  ///< measurements lost to a full mailbox
 };
 
+/// What a recording taps from a session as it runs (each optional).
+struct SessionTaps {
+  control::Recorder* recorder = nullptr;                   ///< gets what the in-memory log gets
+  std::function<void(const core::TruthSample&)> truth;     ///< each tick's truth
+  std::function<void(const vision::Frame&)> frames;        ///< each rendered camera frame
+};
+
 /// The calibration the loop believes for a setup (the truth off by the uncertainty's draw).
 core::Isometry3 nominal_calibration(const SessionSetup& setup);
 
 /// Runs `controller` (which must follow the task's space) on the setup.
 SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Controller> controller,
-                          const control::Progress& progress = {});
+                          const control::Progress& progress = {}, const SessionTaps& taps = {});
+
+/// The plant's true model for a setup (its dynamics from the subject and the seed, its kinematics
+/// off by the uncertainty's draw): what run_session simulates.
+kinematics::RobotModel true_model(const SessionSetup& setup);
 
 }  // namespace exoservo::sim

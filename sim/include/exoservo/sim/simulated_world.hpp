@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "exoservo/control/session_loop.hpp"
@@ -35,6 +36,11 @@ class SimulatedWorld final : public control::TickPacer {
   const std::vector<core::TruthSample>& truth() const noexcept { return truth_; }
   std::vector<core::TruthSample> take_truth() noexcept { return std::move(truth_); }
 
+  /// Called with each rendered camera frame (a recording's cam0/ stream).
+  void set_frame_sink(std::function<void(const vision::Frame&)> sink) { camera_.set_frame_sink(std::move(sink)); }
+  /// Called with each tick's truth as it is made (a recording's truth/ stream).
+  void set_truth_sink(std::function<void(const core::TruthSample&)> sink) { truth_sink_ = std::move(sink); }
+
   /// The camera exposes at this tick's true pose (the loop's prediction as its prior), the plant
   /// steps under the torque the tick sent, the clock moves on, what has arrived is posted.
   void await_next_tick(const control::TickRecord& done) override;
@@ -47,6 +53,7 @@ class SimulatedWorld final : public control::TickPacer {
   core::MeasurementMailbox mailbox_;
   std::vector<core::TruthSample> truth_;
   kinematics::Frames frames_;
+  std::function<void(const core::TruthSample&)> truth_sink_;
 };
 
 }  // namespace exoservo::sim

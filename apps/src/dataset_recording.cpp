@@ -1,0 +1,127 @@
+#include "dataset_recording.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/core/version.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw InputError(path + ": cannot be read for the recording");
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+datasets::SupervisorState supervisor_state(control::SafetyState s) noexcept {
+  switch (s) {
+    case control::SafetyState::kRunning:
+      return datasets::SupervisorState::kRunning;
+    case control::SafetyState::kHolding:
+      return datasets::SupervisorState::kHolding;
+    case control::SafetyState::kStopped:
+      return datasets::SupervisorState::kStopped;
+  }
+  return datasets::SupervisorState::kStopped;
+}
+
+}  // namespace
+
+// The loop's records into joint rows, changes of phase, supervisor and camera state into events,
+// the measurements as the tick took them. Real-time safe (the writer's producer side).
+class Recording::LoopRecorder final : public control::Recorder {
+ public:
+  explicit LoopRecorder(datasets::DatasetWriter& writer) : writer_(writer) {}
+
+  void record(const control::TickRecord& r) noexcept override {
+    datasets::JointRow row;
+    row.t_ns = datasets::to_ns(r.t);
+    row.q = r.q;
+    row.dq = r.dq;
+    row.tau_command = r.tau_command;
+    row.tau_sent = r.tau_sent;
+    row.supervisor = supervisor_state(r.safety);
+    writer_.joints(row);
+    if (first_ || r.phase != last_.phase) {
+      writer_.event(datasets::make_event(row.t_ns, "phase", control::to_string(r.phase)));
+    }
+    if (!first_ && r.safety != last_.safety) {
+      writer_.event(datasets::make_event(row.t_ns, "supervisor", control::to_string(r.safety)));
+    }
+    if (!first_ && r.fusion != last_.fusion) {
+      writer_.event(datasets::make_event(row.t_ns, "camera", adaptive::to_string(r.fusion)));
+    }
+    first_ = false;
+    last_ = {r.phase, r.safety, r.fusion};
+  }
+
+  void measurement(double t_arrival, const core::PoseMeasurement& m) noexcept override {
+    datasets::MeasurementRow row;
+    row.t_arrival_ns = datasets::to_ns(t_arrival);
+    row.measurement = m;
+    writer_.measurement(row);
+  }
+
+ private:
+  struct States {
+    control::SessionPhase phase = control::SessionPhase::kAcquiring;
+    control::SafetyState safety = control::SafetyState::kRunning;
+    adaptive::FusionState fusion = adaptive::FusionState::kWaiting;
+  };
+  datasets::DatasetWriter& writer_;
+  States last_;
+  bool first_ = true;
+};
+
+Recording::Recording(const std::string& dir, const RecordingSource& source) : gamma_true_(source.gamma_true) {
+  datasets::DatasetMeta meta;
+  meta.exoservo_version = core::version();
+  meta.created_utc = datasets::utc_now();
+  meta.producer = source.producer;
+  for (const auto& [role, path] : source.files) {
+    meta.files.emplace_back(role, slurp(path));
+  }
+  meta.files.emplace_back("calibration", source.calibration_yaml);
+  datasets::WriterConfig config;
+  config.truth = source.truth;
+  config.images = source.images;
+  config.wait_when_full = source.producer == "sim";  // virtual time: wait for the writer, lose nothing
+  writer_ = std::make_unique<datasets::DatasetWriter>(dir, std::move(meta), config);
+  recorder_ = std::make_unique<LoopRecorder>(*writer_);
+}
+
+Recording::~Recording() = default;
+
+sim::SessionTaps Recording::taps() {
+  sim::SessionTaps taps;
+  taps.recorder = recorder_.get();
+  datasets::DatasetWriter* writer = writer_.get();
+  const kinematics::Vector5 gamma = gamma_true_;
+  taps.truth = [writer, gamma](const core::TruthSample& s) {
+    datasets::TruthRow row;
+    row.t_ns = datasets::to_ns(s.t);
+    row.q = s.q;
+    row.T_cam_tool = s.T_cam_tool;
+    for (int i = 0; i < 5; ++i) {
+      row.gamma[static_cast<std::size_t>(i)] = gamma[i];
+    }
+    writer->truth(row);
+  };
+  taps.frames = [writer](const vision::Frame& f) {
+    writer->frame(datasets::to_ns(f.t_capture), f.sequence, f.image);
+  };
+  return taps;
+}
+
+datasets::WriterStats Recording::close() {
+  writer_->close();
+  return writer_->stats();
+}
+
+}  // namespace exoservo::apps

@@ -1,0 +1,42 @@
+// Recording a session as a dataset (datasets/README.md): the loop's records, the measurements as
+// the loop received them, the events (phase, supervisor, camera changes), the simulator's truth
+// and the rendered images, each into the dataset writer's streams.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "exoservo/control/tick_record.hpp"
+#include "exoservo/datasets/writer.hpp"
+#include "exoservo/sim/session.hpp"
+
+namespace exoservo::apps {
+
+/// What a recording needs from the session it records.
+struct RecordingSource {
+  std::string producer = "sim";
+  std::vector<std::pair<std::string, std::string>> files;  ///< role → path, copied into meta.yaml
+  std::string calibration_yaml;                           ///< the calibration the loop used
+  kinematics::Vector5 gamma_true = kinematics::Vector5::Zero();
+  bool truth = true;
+  bool images = false;
+};
+
+class Recording {
+ public:
+  /// Creates the dataset (DIR new or empty) and its writer. Throws DatasetError / InputError.
+  Recording(const std::string& dir, const RecordingSource& source);
+  ~Recording();
+  /// The taps a session feeds.
+  sim::SessionTaps taps();
+  /// Closes the dataset (meta.yaml complete: true); its counts.
+  datasets::WriterStats close();
+
+ private:
+  class LoopRecorder;
+  std::unique_ptr<datasets::DatasetWriter> writer_;
+  std::unique_ptr<LoopRecorder> recorder_;
+  kinematics::Vector5 gamma_true_;
+};
+
+}  // namespace exoservo::apps

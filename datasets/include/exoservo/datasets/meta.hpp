@@ -1,0 +1,42 @@
+// meta.yaml: what a dataset is and how it was made. Self-contained: copies (not paths) of every
+// file the session read, so a dataset replays without the checkout that made it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace exoservo::datasets {
+
+struct StreamCount {
+  std::string stream;        ///< "joints", "measurements", "events", "truth", "cam0"
+  std::uint64_t rows = 0;    ///< rows (images for cam0) the writer wrote
+  std::uint64_t dropped = 0; ///< rows it could not keep up with, counted, never written
+};
+
+struct DatasetMeta {
+  std::string exoservo_version;
+  std::string created_utc;  ///< ISO 8601, e.g. 2026-12-15T07:00:00Z
+  std::string producer;     ///< "sim", "run" or "import"
+  /// Copies of the files the session read, by role: robot, intrinsics, calibration, bundle,
+  /// subject, exercise, controller, session (any that apply), as their text.
+  std::vector<std::pair<std::string, std::string>> files;
+  /// Set only when the session closed cleanly; a killed recording stays false.
+  bool complete = false;
+  std::vector<StreamCount> streams;  ///< filled on close
+};
+
+/// The roles `files` may hold.
+const std::vector<std::string>& file_roles();
+
+/// Writes DIR/meta.yaml atomically (a temporary file renamed into place).
+void write_meta(const std::string& dir, const DatasetMeta& meta);
+/// Reads and validates DIR/meta.yaml: the format and version, no unknown key, the producer and
+/// the roles known. Throws DatasetError naming the file, the line and the key.
+DatasetMeta read_meta(const std::string& dir);
+
+/// Now, as created_utc writes it.
+std::string utc_now();
+
+}  // namespace exoservo::datasets

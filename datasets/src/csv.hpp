@@ -1,0 +1,58 @@
+// CSV rows of the dataset streams: formatting (the writer's thread) and a streaming, validating
+// reader whose every error names the file, the line and the column. Private to datasets.
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exoservo/datasets/format.hpp"
+
+namespace exoservo::datasets::csv {
+
+/// Appends one row and its newline (full precision: %.17g).
+void append(std::string& out, const JointRow& r);
+void append(std::string& out, const MeasurementRow& r);
+void append(std::string& out, const EventRow& r);
+void append(std::string& out, const TruthRow& r);
+
+/// The format's word for a tracker status (snake_case, no spaces), and back.
+const char* status_word(core::MeasurementStatus s) noexcept;
+
+class Reader {
+ public:
+  /// Opens `path` (shown in messages as `name`) and checks its header. Throws DatasetError when
+  /// the file is missing or its header is not `header`.
+  Reader(const std::string& path, std::string name, const std::string& header);
+  /// Reads the next complete row; false at the end. A last line without its newline (a recording
+  /// killed mid-write) is not returned: truncated_tail() says so.
+  bool next();
+  bool truncated_tail() const noexcept { return truncated_tail_; }
+  std::size_t line() const noexcept { return line_; }
+  const std::string& name() const noexcept { return name_; }
+  std::size_t columns() const noexcept { return headers_.size(); }
+
+  // Fields of the current row, by 0-based column; errors name file, line and column.
+  double number(std::size_t column) const;
+  std::int64_t integer(std::size_t column) const;
+  std::string_view text(std::size_t column) const;
+  [[noreturn]] void fail(std::size_t column, const std::string& what) const;
+
+ private:
+  std::ifstream in_;
+  std::string name_;
+  std::vector<std::string> headers_;
+  std::string line_text_;
+  std::vector<std::string_view> fields_;
+  std::size_t line_ = 1;  // the header is line 1
+  bool truncated_tail_ = false;
+};
+
+JointRow parse_joint(const Reader& r);
+MeasurementRow parse_measurement(const Reader& r);
+EventRow parse_event(const Reader& r);
+TruthRow parse_truth(const Reader& r);
+
+}  // namespace exoservo::datasets::csv

@@ -1,0 +1,116 @@
+#include "exoservo/datasets/meta.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "exoservo/core/config_node.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/datasets/format.hpp"
+
+namespace exoservo::datasets {
+
+const std::vector<std::string>& file_roles() {
+  static const std::vector<std::string> roles = {"robot",   "intrinsics", "calibration", "bundle",
+                                                 "subject", "exercise",   "controller",  "session"};
+  return roles;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+
+void write_meta(const std::string& dir, const DatasetMeta& meta) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << kFormat;
+  out << YAML::Key << "exoservo_version" << YAML::Value << meta.exoservo_version;
+  out << YAML::Key << "created_utc" << YAML::Value << meta.created_utc;
+  out << YAML::Key << "producer" << YAML::Value << meta.producer;
+  out << YAML::Key << "complete" << YAML::Value << meta.complete;
+  out << YAML::Key << "streams" << YAML::Value << YAML::BeginMap;
+  for (const StreamCount& s : meta.streams) {
+    out << YAML::Key << s.stream << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "rows"
+        << YAML::Value << s.rows << YAML::Key << "dropped" << YAML::Value << s.dropped << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
+  for (const auto& [role, text] : meta.files) {
+    out << YAML::Key << role << YAML::Value << YAML::Literal << text;
+  }
+  out << YAML::EndMap << YAML::EndMap;
+  const std::string path = dir + "/meta.yaml";
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream f(temp, std::ios::trunc);
+    f << "# exoservo dataset (datasets/README.md)\n" << out.c_str() << "\n";
+    if (!f) {
+      throw DatasetError(temp + ": cannot be written");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    throw DatasetError(path + ": cannot be written (" + ec.message() + ")");
+  }
+}
+
+DatasetMeta read_meta(const std::string& dir) {
+  const std::string path = dir + "/meta.yaml";
+  if (!std::filesystem::exists(path)) {
+    throw DatasetError(dir + ": not a dataset (no meta.yaml)");
+  }
+  core::ConfigNode root = [&] {
+    try {
+      return core::ConfigNode::load_file(path);
+    } catch (const ConfigError& e) {
+      throw DatasetError(e.what());
+    }
+  }();
+  try {
+    root.allow_only({"format", "exoservo_version", "created_utc", "producer", "complete", "streams", "files"});
+    const core::ConfigNode format = root.at("format");
+    if (format.as_string() != kFormat) {
+      format.fail(std::string("this build reads ") + kFormat + " only");
+    }
+    DatasetMeta meta;
+    meta.exoservo_version = root.at("exoservo_version").as_string();
+    meta.created_utc = root.at("created_utc").as_string();
+    const core::ConfigNode producer = root.at("producer");
+    meta.producer = producer.as_string();
+    if (meta.producer != "sim" && meta.producer != "run" && meta.producer != "import") {
+      producer.fail("expected sim, run or import");
+    }
+    meta.complete = root.at("complete").as_bool();
+    const core::ConfigNode streams = root.at("streams");
+    streams.allow_only({kJoints, kMeasurements, kEvents, kTruth, kCamera});
+    for (const std::string& key : streams.keys()) {
+      const core::ConfigNode s = streams.at(key);
+      s.allow_only({"rows", "dropped"});
+      meta.streams.push_back({key, static_cast<std::uint64_t>(s.at("rows").as_double_in(0, 1e18)),
+                              static_cast<std::uint64_t>(s.at("dropped").as_double_in(0, 1e18))});
+    }
+    const core::ConfigNode files = root.at("files");
+    for (const std::string& role : files.keys()) {
+      const core::ConfigNode text = files.at(role);
+      if (std::find(file_roles().begin(), file_roles().end(), role) == file_roles().end()) {
+        text.fail("unknown file role '" + role + "' (known: robot, intrinsics, calibration, bundle, subject, "
+                  "exercise, controller, session)");
+      }
+      meta.files.emplace_back(role, text.as_string());
+    }
+    return meta;
+  } catch (const ConfigError& e) {
+    throw DatasetError(e.what());
+  }
+}
+
+}  // namespace exoservo::datasets

@@ -1,0 +1,295 @@
+#include "exoservo/datasets/reader.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <type_traits>
+
+#include "csv.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/vision/image.hpp"
+
+namespace exoservo::datasets {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string header_of(const char* stream) {
+  const std::string s = stream;
+  if (s == kJoints) return joints_header();
+  if (s == kMeasurements) return measurements_header();
+  if (s == kEvents) return events_header();
+  if (s == kTruth) return truth_header();
+  return camera_header();
+}
+
+template <typename Row>
+Row parse(const csv::Reader& r);
+template <>
+JointRow parse(const csv::Reader& r) { return csv::parse_joint(r); }
+template <>
+MeasurementRow parse(const csv::Reader& r) { return csv::parse_measurement(r); }
+template <>
+EventRow parse(const csv::Reader& r) { return csv::parse_event(r); }
+template <>
+TruthRow parse(const csv::Reader& r) { return csv::parse_truth(r); }
+template <>
+CameraRow parse(const csv::Reader& r) {
+  CameraRow row;
+  row.t_ns = r.integer(0);
+  row.filename = std::string(r.text(1));
+  if (row.filename.empty() || row.filename.find('/') != std::string::npos) {
+    r.fail(1, "'" + row.filename + "' is not a file name under cam0/data/");
+  }
+  const std::int64_t sequence = r.integer(2);
+  if (sequence < 0) {
+    r.fail(2, "a sequence number is not negative");
+  }
+  row.sequence = static_cast<std::uint64_t>(sequence);
+  return row;
+}
+
+std::int64_t time_of(const JointRow& r) { return r.t_ns; }
+std::int64_t time_of(const MeasurementRow& r) { return r.t_arrival_ns; }
+std::int64_t time_of(const EventRow& r) { return r.t_ns; }
+std::int64_t time_of(const TruthRow& r) { return r.t_ns; }
+std::int64_t time_of(const CameraRow& r) { return r.t_ns; }
+
+std::uint64_t file_size(const std::string& path) {
+  std::error_code ec;
+  const auto n = fs::file_size(path, ec);
+  return ec ? 0 : static_cast<std::uint64_t>(n);
+}
+
+template <typename Row>
+StreamSummary summarise_stream(const std::string& dir, const char* stream, const DatasetMeta& meta) {
+  StreamSummary s;
+  s.stream = stream;
+  StreamReader<Row> reader(dir, stream);
+  Row row;
+  std::vector<std::int64_t> intervals;
+  std::int64_t last = 0;
+  while (reader.next(row)) {
+    const std::int64_t t = time_of(row);
+    if (s.rows == 0) {
+      s.first_ns = t;
+    } else {
+      intervals.push_back(t - last);
+    }
+    last = t;
+    ++s.rows;
+    if constexpr (std::is_same_v<Row, CameraRow>) {
+      s.bytes += file_size(dir + "/" + kCamera + "/data/" + row.filename);
+    }
+  }
+  s.last_ns = last;
+  s.truncated_tail = reader.truncated_tail();
+  s.bytes += file_size(dir + "/" + stream + "/data.csv");
+  if (s.rows > 1 && s.last_ns > s.first_ns) {
+    s.rate_hz = static_cast<double>(s.rows - 1) / from_ns(s.last_ns - s.first_ns);
+    std::vector<std::int64_t> sorted = intervals;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    const std::int64_t median = sorted[sorted.size() / 2];
+    for (std::int64_t dt : intervals) {
+      if (median > 0 && dt > 3 * median) {
+        ++s.gaps;
+        s.largest_gap_s = std::max(s.largest_gap_s, from_ns(dt));
+      }
+    }
+  }
+  for (const StreamCount& c : meta.streams) {
+    if (c.stream == stream) {
+      s.dropped = c.dropped;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+template <typename Row>
+struct StreamReader<Row>::Impl {
+  csv::Reader reader;
+  std::int64_t last_ns = 0;
+  bool first = true;
+  Impl(const std::string& dir, const char* stream)
+      : reader(dir + "/" + stream + "/data.csv", fs::path(dir).filename().string() + "/" + stream + "/data.csv",
+               header_of(stream)) {}
+};
+
+template <typename Row>
+StreamReader<Row>::StreamReader(const std::string& dir, const char* stream)
+    : impl_(std::make_unique<Impl>(dir, stream)) {}
+template <typename Row>
+StreamReader<Row>::~StreamReader() = default;
+template <typename Row>
+StreamReader<Row>::StreamReader(StreamReader&&) noexcept = default;
+
+template <typename Row>
+bool StreamReader<Row>::next(Row& row) {
+  Impl& d = *impl_;
+  if (!d.reader.next()) {
+    return false;
+  }
+  row = parse<Row>(d.reader);
+  const std::int64_t t = time_of(row);
+  if (!d.first && t < d.last_ns) {
+    d.reader.fail(0, "time goes backwards (" + std::to_string(t) + " ns after " + std::to_string(d.last_ns) + " ns)");
+  }
+  d.first = false;
+  d.last_ns = t;
+  return true;
+}
+
+template <typename Row>
+bool StreamReader<Row>::truncated_tail() const noexcept {
+  return impl_->reader.truncated_tail();
+}
+template <typename Row>
+std::size_t StreamReader<Row>::line() const noexcept {
+  return impl_->reader.line();
+}
+
+template class StreamReader<JointRow>;
+template class StreamReader<MeasurementRow>;
+template class StreamReader<EventRow>;
+template class StreamReader<TruthRow>;
+template class StreamReader<CameraRow>;
+
+bool has_stream(const std::string& dir, const char* stream) {
+  return fs::exists(dir + "/" + stream + "/data.csv");
+}
+
+DatasetSummary summarise(const std::string& dir) {
+  DatasetSummary out;
+  out.meta = read_meta(dir);
+  out.streams.push_back(summarise_stream<JointRow>(dir, kJoints, out.meta));
+  out.streams.push_back(summarise_stream<MeasurementRow>(dir, kMeasurements, out.meta));
+  out.streams.push_back(summarise_stream<EventRow>(dir, kEvents, out.meta));
+  if (has_stream(dir, kTruth)) {
+    out.streams.push_back(summarise_stream<TruthRow>(dir, kTruth, out.meta));
+  }
+  if (has_stream(dir, kCamera)) {
+    out.streams.push_back(summarise_stream<CameraRow>(dir, kCamera, out.meta));
+  }
+  const StreamSummary& joints = out.streams.front();
+  out.duration_s = joints.rows > 0 ? from_ns(joints.last_ns - joints.first_ns) : 0.0;
+  out.bytes = file_size(dir + "/meta.yaml");
+  for (const StreamSummary& s : out.streams) {
+    out.bytes += s.bytes;
+  }
+  return out;
+}
+
+namespace {
+
+template <typename Row>
+void check_stream(const std::string& dir, const char* stream, CheckResult& result) {
+  try {
+    StreamReader<Row> reader(dir, stream);
+    Row row;
+    std::uint64_t rows = 0;
+    while (reader.next(row)) {
+      ++rows;
+      if constexpr (std::is_same_v<Row, CameraRow>) {
+        const std::string image = dir + "/" + kCamera + "/data/" + row.filename;
+        try {
+          const vision::Image decoded = vision::load_image(image);
+          (void)decoded;
+        } catch (const Error& e) {
+          result.problems.push_back(std::string(kCamera) + "/data.csv line " + std::to_string(reader.line()) + ": " +
+                                    e.what());
+        }
+      }
+    }
+    if (reader.truncated_tail()) {
+      result.notes.push_back(std::string(stream) + "/data.csv: its last line was cut off mid-write (line " +
+                             std::to_string(reader.line()) + "), skipped; " + std::to_string(rows) +
+                             " complete rows read");
+    }
+  } catch (const DatasetError& e) {
+    result.problems.emplace_back(e.what());
+  }
+}
+
+}  // namespace
+
+CheckResult check_dataset(const std::string& dir) {
+  CheckResult result;
+  DatasetMeta meta;
+  try {
+    meta = read_meta(dir);
+  } catch (const DatasetError& e) {
+    result.problems.emplace_back(e.what());
+    return result;
+  }
+  if (!meta.complete) {
+    result.notes.push_back("meta.yaml: complete: false — the recording did not close cleanly (killed or crashed)");
+  }
+  check_stream<JointRow>(dir, kJoints, result);
+  check_stream<MeasurementRow>(dir, kMeasurements, result);
+  check_stream<EventRow>(dir, kEvents, result);
+  if (has_stream(dir, kTruth)) {
+    check_stream<TruthRow>(dir, kTruth, result);
+  }
+  if (has_stream(dir, kCamera)) {
+    check_stream<CameraRow>(dir, kCamera, result);
+  }
+  for (const StreamCount& c : meta.streams) {
+    if (c.dropped > 0) {
+      result.notes.push_back(c.stream + ": " + std::to_string(c.dropped) + " rows the writer could not keep up with");
+    }
+  }
+  return result;
+}
+
+void export_tum(const std::string& dir, const std::string& path, bool truth) {
+  std::string out = "# exoservo dataset " + fs::path(dir).filename().string() + ": the hand in the camera frame, " +
+                    (truth ? "true" : "as measured") + "\n# t tx ty tz qx qy qz qw\n";
+  std::uint64_t rows = 0;
+  const auto put = [&](double t, const Isometry3& T) {
+    const core::Quaternion q(T.linear());
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t, T.translation().x(),
+                  T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
+    out += buf;
+    ++rows;
+  };
+  if (truth) {
+    if (!has_stream(dir, kTruth)) {
+      throw DatasetError(dir + ": no truth/ (only a simulator's recording has it)");
+    }
+    StreamReader<TruthRow> reader(dir, kTruth);
+    TruthRow row;
+    while (reader.next(row)) {
+      put(from_ns(row.t_ns), row.T_cam_tool);
+    }
+  } else {
+    StreamReader<MeasurementRow> reader(dir, kMeasurements);
+    MeasurementRow row;
+    while (reader.next(row)) {
+      if (row.measurement.valid()) {
+        put(row.measurement.t_capture, row.measurement.T_cam_tag);
+      }
+    }
+  }
+  if (rows == 0) {
+    throw DatasetError(dir + ": no " + (truth ? "truth rows" : "valid measurement") + " to export");
+  }
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream f(temp, std::ios::trunc);
+    f << out;
+    if (!f) {
+      throw DatasetError(path + ": cannot be written");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    throw DatasetError(path + ": cannot be written (" + ec.message() + ")");
+  }
+}
+
+}  // namespace exoservo::datasets
