@@ -11,11 +11,13 @@ add_executable(exoservo
   src/command_fk.cpp
   src/command_lists.cpp
   src/command_model.cpp
+  src/command_replay.cpp
   src/command_sim.cpp
   src/config_paths.cpp
   src/dataset_recording.cpp
   src/parse.cpp
   src/progress_bar.cpp
+  src/replay_session.cpp
   src/run_session.cpp
   src/session_config.cpp)
 target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::vision exoservo::datasets exoservo::report CLI11::CLI11 fmt::fmt

@@ -48,6 +48,12 @@ class Recording::LoopRecorder final : public control::Recorder {
     row.tau_sent = r.tau_sent;
     row.supervisor = supervisor_state(r.safety);
     writer_.joints(row);
+    datasets::EstimateRow estimate;
+    estimate.t_ns = row.t_ns;
+    for (int i = 0; i < 5; ++i) {
+      estimate.gamma[static_cast<std::size_t>(i)] = r.gamma_hat[i];
+    }
+    writer_.estimate(estimate);
     if (first_ || r.phase != last_.phase) {
       writer_.event(datasets::make_event(row.t_ns, "phase", control::to_string(r.phase)));
     }

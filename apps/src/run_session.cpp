@@ -177,7 +177,8 @@ RunOutcome run_session(const RunRequest& request) {
                     {"subject", resolve_config_file("subjects", request.subject)},
                     {"session", config.source},
                     {"intrinsics", config.intrinsics_file},
-                    {"bundle", config.bundle_file}};
+                    {"bundle", config.bundle_file},
+                    {"tracker", config.detector_file}};
     source.calibration_yaml = calibration_yaml(sim::nominal_calibration(setup));
     source.gamma_true = kinematics::kinematic_parameters(sim::true_model(setup));
     source.images = setup.camera.mode == sim::CameraMode::kRendered;
@@ -202,9 +203,10 @@ RunOutcome run_session(const RunRequest& request) {
                           {"measurement_rows", static_cast<double>(w.measurements)},
                           {"event_rows", static_cast<double>(w.events)},
                           {"truth_rows", static_cast<double>(w.truth)},
+                          {"estimate_rows", static_cast<double>(w.estimates)},
                           {"images", static_cast<double>(w.images)},
                           {"rows_dropped", static_cast<double>(w.joints_dropped + w.measurements_dropped +
-                                                               w.events_dropped + w.truth_dropped)},
+                                                               w.events_dropped + w.truth_dropped + w.estimates_dropped)},
                           {"images_dropped", static_cast<double>(w.images_dropped)},
                           {"megabytes", static_cast<double>(w.bytes) / 1e6},
                           {"megabytes_per_recorded_minute", minutes > 0 ? static_cast<double>(w.bytes) / 1e6 / minutes : 0.0}};

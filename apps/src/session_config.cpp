@@ -96,6 +96,7 @@ SessionConfig load_session_config(const std::string& path) {
   c.camera = parse_camera(root.at("camera"));
   c.intrinsics_file = resolve_config_file("cameras", root.at("camera").at("intrinsics").as_string());
   c.bundle_file = resolve_config_file("bundles", root.at("camera").at("bundle").as_string());
+  c.detector_file = resolve_config_file("vision", root.at("camera").at("detector").as_string());
   c.uncertainty = sim::parse_uncertainty(root.at("uncertainty"));
   const ConfigNode fusion = root.at("fusion");
   fusion.allow_only({"max_age_s", "loss_timeout_s", "encoder_only_s"});

@@ -34,6 +34,7 @@ struct SessionConfig {
   sim::CameraRigConfig camera;  ///< the true placement (the loop's calibration is drawn from `uncertainty`)
   std::string intrinsics_file;  ///< the files camera: named (a recording keeps copies)
   std::string bundle_file;
+  std::string detector_file;
   sim::KinematicUncertainty uncertainty;
   adaptive::FusionConfig fusion;
   double cartesian_settle_s = 1.0;

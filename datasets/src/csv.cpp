@@ -1,6 +1,6 @@
 #include "csv.hpp"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -110,6 +110,14 @@ void append(std::string& out, const TruthRow& r) {
   out += '\n';
 }
 
+void append(std::string& out, const EstimateRow& r) {
+  out += std::to_string(r.t_ns);
+  for (double g : r.gamma) {
+    put(out, g);
+  }
+  out += '\n';
+}
+
 const char* status_word(core::MeasurementStatus s) noexcept {
   switch (s) {
     case core::MeasurementStatus::kValid:
@@ -183,24 +191,23 @@ void Reader::fail(std::size_t column, const std::string& what) const {
 
 std::string_view Reader::text(std::size_t column) const { return fields_[column]; }
 
+// std::from_chars: no locale, no copy, exact round trip of %.17g (a replay parses 60 numbers a tick).
 double Reader::number(std::size_t column) const {
-  const std::string field(fields_[column]);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(field.c_str(), &end);
-  if (field.empty() || end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(v)) {
-    fail(column, "'" + field + "' is not a finite number");
+  const std::string_view field = fields_[column];
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (field.empty() || ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) {
+    fail(column, "'" + std::string(field) + "' is not a finite number");
   }
   return v;
 }
 
 std::int64_t Reader::integer(std::size_t column) const {
-  const std::string field(fields_[column]);
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(field.c_str(), &end, 10);
-  if (field.empty() || end != field.c_str() + field.size() || errno == ERANGE) {
-    fail(column, "'" + field + "' is not an integer");
+  const std::string_view field = fields_[column];
+  std::int64_t v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (field.empty() || ec != std::errc() || end != field.data() + field.size()) {
+    fail(column, "'" + std::string(field) + "' is not an integer");
   }
   return v;
 }
@@ -277,6 +284,15 @@ TruthRow parse_truth(const Reader& r) {
   row.T_cam_tool = read_pose(r, 8);
   for (std::size_t i = 0; i < row.gamma.size(); ++i) {
     row.gamma[i] = r.number(15 + i);
+  }
+  return row;
+}
+
+EstimateRow parse_estimate(const Reader& r) {
+  EstimateRow row;
+  row.t_ns = r.integer(0);
+  for (std::size_t i = 0; i < row.gamma.size(); ++i) {
+    row.gamma[i] = r.number(1 + i);
   }
   return row;
 }

@@ -17,6 +17,7 @@ void append(std::string& out, const JointRow& r);
 void append(std::string& out, const MeasurementRow& r);
 void append(std::string& out, const EventRow& r);
 void append(std::string& out, const TruthRow& r);
+void append(std::string& out, const EstimateRow& r);
 
 /// The format's word for a tracker status (snake_case, no spaces), and back.
 const char* status_word(core::MeasurementStatus s) noexcept;
@@ -54,5 +55,6 @@ JointRow parse_joint(const Reader& r);
 MeasurementRow parse_measurement(const Reader& r);
 EventRow parse_event(const Reader& r);
 TruthRow parse_truth(const Reader& r);
+EstimateRow parse_estimate(const Reader& r);
 
 }  // namespace exoservo::datasets::csv

@@ -65,6 +65,8 @@ std::string truth_header() {
   return "#timestamp [ns]" + seven("q", "rad") + ",tx_m,ty_m,tz_m,qx,qy,qz,qw,d_e_m,d_w_m,tool_x_m,tool_y_m,tool_z_m";
 }
 
+std::string estimates_header() { return "#timestamp [ns],gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m"; }
+
 std::string camera_header() { return "#timestamp [ns],filename,sequence"; }
 
 }  // namespace exoservo::datasets

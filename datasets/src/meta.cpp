@@ -14,8 +14,8 @@
 namespace exoservo::datasets {
 
 const std::vector<std::string>& file_roles() {
-  static const std::vector<std::string> roles = {"robot",   "intrinsics", "calibration", "bundle",
-                                                 "subject", "exercise",   "controller",  "session"};
+  static const std::vector<std::string> roles = {"robot",    "intrinsics", "calibration", "bundle", "subject",
+                                                 "exercise", "controller", "session",     "tracker"};
   return roles;
 }
 
@@ -91,7 +91,7 @@ DatasetMeta read_meta(const std::string& dir) {
     }
     meta.complete = root.at("complete").as_bool();
     const core::ConfigNode streams = root.at("streams");
-    streams.allow_only({kJoints, kMeasurements, kEvents, kTruth, kCamera});
+    streams.allow_only({kJoints, kMeasurements, kEvents, kTruth, kEstimates, kCamera});
     for (const std::string& key : streams.keys()) {
       const core::ConfigNode s = streams.at(key);
       s.allow_only({"rows", "dropped"});
@@ -103,7 +103,7 @@ DatasetMeta read_meta(const std::string& dir) {
       const core::ConfigNode text = files.at(role);
       if (std::find(file_roles().begin(), file_roles().end(), role) == file_roles().end()) {
         text.fail("unknown file role '" + role + "' (known: robot, intrinsics, calibration, bundle, subject, "
-                  "exercise, controller, session)");
+                  "exercise, controller, session, tracker)");
       }
       meta.files.emplace_back(role, text.as_string());
     }

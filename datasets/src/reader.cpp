@@ -21,6 +21,7 @@ std::string header_of(const char* stream) {
   if (s == kMeasurements) return measurements_header();
   if (s == kEvents) return events_header();
   if (s == kTruth) return truth_header();
+  if (s == kEstimates) return estimates_header();
   return camera_header();
 }
 
@@ -34,6 +35,8 @@ template <>
 EventRow parse(const csv::Reader& r) { return csv::parse_event(r); }
 template <>
 TruthRow parse(const csv::Reader& r) { return csv::parse_truth(r); }
+template <>
+EstimateRow parse(const csv::Reader& r) { return csv::parse_estimate(r); }
 template <>
 CameraRow parse(const csv::Reader& r) {
   CameraRow row;
@@ -55,6 +58,7 @@ std::int64_t time_of(const MeasurementRow& r) { return r.t_arrival_ns; }
 std::int64_t time_of(const EventRow& r) { return r.t_ns; }
 std::int64_t time_of(const TruthRow& r) { return r.t_ns; }
 std::int64_t time_of(const CameraRow& r) { return r.t_ns; }
+std::int64_t time_of(const EstimateRow& r) { return r.t_ns; }
 
 std::uint64_t file_size(const std::string& path) {
   std::error_code ec;
@@ -156,6 +160,7 @@ template class StreamReader<MeasurementRow>;
 template class StreamReader<EventRow>;
 template class StreamReader<TruthRow>;
 template class StreamReader<CameraRow>;
+template class StreamReader<EstimateRow>;
 
 bool has_stream(const std::string& dir, const char* stream) {
   return fs::exists(dir + "/" + stream + "/data.csv");
@@ -169,6 +174,9 @@ DatasetSummary summarise(const std::string& dir) {
   out.streams.push_back(summarise_stream<EventRow>(dir, kEvents, out.meta));
   if (has_stream(dir, kTruth)) {
     out.streams.push_back(summarise_stream<TruthRow>(dir, kTruth, out.meta));
+  }
+  if (has_stream(dir, kEstimates)) {
+    out.streams.push_back(summarise_stream<EstimateRow>(dir, kEstimates, out.meta));
   }
   if (has_stream(dir, kCamera)) {
     out.streams.push_back(summarise_stream<CameraRow>(dir, kCamera, out.meta));
@@ -232,6 +240,9 @@ CheckResult check_dataset(const std::string& dir) {
   check_stream<EventRow>(dir, kEvents, result);
   if (has_stream(dir, kTruth)) {
     check_stream<TruthRow>(dir, kTruth, result);
+  }
+  if (has_stream(dir, kEstimates)) {
+    check_stream<EstimateRow>(dir, kEstimates, result);
   }
   if (has_stream(dir, kCamera)) {
     check_stream<CameraRow>(dir, kCamera, result);

@@ -80,15 +80,16 @@ struct DatasetWriter::Impl {
   Ring<MeasurementRow> measurements{kMeasurementRing};
   Ring<EventRow> events{kEventRing};
   Ring<TruthRow> truth;
+  Ring<EstimateRow> estimates;
   std::vector<Slot> slots;
   Ring<std::size_t> free_slots;
   Ring<std::size_t> full_slots;
-  int fd_joints = -1, fd_measurements = -1, fd_events = -1, fd_truth = -1, fd_camera = -1;
+  int fd_joints = -1, fd_measurements = -1, fd_events = -1, fd_truth = -1, fd_estimates = -1, fd_camera = -1;
   std::size_t joint_count = 0;  // the producer's, for the decimation
   struct Counters {
     std::atomic<std::uint64_t> written{0};
     std::atomic<std::uint64_t> dropped{0};
-  } c_joints, c_measurements, c_events, c_truth, c_images;
+  } c_joints, c_measurements, c_events, c_truth, c_estimates, c_images;
   std::atomic<std::uint64_t> bytes{0};
   std::atomic<bool> stop{false};
   std::mutex failure_mutex;
@@ -103,6 +104,7 @@ struct DatasetWriter::Impl {
         config(cfg),
         joints(cfg.ring_rows),
         truth(cfg.truth ? cfg.ring_rows : 1),
+        estimates(cfg.ring_rows),
         slots(cfg.images ? cfg.image_slots : 0),
         free_slots(std::max<std::size_t>(cfg.image_slots, 1)),
         full_slots(std::max<std::size_t>(cfg.image_slots, 1)) {
@@ -163,6 +165,7 @@ struct DatasetWriter::Impl {
       if (config.truth) {
         any = drain(truth, fd_truth, kTruth, c_truth, buffer) || any;
       }
+      any = drain(estimates, fd_estimates, kEstimates, c_estimates, buffer) || any;
       if (stopping && !any) {
         return;  // the producers had stopped before `stop`: the rings are empty for good
       }
@@ -211,6 +214,8 @@ struct DatasetWriter::Impl {
     s.measurements = c_measurements.written;
     s.events = c_events.written;
     s.truth = c_truth.written;
+    s.estimates = c_estimates.written;
+    s.estimates_dropped = c_estimates.dropped;
     s.images = c_images.written;
     s.joints_dropped = c_joints.dropped;
     s.measurements_dropped = c_measurements.dropped;
@@ -234,6 +239,7 @@ DatasetWriter::DatasetWriter(const std::string& dir, DatasetMeta meta, WriterCon
   if (config.truth) {
     d.fd_truth = open_stream(dir, kTruth, truth_header());
   }
+  d.fd_estimates = open_stream(dir, kEstimates, estimates_header());
   if (config.images) {
     d.fd_camera = open_stream(dir, kCamera, camera_header());
     std::error_code ec;
@@ -293,6 +299,10 @@ bool DatasetWriter::truth(const TruthRow& row) noexcept {
   return push(impl_->truth, row, impl_->c_truth, impl_->config.wait_when_full);
 }
 
+bool DatasetWriter::estimate(const EstimateRow& row) noexcept {
+  return push(impl_->estimates, row, impl_->c_estimates, impl_->config.wait_when_full);
+}
+
 bool DatasetWriter::frame(std::int64_t t_capture_ns, std::uint64_t sequence, const vision::Image& image) noexcept {
   Impl& d = *impl_;
   std::size_t i = 0;
@@ -333,7 +343,7 @@ void DatasetWriter::close() {
   if (d.image_thread.joinable()) {
     d.image_thread.join();
   }
-  for (int fd : {d.fd_joints, d.fd_measurements, d.fd_events, d.fd_truth, d.fd_camera}) {
+  for (int fd : {d.fd_joints, d.fd_measurements, d.fd_events, d.fd_truth, d.fd_estimates, d.fd_camera}) {
     if (fd >= 0) {
       ::fsync(fd);
       ::close(fd);
@@ -342,7 +352,8 @@ void DatasetWriter::close() {
   const WriterStats s = d.stats();
   d.meta.streams = {{kJoints, s.joints, s.joints_dropped},
                     {kMeasurements, s.measurements, s.measurements_dropped},
-                    {kEvents, s.events, s.events_dropped}};
+                    {kEvents, s.events, s.events_dropped},
+                    {kEstimates, s.estimates, s.estimates_dropped}};
   if (d.config.truth) {
     d.meta.streams.push_back({kTruth, s.truth, s.truth_dropped});
   }

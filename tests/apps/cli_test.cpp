@@ -398,5 +398,68 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   std::filesystem::remove_all(base);
 }
 
+// `replay` on a `sim --record` dataset with the recording's own settings reproduces its
+// measurements, its γ̂ trace and its torques exactly; other tracker settings give other results,
+// and the replay says by how much.
+TEST(Cli, ReplayReproducesARecordingExactlyAndShowsWhatOtherTrackerSettingsChange) {
+  const std::string base = ::testing::TempDir() + "/cli_replay_" + std::to_string(getpid());
+  std::filesystem::remove_all(base);
+  const CliRun recorded =
+      run("sim --exercise hand-to-mouth --quiet --out " + base + "/sim --record " + base + "/data");
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  const CliRun same = run("replay " + base + "/data --quiet --out " + base + "/same");
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  const nlohmann::json a = nlohmann::json::parse(slurp(base + "/same/metrics.json"))["replay"];
+  EXPECT_GT(a["frames_tracked"].get<int>(), 300);
+  EXPECT_GT(a["measurements_compared"].get<int>(), 300);
+  EXPECT_EQ(a["status_differences"], 0);
+  EXPECT_EQ(a["max_position_difference_m"].get<double>(), 0.0);
+  // The recorded rotation went through a quaternion in the file: equal to its rounding.
+  EXPECT_LT(a["max_rotation_difference_deg"].get<double>(), 1e-9);
+  EXPECT_EQ(a["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(a["torque_rms_difference_nm"].get<double>(), 0.0);
+  EXPECT_TRUE(a["open_loop"].get<bool>());
+  EXPECT_NE(slurp(base + "/same/report.html").find("Open loop"), std::string::npos);
+  // Another tracker: no region-of-interest tracking and a coarser full-frame search.
+  std::string tracker = slurp(std::string(EXOSERVO_SOURCE_DIR) + "/config/vision/default.yaml");
+  tracker.replace(tracker.find("roi_tracking: true"), 18, "roi_tracking: false");
+  tracker.replace(tracker.find("decimate: 1.5"), 13, "decimate: 3.0");
+  std::ofstream(base + "/coarse.yaml") << tracker;
+  const CliRun other = run("replay " + base + "/data --quiet --tracker " + base + "/coarse.yaml --out " + base + "/other");
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  const nlohmann::json b = nlohmann::json::parse(slurp(base + "/other/metrics.json"))["replay"];
+  EXPECT_GT(b["max_position_difference_m"].get<double>() + b["status_differences"].get<double>(), 0.0);
+  EXPECT_GT(b["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_GT(b["torque_rms_difference_nm"].get<double>(), 0.0);
+  std::filesystem::remove_all(base);
+}
+
+TEST(Cli, ReplayRefusesWhatItCannotDoBeforeWritingAnything) {
+  const std::string base = ::testing::TempDir() + "/cli_replay_bad_" + std::to_string(getpid());
+  std::filesystem::remove_all(base);
+  ASSERT_EQ(run("sim --exercise hand-to-mouth --camera ideal --quiet --out " + base + "/sim --record " + base + "/data")
+                .exit_code,
+            0);
+  // Estimators only: the ideal camera left no images, so a tracker has nothing to run on.
+  const CliRun tracker = run("replay " + base + "/data --quiet --tracker " + std::string(EXOSERVO_SOURCE_DIR) +
+                             "/config/vision/default.yaml --out " + base + "/a");
+  EXPECT_EQ(tracker.exit_code, 2);
+  EXPECT_NE(tracker.err.find("no images"), std::string::npos) << tracker.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/a"));
+  // Not a dataset; an --out that is not empty.
+  EXPECT_EQ(run("replay " + base + "/sim --quiet --out " + base + "/b").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(base + "/b"));
+  const CliRun full = run("replay " + base + "/data --quiet --out " + base + "/sim");
+  EXPECT_EQ(full.exit_code, 2);
+  EXPECT_NE(full.err.find("not empty"), std::string::npos) << full.err;
+  // A dataset whose estimates were cut: named.
+  std::filesystem::remove(base + "/data/estimates/data.csv");
+  const CliRun cut = run("replay " + base + "/data --quiet --out " + base + "/c");
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_NE(cut.err.find("estimates"), std::string::npos) << cut.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/c"));
+  std::filesystem::remove_all(base);
+}
+
 }  // namespace
 }  // namespace exoservo

@@ -23,6 +23,7 @@ inline constexpr const char* kJoints = "joints";
 inline constexpr const char* kMeasurements = "measurements";
 inline constexpr const char* kEvents = "events";
 inline constexpr const char* kTruth = "truth";
+inline constexpr const char* kEstimates = "estimates";
 inline constexpr const char* kCamera = "cam0";
 
 /// Loop time (s) ↔ the format's nanoseconds.
@@ -58,6 +59,12 @@ struct EventRow {
 /// An event with its kind and detail truncated to fit (commas and newlines replaced by ';' and ' ').
 EventRow make_event(std::int64_t t_ns, const char* kind, const char* detail) noexcept;
 
+/// What the loop's estimators held after the tick (what a replay is compared with).
+struct EstimateRow {
+  std::int64_t t_ns = 0;
+  std::array<double, 5> gamma{};  ///< γ̂ after the tick's adaptation (d_e, d_w, tool x, y, z), m
+};
+
 /// What only a simulator knows (used for scoring only; a replay never reads it).
 struct TruthRow {
   std::int64_t t_ns = 0;
@@ -71,6 +78,7 @@ std::string joints_header();
 std::string measurements_header();
 std::string events_header();
 std::string truth_header();
+std::string estimates_header();
 std::string camera_header();
 
 }  // namespace exoservo::datasets

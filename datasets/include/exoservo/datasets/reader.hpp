@@ -42,6 +42,7 @@ extern template class StreamReader<MeasurementRow>;
 extern template class StreamReader<EventRow>;
 extern template class StreamReader<TruthRow>;
 extern template class StreamReader<CameraRow>;
+extern template class StreamReader<EstimateRow>;
 
 /// Which streams a dataset has (joints, measurements and events always; truth and cam0 if written).
 bool has_stream(const std::string& dir, const char* stream);

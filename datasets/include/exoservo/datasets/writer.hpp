@@ -33,9 +33,9 @@ struct WriterConfig {
 };
 
 struct WriterStats {
-  std::uint64_t joints = 0, measurements = 0, events = 0, truth = 0, images = 0;  ///< written
+  std::uint64_t joints = 0, measurements = 0, events = 0, truth = 0, estimates = 0, images = 0;  ///< written
   std::uint64_t joints_dropped = 0, measurements_dropped = 0, events_dropped = 0, truth_dropped = 0,
-                images_dropped = 0;  ///< lost to a full ring or no free image slot
+                estimates_dropped = 0, images_dropped = 0;  ///< lost to a full ring or no free image slot
   std::uint64_t bytes = 0;           ///< written to disk so far (rows and images)
 };
 
@@ -54,6 +54,7 @@ class DatasetWriter {
   bool measurement(const MeasurementRow& row) noexcept;
   bool event(const EventRow& row) noexcept;
   bool truth(const TruthRow& row) noexcept;
+  bool estimate(const EstimateRow& row) noexcept;
   /// Copies the image into a free slot (no allocation once a slot has held an image that size).
   bool frame(std::int64_t t_capture_ns, std::uint64_t sequence, const vision::Image& image) noexcept;
 

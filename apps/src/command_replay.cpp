@@ -1,0 +1,33 @@
+// exoservo replay: a recorded dataset run back through the tracker, the estimators and the law.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <memory>
+
+#include "commands.hpp"
+#include "replay_session.hpp"
+
+namespace exoservo::apps {
+
+Command add_replay_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand(
+      "replay", "Run a recorded dataset back through the tracker, the estimators and the law (open loop)");
+  auto r = std::make_shared<ReplayRequest>();
+  auto quiet = std::make_shared<bool>(false);
+  sub->add_option("DATASET", r->dataset, "The dataset folder (exoservo sim --record)")->required();
+  sub->add_option("--out", r->out_dir, "Output folder, new or empty")->required();
+  sub->add_option("--tracker", r->tracker, "Detector settings file (default: the dataset's copy)");
+  sub->add_option("--intrinsics", r->intrinsics, "Camera intrinsics file (default: the dataset's copy)");
+  sub->add_option("--bundle", r->bundle, "Tag bundle name or file (default: the dataset's copy)");
+  sub->add_option("--controller", r->controller, "Controller name or file (default: the dataset's copy)");
+  sub->add_option("--calibration", r->calibration, "Calibration file, T_base_cam: [16] (default: the dataset's copy)");
+  sub->add_flag("--quiet", *quiet, "No progress bar");
+  return {sub, [r, quiet]() {
+            ReplayRequest request = *r;
+            request.show_progress = !*quiet;
+            fmt::print("{}", run_replay(request));
+            return kExitOk;
+          }};
+}
+
+}  // namespace exoservo::apps

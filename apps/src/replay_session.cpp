@@ -1,0 +1,451 @@
+#include "replay_session.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "config_paths.hpp"
+#include "exoservo/control/controller_file.hpp"
+#include "exoservo/control/session_loop.hpp"
+#include "exoservo/core/config_node.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/datasets/reader.hpp"
+#include "exoservo/kinematics/robot_file.hpp"
+#include "exoservo/report/html_report.hpp"
+#include "exoservo/report/output_files.hpp"
+#include "exoservo/report/svg_plot.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "exoservo/vision/tag_bundle.hpp"
+#include "exoservo/vision/tag_tracker.hpp"
+#include "progress_bar.hpp"
+#include "session_config.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using datasets::from_ns;
+using datasets::to_ns;
+
+// The dataset's copies of the files its session read, written out for the loaders (which read
+// files), removed again when the replay ends.
+class ExtractedFiles {
+ public:
+  ExtractedFiles(const std::string& dataset, const datasets::DatasetMeta& meta)
+      : dataset_(dataset), dir_(fs::temp_directory_path() / ("exoservo-replay-" + std::to_string(getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const auto& [role, text] : meta.files) {
+      std::ofstream(dir_ / (role + ".yaml")) << text;
+      roles_.push_back(role);
+    }
+  }
+  ~ExtractedFiles() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  ExtractedFiles(const ExtractedFiles&) = delete;
+  ExtractedFiles& operator=(const ExtractedFiles&) = delete;
+  std::string path(const std::string& role) const {
+    if (std::find(roles_.begin(), roles_.end(), role) == roles_.end()) {
+      throw DatasetError(dataset_ + "/meta.yaml: no copy of the " + role + " file (give it with an option)");
+    }
+    return (dir_ / (role + ".yaml")).string();
+  }
+
+ private:
+  std::string dataset_;
+  fs::path dir_;
+  std::vector<std::string> roles_;
+};
+
+core::Isometry3 load_calibration(const std::string& path) {
+  const core::ConfigNode root = core::ConfigNode::load_file(path);
+  root.allow_only({"T_base_cam"});
+  const core::ConfigNode node = root.at("T_base_cam");
+  const std::vector<double> v = node.as_doubles(16);
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 16; ++i) {
+    M(i / 4, i % 4) = v[static_cast<std::size_t>(i)];
+  }
+  const core::Matrix3 R = M.topLeftCorner<3, 3>();
+  if ((R * R.transpose() - core::Matrix3::Identity()).norm() > 1e-6 || R.determinant() < 0.0 ||
+      (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-12) {
+    node.fail("not a rigid transform (an orthonormal rotation, last row 0 0 0 1)");
+  }
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.linear() = R;
+  T.translation() = M.topRightCorner<3, 1>();
+  return T;
+}
+
+// A time the format stored in ns, as the loop's clock had it: on the tick grid k·dt when it lies
+// there (virtual time: so a replay reproduces the recording to the bit), else as stored.
+double loop_time(std::int64_t ns, double dt) {
+  const auto k = static_cast<std::int64_t>(std::llround(static_cast<double>(ns) * 1e-9 / dt));
+  const double t = static_cast<double>(k) * dt;
+  return to_ns(t) == ns ? t : from_ns(ns);
+}
+
+class ReplayClock final : public core::Clock {
+ public:
+  double now() const noexcept override { return t_; }
+  void set(double t) noexcept { t_ = t; }
+
+ private:
+  double t_ = 0.0;
+};
+
+// The recorded encoders as the loop's driver; what the loop writes is kept for the comparison.
+class ReplayDriver final : public control::RobotDriver {
+ public:
+  core::RobotState read() noexcept override { return state_; }
+  void write(const core::Vector7& tau) noexcept override { state_.tau = tau; }
+  void set(const datasets::JointRow& row, double t) noexcept {
+    state_.t = t;
+    state_.q = row.q;
+    state_.dq = row.dq;
+  }
+
+ private:
+  core::RobotState state_;
+};
+
+struct ReplayFigures {
+  std::uint64_t measurements = 0;         // reached the loop in the replay
+  std::uint64_t valid = 0;
+  std::uint64_t frames_tracked = 0;
+  std::uint64_t compared = 0;             // both valid, replayed against recorded
+  std::uint64_t status_differences = 0;
+  double max_position_difference_m = 0.0;
+  double max_rotation_difference_deg = 0.0;
+  double gamma_max_difference_m = 0.0;
+  double torque_sq = 0.0;
+  std::uint64_t ticks = 0;
+  std::vector<double> t, gamma_diff_mm, torque_diff, position_diff_t, position_diff_mm;
+  std::vector<std::array<double, 10>> gamma;  // replayed (5), recorded (5), every tick
+};
+
+// Between ticks: compare the tick with the recording, run the tracker on the frames captured at
+// this tick (or replay the recorded measurements where there is no image), move the recorded
+// encoders and the clock on, and post what has arrived.
+class ReplayPacer final : public control::TickPacer {
+ public:
+  ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
+              core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures)
+      : dataset_(dataset),
+        dt_(dt),
+        clock_(clock),
+        driver_(driver),
+        mailbox_(mailbox),
+        tracker_(tracker),
+        figures_(figures),
+        joints_(dataset, datasets::kJoints),
+        estimates_(dataset, datasets::kEstimates),
+        measurements_(dataset, datasets::kMeasurements) {
+    if (tracker_ != nullptr) {
+      camera_.emplace(dataset, datasets::kCamera);
+    }
+  }
+
+  /// Loads the first recorded tick; false when there is none.
+  bool start() {
+    if (!joints_.next(row_)) {
+      return false;
+    }
+    clock_.set(loop_time(row_.t_ns, dt_));
+    driver_.set(row_, clock_.now());
+    return true;
+  }
+
+  void await_next_tick(const control::TickRecord& done) override {
+    compare(done);
+    capture(row_.t_ns);
+    if (!joints_.next(row_)) {
+      return;  // the recording ends: the loop's tick count ends with it
+    }
+    clock_.set(loop_time(row_.t_ns, dt_));
+    driver_.set(row_, clock_.now());
+    while (!scheduled_.empty() && scheduled_.front().first <= row_.t_ns) {
+      mailbox_.post(scheduled_.front().second);
+      scheduled_.pop_front();
+    }
+  }
+
+ private:
+  void compare(const control::TickRecord& done) {
+    datasets::EstimateRow e;
+    if (!estimates_.next(e) || e.t_ns != row_.t_ns) {
+      throw DatasetError(dataset_ + "/estimates/data.csv: no row for the tick at " + std::to_string(row_.t_ns) + " ns");
+    }
+    double gamma_diff = 0.0;
+    std::array<double, 10> g{};
+    for (int i = 0; i < 5; ++i) {
+      gamma_diff = std::max(gamma_diff, std::abs(done.gamma_hat[i] - e.gamma[static_cast<std::size_t>(i)]));
+      g[static_cast<std::size_t>(i)] = done.gamma_hat[i];
+      g[static_cast<std::size_t>(i) + 5] = e.gamma[static_cast<std::size_t>(i)];
+    }
+    const double torque_diff = (done.tau_sent - row_.tau_sent).norm();
+    figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
+    figures_.torque_sq += torque_diff * torque_diff;
+    ++figures_.ticks;
+    figures_.t.push_back(done.t);
+    figures_.gamma_diff_mm.push_back(gamma_diff * 1000.0);
+    figures_.torque_diff.push_back(torque_diff);
+    figures_.gamma.push_back(g);
+  }
+
+  // The recorded measurements captured by this tick, in capture order (they are stored by arrival:
+  // read a second ahead so that none captured earlier is still unread).
+  void capture(std::int64_t now_ns) {
+    datasets::MeasurementRow m;
+    while (!measurements_done_ && (ahead_.empty() || ahead_.back().t_arrival_ns <= now_ns + 1000000000LL)) {
+      if (measurements_.next(m)) {
+        ahead_.push_back(m);
+      } else {
+        measurements_done_ = true;
+      }
+    }
+    for (auto it = ahead_.begin(); it != ahead_.end();) {
+      const std::int64_t capture_ns = to_ns(it->measurement.t_capture);
+      if (capture_ns > now_ns) {
+        ++it;
+        continue;
+      }
+      schedule(*it, capture_ns);
+      it = ahead_.erase(it);
+    }
+  }
+
+  void schedule(const datasets::MeasurementRow& recorded, std::int64_t capture_ns) {
+    core::PoseMeasurement replayed = recorded.measurement;
+    replayed.t_capture = loop_time(capture_ns, dt_);
+    if (const std::optional<vision::Image> image = image_at(capture_ns)) {
+      vision::Frame frame;
+      frame.image = *image;
+      frame.t_capture = replayed.t_capture;
+      frame.sequence = recorded.measurement.sequence;
+      const std::optional<core::PosePrior> prior = mailbox_.prior();
+      replayed = tracker_->track(frame, prior ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+      ++figures_.frames_tracked;
+    }
+    ++figures_.measurements;
+    figures_.valid += replayed.valid() ? 1 : 0;
+    if (replayed.status != recorded.measurement.status) {
+      ++figures_.status_differences;
+    } else if (replayed.valid()) {
+      ++figures_.compared;
+      const double dp = (replayed.T_cam_tag.translation() - recorded.measurement.T_cam_tag.translation()).norm();
+      const double dr = core::rad_to_deg(
+          Eigen::AngleAxisd(replayed.T_cam_tag.linear() * recorded.measurement.T_cam_tag.linear().transpose()).angle());
+      figures_.max_position_difference_m = std::max(figures_.max_position_difference_m, dp);
+      figures_.max_rotation_difference_deg = std::max(figures_.max_rotation_difference_deg, dr);
+      figures_.position_diff_t.push_back(replayed.t_capture);
+      figures_.position_diff_mm.push_back(dp * 1000.0);
+    }
+    scheduled_.emplace_back(recorded.t_arrival_ns, replayed);  // the recorded arrival delay
+  }
+
+  std::optional<vision::Image> image_at(std::int64_t capture_ns) {
+    if (!camera_) {
+      return std::nullopt;
+    }
+    while (!camera_done_ && (!frame_ || frame_->t_ns < capture_ns)) {
+      datasets::CameraRow row;
+      if (camera_->next(row)) {
+        frame_ = row;
+      } else {
+        camera_done_ = true;
+        frame_.reset();
+      }
+    }
+    if (!frame_ || frame_->t_ns != capture_ns) {
+      return std::nullopt;  // no image for it (a blocked view, recorded as such): replay the record
+    }
+    return vision::load_image(dataset_ + "/" + datasets::kCamera + "/data/" + frame_->filename);
+  }
+
+  std::string dataset_;
+  double dt_;
+  ReplayClock& clock_;
+  ReplayDriver& driver_;
+  core::MeasurementMailbox& mailbox_;
+  vision::TagTracker* tracker_;
+  ReplayFigures& figures_;
+  datasets::StreamReader<datasets::JointRow> joints_;
+  datasets::StreamReader<datasets::EstimateRow> estimates_;
+  datasets::StreamReader<datasets::MeasurementRow> measurements_;
+  std::optional<datasets::StreamReader<datasets::CameraRow>> camera_;
+  std::optional<datasets::CameraRow> frame_;
+  bool camera_done_ = false;
+  bool measurements_done_ = false;
+  datasets::JointRow row_;
+  std::deque<datasets::MeasurementRow> ahead_;
+  std::deque<std::pair<std::int64_t, core::PoseMeasurement>> scheduled_;
+};
+
+std::string replay_html(const std::string& dataset, const ReplayFigures& f, const nlohmann::ordered_json& replay) {
+  std::string html =
+      "<!doctype html><html><head><meta charset=\"utf-8\"><title>exoservo replay</title><style>body{font-family:"
+      "sans-serif;margin:2em;max-width:1100px}td,th{padding:2px 8px;text-align:left}</style></head><body>\n";
+  html += "<h1>Replay of " + report::html_escape(dataset) + "</h1>\n";
+  html += "<p><b>Open loop</b>: the recorded motion drove the replay; the figures say what the estimators and the law "
+          "would have done on it, not how the arm would have moved.</p>\n<table>";
+  for (const auto& [key, value] : replay.items()) {
+    html += "<tr><th>" + report::html_escape(key) + "</th><td>" + report::html_escape(value.dump()) + "</td></tr>";
+  }
+  html += "</table>\n";
+  const char* names[] = {"d_e", "d_w", "tool x", "tool y", "tool z"};
+  std::vector<report::Series> gamma;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<double> replayed, recorded;
+    for (const auto& g : f.gamma) {
+      replayed.push_back(g[static_cast<std::size_t>(i)] * 1000.0);
+      recorded.push_back(g[static_cast<std::size_t>(i) + 5] * 1000.0);
+    }
+    gamma.push_back({std::string(names[i]) + " replayed", f.t, replayed, i == 0 ? "#1f77b4" : "#ff7f0e", false});
+    gamma.push_back({std::string(names[i]) + " recorded", f.t, recorded, i == 0 ? "#1f77b4" : "#ff7f0e", true});
+  }
+  html += report::line_plot(gamma, {"γ̂ replayed (solid) against recorded (dashed)", "t (s)", "mm"});
+  html += report::line_plot({{"max |Δγ̂|", f.t, f.gamma_diff_mm, "#d62728", false}},
+                            {"γ̂ replayed minus recorded", "t (s)", "mm"});
+  html += report::line_plot({{"‖τ_replayed − τ_recorded‖", f.t, f.torque_diff, "#2ca02c", false}},
+                            {"Sent torque, would-be against recorded", "t (s)", "N·m"});
+  if (!f.position_diff_t.empty()) {
+    html += report::line_plot({{"‖Δx‖", f.position_diff_t, f.position_diff_mm, "#9467bd", false}},
+                              {"Measured hand position, replayed minus recorded", "capture time (s)", "mm"});
+  }
+  return html + "</body></html>\n";
+}
+
+}  // namespace
+
+std::string run_replay(const ReplayRequest& request) {
+  // Everything read and checked before --out is touched.
+  const datasets::DatasetMeta meta = datasets::read_meta(request.dataset);
+  const bool has_images = datasets::has_stream(request.dataset, datasets::kCamera);
+  if (!has_images && !request.tracker.empty()) {
+    throw InputError("--tracker: " + request.dataset +
+                     " has no images (cam0/) to track again: it was recorded with the ideal camera; replay it without "
+                     "--tracker to run the estimators on its recorded measurements");
+  }
+  if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {
+    throw DatasetError(request.dataset + ": no estimates/ stream to compare the replay with");
+  }
+  const ExtractedFiles files(request.dataset, meta);
+  const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
+  const SessionConfig config = load_session_config(files.path("session"));
+  const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  const std::string exercise_path = files.path("exercise");
+  const control::TherapyTask task =
+      control::exercise_space(exercise_path) == "cartesian"
+          ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
+          : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  const std::string controller_path =
+      request.controller.empty() ? files.path("controller") : resolve_config_file("controllers", request.controller);
+  std::unique_ptr<control::Controller> controller =
+      control::load_controller(controller_path, nominal, task, robot, config.dt);
+  const core::Isometry3 T_base_cam =
+      load_calibration(request.calibration.empty() ? files.path("calibration") : request.calibration);
+  std::unique_ptr<vision::TagTracker> tracker;
+  if (has_images) {
+    tracker = std::make_unique<vision::TagTracker>(
+        vision::load_camera(request.intrinsics.empty() ? files.path("intrinsics") : request.intrinsics),
+        vision::load_bundle(request.bundle.empty() ? files.path("bundle") : resolve_config_file("bundles", request.bundle)),
+        vision::load_detector_config(request.tracker.empty() ? files.path("tracker") : request.tracker));
+  }
+  std::uint64_t ticks = 0;
+  {
+    datasets::StreamReader<datasets::JointRow> count(request.dataset, datasets::kJoints);
+    datasets::JointRow row;
+    while (count.next(row)) {
+      ++ticks;
+    }
+  }
+  if (ticks == 0) {
+    throw DatasetError(request.dataset + "/joints/data.csv: no rows to replay");
+  }
+  report::prepare_output_dir(request.out_dir);
+
+  control::SessionTickConfig tick_config;
+  tick_config.dt = config.dt;
+  tick_config.settle_time = config.cartesian_settle_s;
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor),
+                            adaptive::CameraFusion(config.fusion),
+                            adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
+  ReplayClock clock;
+  ReplayDriver driver;
+  core::MeasurementMailbox mailbox;
+  control::SessionLog log;
+  ReplayFigures figures;
+  ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures);
+  pacer.start();
+  ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
+  const control::LoopStats stats = control::run_session_loop(tick, {clock, driver, mailbox, log, pacer},
+                                                             static_cast<std::int64_t>(ticks),
+                                                             [&bar](double f) { bar.update(f); });
+  bar.finish();
+
+  const double duration = static_cast<double>(figures.ticks) * config.dt;
+  nlohmann::ordered_json replay;
+  replay["mode"] = has_images ? "tracker on the recorded images" : "estimators on the recorded measurements";
+  replay["open_loop"] = true;
+  replay["ticks"] = figures.ticks;
+  replay["measurements"] = figures.measurements;
+  replay["frames_tracked"] = figures.frames_tracked;
+  replay["detection_rate"] = figures.measurements > 0 ? static_cast<double>(figures.valid) / figures.measurements : 0.0;
+  replay["measurements_compared"] = figures.compared;
+  replay["status_differences"] = figures.status_differences;
+  replay["max_position_difference_m"] = figures.max_position_difference_m;
+  replay["max_rotation_difference_deg"] = figures.max_rotation_difference_deg;
+  replay["gamma_hat_max_difference_m"] = figures.gamma_max_difference_m;
+  replay["torque_rms_difference_nm"] =
+      figures.ticks > 0 ? std::sqrt(figures.torque_sq / static_cast<double>(figures.ticks)) : 0.0;
+  replay["real_time_factor"] = stats.wall_seconds > 0 ? duration / stats.wall_seconds : 0.0;
+  nlohmann::ordered_json j;
+  j["schema"] = "exoservo.metrics/1";
+  j["dataset"] = request.dataset;
+  j["duration_s"] = duration;
+  j["replay"] = replay;
+  if (!figures.gamma.empty()) {
+    const auto& last = figures.gamma.back();
+    j["gamma_hat_final"] = std::vector<double>(last.begin(), last.begin() + 5);
+    j["gamma_hat_final_recorded"] = std::vector<double>(last.begin() + 5, last.end());
+  }
+  j["timing"] = {{"wall_s", stats.wall_seconds}};
+
+  std::string csv =
+      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
+      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
+  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  for (std::size_t k = 0; k < figures.t.size(); k += static_cast<std::size_t>(stride)) {
+    csv += fmt::format("{:.6f}", figures.t[k]);
+    for (double g : figures.gamma[k]) {
+      csv += fmt::format(",{:.17g}", g);
+    }
+    csv += fmt::format(",{:.9g}\n", figures.torque_diff[k]);
+  }
+  report::write_file_atomically(request.out_dir + "/log.csv", csv);
+  report::write_file_atomically(request.out_dir + "/report.html", replay_html(request.dataset, figures, replay));
+  report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
+
+  return fmt::format(
+      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it\n  {} measurements ({} frames tracked), "
+      "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
+      "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
+      "{:.4g} N·m\n  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
+      request.dataset, replay["mode"].get<std::string>(), request.out_dir, figures.measurements, figures.frames_tracked,
+      100.0 * replay["detection_rate"].get<double>(), figures.compared, figures.max_position_difference_m * 1000.0,
+      figures.max_rotation_difference_deg, figures.status_differences, figures.gamma_max_difference_m * 1000.0,
+      replay["torque_rms_difference_nm"].get<double>(), duration, stats.wall_seconds,
+      replay["real_time_factor"].get<double>());
+}
+
+}  // namespace exoservo::apps
