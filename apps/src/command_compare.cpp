@@ -1,6 +1,8 @@
 // exoservo compare: a grid of simulated sessions (exercises × controllers × subjects), a
 // comparison table in markdown and JSON, and a combined report.
 #include <fmt/core.h>
+
+#include <filesystem>
 #include <CLI/CLI.hpp>
 
 #include <memory>
@@ -219,6 +221,10 @@ int run_compare(const CompareOptions& o) {
   const auto subjects = split_names("--subjects", o.subjects);
   if (!o.record_dir.empty()) {
     report::check_new_or_empty(o.record_dir, "--record");
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(o.record_dir, ec) == std::filesystem::weakly_canonical(o.out_dir, ec)) {
+      throw InputError("--record " + o.record_dir + ": the same folder as --out (the datasets need their own)");
+    }
   }
   report::prepare_output_dir(o.out_dir);
   std::vector<RunOutcome> runs;

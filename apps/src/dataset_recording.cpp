@@ -90,6 +90,8 @@ Recording::Recording(const std::string& dir, const RecordingSource& source) : ga
   meta.exoservo_version = core::version();
   meta.created_utc = datasets::utc_now();
   meta.producer = source.producer;
+  meta.seed = source.seed;
+  meta.camera = source.camera;
   for (const auto& [role, path] : source.files) {
     meta.files.emplace_back(role, slurp(path));
   }

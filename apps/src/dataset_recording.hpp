@@ -15,6 +15,8 @@ namespace exoservo::apps {
 /// What a recording needs from the session it records.
 struct RecordingSource {
   std::string producer = "sim";
+  std::uint64_t seed = 0;
+  std::string camera;  ///< the camera mode the command line chose ("" the session file's)
   std::vector<std::pair<std::string, std::string>> files;  ///< role → path, copied into meta.yaml
   std::string calibration_yaml;                           ///< the calibration the loop used
   kinematics::Vector5 gamma_true = kinematics::Vector5::Zero();

@@ -21,6 +21,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/report/svg_plot.hpp"
+#include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
@@ -55,7 +56,10 @@ class ExtractedFiles {
   ExtractedFiles& operator=(const ExtractedFiles&) = delete;
   std::string path(const std::string& role) const {
     if (std::find(roles_.begin(), roles_.end(), role) == roles_.end()) {
-      throw DatasetError(dataset_ + "/meta.yaml: no copy of the " + role + " file (give it with an option)");
+      const std::string option = role == "robot" || role == "session" || role == "exercise"
+                                     ? "a dataset needs it"
+                                     : "give one with --" + role;
+      throw DatasetError(dataset_ + "/meta.yaml: no copy of the " + role + " file (" + option + ")");
     }
     return (dir_ / (role + ".yaml")).string();
   }
@@ -119,6 +123,8 @@ class ReplayDriver final : public control::RobotDriver {
 };
 
 struct ReplayFigures {
+  std::size_t stride = 1;                 // the series keep every stride-th tick (the log's rate)
+  std::uint64_t tracked_valid = 0;
   std::uint64_t measurements = 0;         // reached the loop in the replay
   std::uint64_t valid = 0;
   std::uint64_t frames_tracked = 0;
@@ -183,7 +189,8 @@ class ReplayPacer final : public control::TickPacer {
   void compare(const control::TickRecord& done) {
     datasets::EstimateRow e;
     if (!estimates_.next(e) || e.t_ns != row_.t_ns) {
-      throw DatasetError(dataset_ + "/estimates/data.csv: no row for the tick at " + std::to_string(row_.t_ns) + " ns");
+      throw DatasetError(dataset_ + "/estimates/data.csv line " + std::to_string(estimates_.line()) +
+                         ": no estimate for the tick at " + std::to_string(row_.t_ns) + " ns of joints/data.csv");
     }
     double gamma_diff = 0.0;
     std::array<double, 10> g{};
@@ -195,11 +202,12 @@ class ReplayPacer final : public control::TickPacer {
     const double torque_diff = (done.tau_sent - row_.tau_sent).norm();
     figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
     figures_.torque_sq += torque_diff * torque_diff;
-    ++figures_.ticks;
-    figures_.t.push_back(done.t);
-    figures_.gamma_diff_mm.push_back(gamma_diff * 1000.0);
-    figures_.torque_diff.push_back(torque_diff);
-    figures_.gamma.push_back(g);
+    if (figures_.ticks++ % figures_.stride == 0) {  // bounded memory: the series at the log's rate
+      figures_.t.push_back(done.t);
+      figures_.gamma_diff_mm.push_back(gamma_diff * 1000.0);
+      figures_.torque_diff.push_back(torque_diff);
+      figures_.gamma.push_back(g);
+    }
   }
 
   // The recorded measurements captured by this tick, in capture order (they are stored by arrival:
@@ -232,9 +240,12 @@ class ReplayPacer final : public control::TickPacer {
       frame.image = *image;
       frame.t_capture = replayed.t_capture;
       frame.sequence = recorded.measurement.sequence;
+      // As the live rig does: the loop's newest prediction, unless the loop stopped publishing.
       const std::optional<core::PosePrior> prior = mailbox_.prior();
-      replayed = tracker_->track(frame, prior ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+      const bool fresh = prior && replayed.t_capture - prior->t <= sim::CameraRig::kMaxPriorAge;
+      replayed = tracker_->track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
       ++figures_.frames_tracked;
+      figures_.tracked_valid += replayed.valid() ? 1 : 0;
     }
     ++figures_.measurements;
     figures_.valid += replayed.valid() ? 1 : 0;
@@ -325,16 +336,68 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
   return html + "</body></html>\n";
 }
 
+// Every stream the replay reads, parsed once before anything runs (so that a bad row is reported
+// before --out exists), and the number of ticks to replay: the joints that have their estimates
+// (a recording killed mid-write may hold a few joint rows whose estimates it never wrote).
+std::uint64_t validate_streams(const std::string& dataset, bool images) {
+  std::uint64_t joints = 0;
+  std::uint64_t estimates = 0;
+  {
+    datasets::StreamReader<datasets::JointRow> r(dataset, datasets::kJoints);
+    datasets::JointRow row;
+    while (r.next(row)) {
+      ++joints;
+    }
+  }
+  {
+    datasets::StreamReader<datasets::EstimateRow> r(dataset, datasets::kEstimates);
+    datasets::EstimateRow row;
+    while (r.next(row)) {
+      ++estimates;
+    }
+  }
+  {
+    datasets::StreamReader<datasets::MeasurementRow> r(dataset, datasets::kMeasurements);
+    datasets::MeasurementRow row;
+    while (r.next(row)) {
+      if (to_ns(row.measurement.t_capture) > row.t_arrival_ns) {
+        throw DatasetError(dataset + "/measurements/data.csv line " + std::to_string(r.line()) +
+                           ": captured after it arrived");
+      }
+    }
+  }
+  if (images) {
+    datasets::StreamReader<datasets::CameraRow> r(dataset, datasets::kCamera);
+    datasets::CameraRow row;
+    while (r.next(row)) {
+      if (!fs::exists(dataset + "/" + datasets::kCamera + "/data/" + row.filename)) {
+        throw DatasetError(dataset + "/cam0/data.csv line " + std::to_string(r.line()) + ": " + row.filename +
+                           " is missing");
+      }
+    }
+  }
+  const std::uint64_t ticks = std::min(joints, estimates);
+  if (ticks == 0) {
+    throw DatasetError(dataset + "/joints/data.csv: no rows to replay");
+  }
+  return ticks;
+}
+
 }  // namespace
 
 std::string run_replay(const ReplayRequest& request) {
   // Everything read and checked before --out is touched.
   const datasets::DatasetMeta meta = datasets::read_meta(request.dataset);
+  report::check_new_or_empty(request.out_dir, "--out");
   const bool has_images = datasets::has_stream(request.dataset, datasets::kCamera);
-  if (!has_images && !request.tracker.empty()) {
-    throw InputError("--tracker: " + request.dataset +
-                     " has no images (cam0/) to track again: it was recorded with the ideal camera; replay it without "
-                     "--tracker to run the estimators on its recorded measurements");
+  for (const auto& [option, value] : {std::pair<const char*, const std::string&>{"--tracker", request.tracker},
+                                      {"--intrinsics", request.intrinsics},
+                                      {"--bundle", request.bundle}}) {
+    if (!has_images && !value.empty()) {
+      throw InputError(std::string(option) + ": " + request.dataset +
+                       " has no images (cam0/) to track again: it was recorded with the ideal camera; replay it "
+                       "without " + option + " to run the estimators on its recorded measurements");
+    }
   }
   if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {
     throw DatasetError(request.dataset + ": no estimates/ stream to compare the replay with");
@@ -361,18 +424,7 @@ std::string run_replay(const ReplayRequest& request) {
         vision::load_bundle(request.bundle.empty() ? files.path("bundle") : resolve_config_file("bundles", request.bundle)),
         vision::load_detector_config(request.tracker.empty() ? files.path("tracker") : request.tracker));
   }
-  std::uint64_t ticks = 0;
-  {
-    datasets::StreamReader<datasets::JointRow> count(request.dataset, datasets::kJoints);
-    datasets::JointRow row;
-    while (count.next(row)) {
-      ++ticks;
-    }
-  }
-  if (ticks == 0) {
-    throw DatasetError(request.dataset + "/joints/data.csv: no rows to replay");
-  }
-  report::prepare_output_dir(request.out_dir);
+  const std::uint64_t ticks = validate_streams(request.dataset, has_images);
 
   control::SessionTickConfig tick_config;
   tick_config.dt = config.dt;
@@ -385,6 +437,7 @@ std::string run_replay(const ReplayRequest& request) {
   core::MeasurementMailbox mailbox;
   control::SessionLog log;
   ReplayFigures figures;
+  figures.stride = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (config.dt * config.log_rate_hz))));
   ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures);
   pacer.start();
   ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
@@ -397,10 +450,14 @@ std::string run_replay(const ReplayRequest& request) {
   nlohmann::ordered_json replay;
   replay["mode"] = has_images ? "tracker on the recorded images" : "estimators on the recorded measurements";
   replay["open_loop"] = true;
+  replay["recording_complete"] = meta.complete;
   replay["ticks"] = figures.ticks;
   replay["measurements"] = figures.measurements;
   replay["frames_tracked"] = figures.frames_tracked;
-  replay["detection_rate"] = figures.measurements > 0 ? static_cast<double>(figures.valid) / figures.measurements : 0.0;
+  // Of the frames tracked again (a blocked view's recorded "no tags" is replayed, not counted).
+  replay["detection_rate"] =
+      has_images ? (figures.frames_tracked > 0 ? static_cast<double>(figures.tracked_valid) / figures.frames_tracked : 0.0)
+                 : (figures.measurements > 0 ? static_cast<double>(figures.valid) / figures.measurements : 0.0);
   replay["measurements_compared"] = figures.compared;
   replay["status_differences"] = figures.status_differences;
   replay["max_position_difference_m"] = figures.max_position_difference_m;
@@ -424,8 +481,8 @@ std::string run_replay(const ReplayRequest& request) {
   std::string csv =
       "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
       "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
-  for (std::size_t k = 0; k < figures.t.size(); k += static_cast<std::size_t>(stride)) {
+  report::prepare_output_dir(request.out_dir);  // only now: a replay that failed left nothing there
+  for (std::size_t k = 0; k < figures.t.size(); ++k) {
     csv += fmt::format("{:.6f}", figures.t[k]);
     for (double g : figures.gamma[k]) {
       csv += fmt::format(",{:.17g}", g);
@@ -437,11 +494,13 @@ std::string run_replay(const ReplayRequest& request) {
   report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
 
   return fmt::format(
-      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it\n  {} measurements ({} frames tracked), "
+      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
       "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
       "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
       "{:.4g} N·m\n  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
-      request.dataset, replay["mode"].get<std::string>(), request.out_dir, figures.measurements, figures.frames_tracked,
+      request.dataset, replay["mode"].get<std::string>(), request.out_dir,
+      meta.complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
+      figures.measurements, figures.frames_tracked,
       100.0 * replay["detection_rate"].get<double>(), figures.compared, figures.max_position_difference_m * 1000.0,
       figures.max_rotation_difference_deg, figures.status_differences, figures.gamma_max_difference_m * 1000.0,
       replay["torque_rms_difference_nm"].get<double>(), duration, stats.wall_seconds,

@@ -166,6 +166,10 @@ RunOutcome run_session(const RunRequest& request) {
   const std::string controller_name = controller->name();
   if (!request.record_dir.empty()) {
     report::check_new_or_empty(request.record_dir, "--record");
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(request.record_dir, ec) == std::filesystem::weakly_canonical(request.out_dir, ec)) {
+      throw InputError("--record " + request.record_dir + ": the same folder as --out (a dataset needs its own)");
+    }
   }
   report::prepare_output_dir(request.out_dir);
   std::unique_ptr<Recording> recording;
@@ -182,6 +186,8 @@ RunOutcome run_session(const RunRequest& request) {
     source.calibration_yaml = calibration_yaml(sim::nominal_calibration(setup));
     source.gamma_true = kinematics::kinematic_parameters(sim::true_model(setup));
     source.images = setup.camera.mode == sim::CameraMode::kRendered;
+    source.seed = request.seed;
+    source.camera = request.camera;
     recording = std::make_unique<Recording>(request.record_dir, source);
   }
 

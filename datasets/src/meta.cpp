@@ -35,6 +35,8 @@ void write_meta(const std::string& dir, const DatasetMeta& meta) {
   out << YAML::Key << "exoservo_version" << YAML::Value << meta.exoservo_version;
   out << YAML::Key << "created_utc" << YAML::Value << meta.created_utc;
   out << YAML::Key << "producer" << YAML::Value << meta.producer;
+  out << YAML::Key << "seed" << YAML::Value << meta.seed;
+  out << YAML::Key << "camera" << YAML::Value << meta.camera;
   out << YAML::Key << "complete" << YAML::Value << meta.complete;
   out << YAML::Key << "streams" << YAML::Value << YAML::BeginMap;
   for (const StreamCount& s : meta.streams) {
@@ -76,7 +78,8 @@ DatasetMeta read_meta(const std::string& dir) {
     }
   }();
   try {
-    root.allow_only({"format", "exoservo_version", "created_utc", "producer", "complete", "streams", "files"});
+    root.allow_only(
+        {"format", "exoservo_version", "created_utc", "producer", "seed", "camera", "complete", "streams", "files"});
     const core::ConfigNode format = root.at("format");
     if (format.as_string() != kFormat) {
       format.fail(std::string("this build reads ") + kFormat + " only");
@@ -89,6 +92,8 @@ DatasetMeta read_meta(const std::string& dir) {
     if (meta.producer != "sim" && meta.producer != "run" && meta.producer != "import") {
       producer.fail("expected sim, run or import");
     }
+    meta.seed = static_cast<std::uint64_t>(root.at("seed").as_double_in(0, 1.8e19));
+    meta.camera = root.at("camera").as_string();
     meta.complete = root.at("complete").as_bool();
     const core::ConfigNode streams = root.at("streams");
     streams.allow_only({kJoints, kMeasurements, kEvents, kTruth, kEstimates, kCamera});

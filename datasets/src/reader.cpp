@@ -256,6 +256,9 @@ CheckResult check_dataset(const std::string& dir) {
 }
 
 void export_tum(const std::string& dir, const std::string& path, bool truth) {
+  if (fs::exists(path)) {
+    throw DatasetError(path + ": exists; nothing was overwritten (choose another file)");
+  }
   std::string out = "# exoservo dataset " + fs::path(dir).filename().string() + ": the hand in the camera frame, " +
                     (truth ? "true" : "as measured") + "\n# t tx ty tz qx qy qz qw\n";
   std::uint64_t rows = 0;

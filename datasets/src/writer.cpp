@@ -28,6 +28,7 @@ using Ring = boost::lockfree::spsc_queue<T>;
 constexpr std::size_t kMeasurementRing = 256;
 constexpr std::size_t kEventRing = 256;
 constexpr auto kIdle = std::chrono::milliseconds(2);
+constexpr std::uint64_t kRowsPerWrite = 4096;
 
 void make_empty_dir(const std::string& dir) {
   std::error_code ec;
@@ -58,8 +59,8 @@ int open_stream(const std::string& dir, const char* stream, const std::string& h
 }
 
 WriterConfig checked(const WriterConfig& c) {
-  if (c.ring_rows == 0 || c.joint_decimation == 0 || (c.images && c.image_slots == 0)) {
-    throw DatasetError("dataset writer: the rings, the image slots and the decimation must be positive");
+  if (c.ring_rows == 0 || (c.images && c.image_slots == 0)) {
+    throw DatasetError("dataset writer: the rings and the image slots must be positive");
   }
   return c;
 }
@@ -71,6 +72,7 @@ struct DatasetWriter::Impl {
     std::int64_t t_ns = 0;
     std::uint64_t sequence = 0;
     vision::Image image;
+    bool valid = false;  // false: the copy failed, return the slot unwritten
   };
 
   std::string dir;
@@ -85,7 +87,6 @@ struct DatasetWriter::Impl {
   Ring<std::size_t> free_slots;
   Ring<std::size_t> full_slots;
   int fd_joints = -1, fd_measurements = -1, fd_events = -1, fd_truth = -1, fd_estimates = -1, fd_camera = -1;
-  std::size_t joint_count = 0;  // the producer's, for the decimation
   struct Counters {
     std::atomic<std::uint64_t> written{0};
     std::atomic<std::uint64_t> dropped{0};
@@ -97,6 +98,7 @@ struct DatasetWriter::Impl {
   std::thread rows_thread;
   std::thread image_thread;
   bool closed = false;
+  bool finished = false;
 
   Impl(std::string d, DatasetMeta m, WriterConfig cfg)
       : dir(std::move(d)),
@@ -142,7 +144,7 @@ struct DatasetWriter::Impl {
     buffer.clear();
     std::uint64_t n = 0;
     Row row;
-    while (ring.pop(row)) {
+    while (n < kRowsPerWrite && ring.pop(row)) {  // bounded: the buffer never outgrows one batch
       csv::append(buffer, row);
       ++n;
     }
@@ -159,13 +161,15 @@ struct DatasetWriter::Impl {
     buffer.reserve(std::size_t{1} << 20);
     for (;;) {
       const bool stopping = stop.load(std::memory_order_acquire);
+      // Joints and estimates back to back: a kill between the two leaves the fewest joint rows
+      // without their estimates (a replay stops at the last tick that has both).
       bool any = drain(joints, fd_joints, kJoints, c_joints, buffer);
+      any = drain(estimates, fd_estimates, kEstimates, c_estimates, buffer) || any;
       any = drain(measurements, fd_measurements, kMeasurements, c_measurements, buffer) || any;
       any = drain(events, fd_events, kEvents, c_events, buffer) || any;
       if (config.truth) {
         any = drain(truth, fd_truth, kTruth, c_truth, buffer) || any;
       }
-      any = drain(estimates, fd_estimates, kEstimates, c_estimates, buffer) || any;
       if (stopping && !any) {
         return;  // the producers had stopped before `stop`: the rings are empty for good
       }
@@ -184,6 +188,10 @@ struct DatasetWriter::Impl {
       while (full_slots.pop(i)) {
         any = true;
         Slot& slot = slots[i];
+        if (!slot.valid) {
+          free_slots.push(i);
+          continue;
+        }
         const std::string name = std::to_string(slot.t_ns) + ".png";
         const std::string folder = dir + "/" + kCamera + "/data/";
         try {
@@ -204,6 +212,27 @@ struct DatasetWriter::Impl {
       }
       if (!any) {
         std::this_thread::sleep_for(kIdle);
+      }
+    }
+  }
+
+  // Drains the rings, stops the threads, closes the files (once).
+  void finish() noexcept {
+    if (finished) {
+      return;
+    }
+    finished = true;
+    stop.store(true, std::memory_order_release);
+    if (rows_thread.joinable()) {
+      rows_thread.join();
+    }
+    if (image_thread.joinable()) {
+      image_thread.join();
+    }
+    for (int fd : {fd_joints, fd_measurements, fd_events, fd_truth, fd_estimates, fd_camera}) {
+      if (fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
       }
     }
   }
@@ -252,10 +281,9 @@ DatasetWriter::DatasetWriter(const std::string& dir, DatasetMeta meta, WriterCon
 }
 
 DatasetWriter::~DatasetWriter() {
-  try {
-    close();
-  } catch (const std::exception&) {  // NOLINT(bugprone-empty-catch): counted in stats, reported by close()
-  }
+  // Not closed: the session did not end cleanly (an exception unwound it). Everything written
+  // stays readable, and meta.yaml keeps saying complete: false.
+  impl_->finish();
 }
 
 namespace {
@@ -277,9 +305,6 @@ bool push(Ring& ring, const Row& row, Counters& counters, bool wait) noexcept {
 
 bool DatasetWriter::joints(const JointRow& row) noexcept {
   Impl& d = *impl_;
-  if (d.joint_count++ % d.config.joint_decimation != 0) {
-    return true;  // decimated by configuration, not lost
-  }
   return push(d.joints, row, d.c_joints, d.config.wait_when_full);
 }
 
@@ -319,15 +344,17 @@ bool DatasetWriter::frame(std::int64_t t_capture_ns, std::uint64_t sequence, con
   slot.image.width = image.width;
   slot.image.height = image.height;
   slot.image.channels = image.channels;
+  bool copied = true;
   try {
     slot.image.data.assign(image.data.begin(), image.data.end());  // reuses the slot's buffer
   } catch (const std::bad_alloc&) {
-    d.free_slots.push(i);
+    // Handed back through the image thread (the free list has one producer: that thread).
+    copied = false;
     d.c_images.dropped.fetch_add(1, std::memory_order_relaxed);
-    return false;
   }
+  slot.valid = copied;
   d.full_slots.push(i);
-  return true;
+  return copied;
 }
 
 void DatasetWriter::close() {
@@ -335,20 +362,8 @@ void DatasetWriter::close() {
   if (d.closed) {
     return;
   }
+  d.finish();
   d.closed = true;
-  d.stop.store(true, std::memory_order_release);
-  if (d.rows_thread.joinable()) {
-    d.rows_thread.join();
-  }
-  if (d.image_thread.joinable()) {
-    d.image_thread.join();
-  }
-  for (int fd : {d.fd_joints, d.fd_measurements, d.fd_events, d.fd_truth, d.fd_estimates, d.fd_camera}) {
-    if (fd >= 0) {
-      ::fsync(fd);
-      ::close(fd);
-    }
-  }
   const WriterStats s = d.stats();
   d.meta.streams = {{kJoints, s.joints, s.joints_dropped},
                     {kMeasurements, s.measurements, s.measurements_dropped},

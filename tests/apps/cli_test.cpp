@@ -358,6 +358,10 @@ TEST(Cli, SimRecordsADatasetThatTheDatasetCommandsRead) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("--record"), std::string::npos) << again.err;
   EXPECT_FALSE(std::filesystem::exists(base + "/out2"));
+  // A dataset is not the run's output folder.
+  const CliRun same = run(args + " --out " + base + "/same --record " + base + "/same");
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(base + "/same"));
   // Not a dataset.
   const CliRun bad = run("dataset check " + base + "/out");
   EXPECT_EQ(bad.exit_code, 2);
@@ -380,9 +384,11 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   }
   // Kill it once it has recorded a few thousand ticks (however slow this build is).
   const std::string joints = base + "/data/joints/data.csv";
+  const std::string estimates = base + "/data/estimates/data.csv";
   for (int i = 0; i < 2000; ++i) {
     std::error_code ec;
-    if (std::filesystem::exists(joints, ec) && std::filesystem::file_size(joints, ec) > 1000000) {
+    if (std::filesystem::exists(estimates, ec) && std::filesystem::file_size(joints, ec) > 1000000 &&
+        std::filesystem::file_size(estimates, ec) > 100000) {
       break;
     }
     usleep(10000);
@@ -395,6 +401,12 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   EXPECT_EQ(check.exit_code, 0) << check.err;
   EXPECT_NE(check.out.find("complete: false"), std::string::npos) << check.out;
   EXPECT_FALSE(std::filesystem::exists(base + "/out/metrics.json"));  // nothing half-written there
+  // And it replays, up to its last whole tick.
+  const CliRun replay = run("replay " + base + "/data --quiet --out " + base + "/replay");
+  EXPECT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_NE(replay.out.find("did not close cleanly"), std::string::npos) << replay.out;
+  const nlohmann::json r = nlohmann::json::parse(slurp(base + "/replay/metrics.json"))["replay"];
+  EXPECT_EQ(r["gamma_hat_max_difference_m"].get<double>(), 0.0);
   std::filesystem::remove_all(base);
 }
 
@@ -440,7 +452,16 @@ TEST(Cli, ReplayRefusesWhatItCannotDoBeforeWritingAnything) {
   ASSERT_EQ(run("sim --exercise hand-to-mouth --camera ideal --quiet --out " + base + "/sim --record " + base + "/data")
                 .exit_code,
             0);
-  // Estimators only: the ideal camera left no images, so a tracker has nothing to run on.
+  // Estimators only, on the recorded measurements: the position task reads only their positions,
+  // which the file keeps to the bit, so this replay too is exact.
+  const CliRun estimators = run("replay " + base + "/data --quiet --out " + base + "/estimators");
+  ASSERT_EQ(estimators.exit_code, 0) << estimators.err;
+  const nlohmann::json e = nlohmann::json::parse(slurp(base + "/estimators/metrics.json"))["replay"];
+  EXPECT_EQ(e["frames_tracked"], 0);
+  EXPECT_GT(e["measurements_compared"].get<int>(), 300);
+  EXPECT_EQ(e["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(e["torque_rms_difference_nm"].get<double>(), 0.0);
+  // The ideal camera left no images, so a tracker has nothing to run on.
   const CliRun tracker = run("replay " + base + "/data --quiet --tracker " + std::string(EXOSERVO_SOURCE_DIR) +
                              "/config/vision/default.yaml --out " + base + "/a");
   EXPECT_EQ(tracker.exit_code, 2);

@@ -102,6 +102,10 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     t.T_cam_tool = measurement_row(3).measurement.T_cam_tag;
     t.gamma = {0.25, 0.267, 0.075, 0.0, -0.01};
     w.truth(t);
+    EstimateRow est;
+    est.t_ns = 7;
+    est.gamma = {0.25 + 1e-12, 0.267, 1.0 / 3.0, -0.0, 2e-300};
+    w.estimate(est);
     w.close();
     const WriterStats s = w.stats();
     EXPECT_EQ(s.joints, 2000u);
@@ -120,6 +124,8 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     const JointRow expected = joint_row(k++);
     EXPECT_EQ(row.t_ns, expected.t_ns);
     EXPECT_EQ(row.q, expected.q);
+    EXPECT_EQ(row.dq, expected.dq);
+    EXPECT_EQ(row.tau_command, expected.tau_command);
     EXPECT_EQ(row.tau_sent, expected.tau_sent);
     EXPECT_EQ(row.supervisor, expected.supervisor);
   }
@@ -129,6 +135,12 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
   k = 0;
   while (measurements.next(mr)) {
     const MeasurementRow expected = measurement_row(k++);
+    EXPECT_EQ(mr.t_arrival_ns, expected.t_arrival_ns);
+    EXPECT_EQ(to_ns(mr.measurement.t_capture), to_ns(expected.measurement.t_capture));
+    EXPECT_EQ(mr.measurement.sequence, expected.measurement.sequence);
+    EXPECT_EQ(mr.measurement.reprojection_error_px, expected.measurement.reprojection_error_px);
+    EXPECT_EQ(mr.measurement.decision_margin, expected.measurement.decision_margin);
+    EXPECT_EQ(mr.measurement.ambiguity_ratio, expected.measurement.ambiguity_ratio);
     EXPECT_EQ(mr.measurement.status, expected.measurement.status);
     EXPECT_EQ(mr.measurement.T_cam_tag.translation(), expected.measurement.T_cam_tag.translation());
     // The rotation goes through a quaternion: equal to rounding.
@@ -137,6 +149,18 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     EXPECT_EQ(mr.measurement.tag_count, 2);
   }
   EXPECT_EQ(k, 30);
+  StreamReader<TruthRow> truth(dir, kTruth);
+  TruthRow tr;
+  ASSERT_TRUE(truth.next(tr));
+  EXPECT_EQ(tr.q, Vector7::Constant(0.5));
+  EXPECT_EQ(tr.T_cam_tool.translation(), measurement_row(3).measurement.T_cam_tag.translation());
+  EXPECT_EQ(tr.gamma[4], -0.01);
+  StreamReader<EstimateRow> estimates(dir, kEstimates);
+  EstimateRow er;
+  ASSERT_TRUE(estimates.next(er));
+  EXPECT_EQ(er.gamma[0], 0.25 + 1e-12);
+  EXPECT_EQ(er.gamma[2], 1.0 / 3.0);
+  EXPECT_EQ(er.gamma[4], 2e-300);
   StreamReader<EventRow> events(dir, kEvents);
   EventRow e;
   ASSERT_TRUE(events.next(e));
@@ -181,7 +205,14 @@ TEST(Dataset, ARecordingKilledWithSigkillLeavesEveryCompleteRowAndImageReadable)
       }
     }
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Kill it once it has written some rows (however slow this build is), mid-stream.
+  for (int i = 0; i < 2000; ++i) {
+    std::error_code ec;
+    if (fs::exists(dir + "/joints/data.csv", ec) && fs::file_size(dir + "/joints/data.csv", ec) > 200000) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
@@ -192,7 +223,7 @@ TEST(Dataset, ARecordingKilledWithSigkillLeavesEveryCompleteRowAndImageReadable)
   EXPECT_NE(check.notes.front().find("complete: false"), std::string::npos);
   const DatasetSummary s = summarise(dir);
   EXPECT_FALSE(s.meta.complete);
-  EXPECT_GT(s.streams.front().rows, 100u);  // it had recorded for 0.4 s
+  EXPECT_GT(s.streams.front().rows, 100u);
   StreamReader<JointRow> joints(dir, kJoints);
   JointRow row;
   std::int64_t k = 0;
@@ -285,9 +316,20 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   EXPECT_NE(tail.notes.front().find("cut off mid-write"), std::string::npos);
   // A writer never overwrites.
   EXPECT_THROW(DatasetWriter(dir, meta(), full_config()), DatasetError);
-  // Nothing to export.
+  // Nothing to export; an export never overwrites.
   EXPECT_THROW(export_tum(dir, dir + "/x.tum", false), DatasetError);
   EXPECT_FALSE(fs::exists(dir + "/x.tum"));
+  std::ofstream(dir + "/y.tum") << "keep\n";
+  EXPECT_THROW(export_tum(dir, dir + "/y.tum", true), DatasetError);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(std::ifstream(dir + "/y.tum").rdbuf())), {}), "keep\n");
+  // A writer destroyed without close() (an exception unwound its session) stays incomplete.
+  const std::string unwound = fresh_dir("unwound");
+  {
+    DatasetWriter w(unwound, meta(), full_config());
+    w.joints(joint_row(0));
+  }
+  EXPECT_FALSE(read_meta(unwound).complete);
+  EXPECT_TRUE(check_dataset(unwound).ok());
 }
 
 }  // namespace

@@ -19,6 +19,10 @@ struct DatasetMeta {
   std::string exoservo_version;
   std::string created_utc;  ///< ISO 8601, e.g. 2026-12-15T07:00:00Z
   std::string producer;     ///< "sim", "run" or "import"
+  /// What the command line changed from the copied session file: the seed, the camera mode ("" if
+  /// the file's).
+  std::uint64_t seed = 0;
+  std::string camera;
   /// Copies of the files the session read, by role: robot, intrinsics, calibration, bundle,
   /// subject, exercise, controller, session (any that apply), as their text.
   std::vector<std::pair<std::string, std::string>> files;

@@ -24,7 +24,6 @@ namespace exoservo::datasets {
 struct WriterConfig {
   std::size_t ring_rows = std::size_t{1} << 15;  ///< rows each stream's ring holds (16 s of 2 kHz)
   std::size_t image_slots = 8;                   ///< frames waiting for the PNG encoder
-  std::size_t joint_decimation = 1;              ///< keep every Nth joint row (1: every tick)
   bool truth = false;                            ///< the producer is a simulator: truth/ is written
   bool images = false;                           ///< cam0/ has images (else only measurements)
   /// Producers in virtual time (`sim`) wait for room instead of dropping: nothing is lost and the
@@ -44,7 +43,9 @@ class DatasetWriter {
   /// Creates DIR (which must not exist or be empty: nothing is overwritten), writes meta.yaml with
   /// complete: false and each stream's header, and starts the writer threads. Throws DatasetError.
   DatasetWriter(const std::string& dir, DatasetMeta meta, WriterConfig config);
-  ~DatasetWriter();  ///< close() if not closed (errors are then only counted)
+  /// Without close() (an exception unwound the session): stops, keeps what was written, and
+  /// leaves meta.yaml at complete: false.
+  ~DatasetWriter();
   DatasetWriter(const DatasetWriter&) = delete;
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
