@@ -57,8 +57,8 @@ else()
   set(alloc_counter support/alloc_counter.cpp)
 endif()
 exoservo_add_test(realtime_test
-  SOURCES kinematics/realtime_test.cpp control/realtime_test.cpp ${alloc_counter}
-  LIBS exoservo::sim exoservo_test_support)
+  SOURCES kinematics/realtime_test.cpp control/realtime_test.cpp datasets/realtime_test.cpp ${alloc_counter}
+  LIBS exoservo::sim exoservo::datasets exoservo_test_support)
 
 exoservo_add_test(datasets_test
   SOURCES datasets/dataset_test.cpp
