@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # The command line. Subcommands live in one file each (command_<name>.cpp).
 add_executable(exoservo
@@ -21,7 +22,7 @@ add_executable(exoservo
   src/run_session.cpp
   src/session_config.cpp)
 target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::vision exoservo::datasets exoservo::report CLI11::CLI11 fmt::fmt
-                                       nlohmann_json::nlohmann_json)
+                                       nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(exoservo PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 exoservo_warnings(exoservo)

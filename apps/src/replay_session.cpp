@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 #include <optional>
 
 #include "config_paths.hpp"
@@ -54,6 +55,30 @@ class ExtractedFiles {
   }
   ExtractedFiles(const ExtractedFiles&) = delete;
   ExtractedFiles& operator=(const ExtractedFiles&) = delete;
+  bool has(const std::string& role) const {
+    return std::find(roles_.begin(), roles_.end(), role) != roles_.end();
+  }
+  /// The session copy with its camera's file names pointed at the copies (the loader would look
+  /// the names up in this checkout otherwise).
+  std::string self_contained_session() const {
+    YAML::Node session = YAML::LoadFile(path("session"));
+    YAML::Node camera = session["camera"];
+    if (camera && camera.IsMap()) {
+      for (const auto& [key, role] : {std::pair<const char*, const char*>{"intrinsics", "intrinsics"},
+                                      {"bundle", "bundle"},
+                                      {"detector", "tracker"},
+                                      {"simulated", "simulated_camera"}}) {
+        if (has(role) && camera[key]) {
+          camera[key] = path(role);
+        }
+      }
+    }
+    const std::string out = (dir_ / "session-self-contained.yaml").string();
+    YAML::Emitter emitter;
+    emitter << session;
+    std::ofstream(out) << emitter.c_str() << "\n";
+    return out;
+  }
   std::string path(const std::string& role) const {
     if (std::find(roles_.begin(), roles_.end(), role) == roles_.end()) {
       const std::string option = role == "robot" || role == "session" || role == "exercise"
@@ -404,7 +429,13 @@ std::string run_replay(const ReplayRequest& request) {
   }
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
-  const SessionConfig config = load_session_config(files.path("session"));
+  const SessionConfig config = [&] {
+    try {
+      return load_session_config(files.self_contained_session());
+    } catch (const YAML::Exception& e) {
+      throw DatasetError(request.dataset + "/meta.yaml: the session copy does not parse: " + e.what());
+    }
+  }();
   const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   const std::string exercise_path = files.path("exercise");
   const control::TherapyTask task =

@@ -182,7 +182,8 @@ RunOutcome run_session(const RunRequest& request) {
                     {"session", config.source},
                     {"intrinsics", config.intrinsics_file},
                     {"bundle", config.bundle_file},
-                    {"tracker", config.detector_file}};
+                    {"tracker", config.detector_file},
+                    {"simulated_camera", config.simulated_file}};
     source.calibration_yaml = calibration_yaml(sim::nominal_calibration(setup));
     source.gamma_true = kinematics::kinematic_parameters(sim::true_model(setup));
     source.images = setup.camera.mode == sim::CameraMode::kRendered;

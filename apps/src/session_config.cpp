@@ -97,6 +97,7 @@ SessionConfig load_session_config(const std::string& path) {
   c.intrinsics_file = resolve_config_file("cameras", root.at("camera").at("intrinsics").as_string());
   c.bundle_file = resolve_config_file("bundles", root.at("camera").at("bundle").as_string());
   c.detector_file = resolve_config_file("vision", root.at("camera").at("detector").as_string());
+  c.simulated_file = resolve_config_file("vision", root.at("camera").at("simulated").as_string());
   c.uncertainty = sim::parse_uncertainty(root.at("uncertainty"));
   const ConfigNode fusion = root.at("fusion");
   fusion.allow_only({"max_age_s", "loss_timeout_s", "encoder_only_s"});

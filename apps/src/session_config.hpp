@@ -35,6 +35,7 @@ struct SessionConfig {
   std::string intrinsics_file;  ///< the files camera: named (a recording keeps copies)
   std::string bundle_file;
   std::string detector_file;
+  std::string simulated_file;
   sim::KinematicUncertainty uncertainty;
   adaptive::FusionConfig fusion;
   double cartesian_settle_s = 1.0;

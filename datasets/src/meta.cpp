@@ -14,8 +14,9 @@
 namespace exoservo::datasets {
 
 const std::vector<std::string>& file_roles() {
-  static const std::vector<std::string> roles = {"robot",    "intrinsics", "calibration", "bundle", "subject",
-                                                 "exercise", "controller", "session",     "tracker"};
+  static const std::vector<std::string> roles = {"robot",      "intrinsics", "calibration", "bundle",
+                                                 "subject",    "exercise",   "controller",  "session",
+                                                 "tracker",    "simulated_camera"};
   return roles;
 }
 
@@ -108,7 +109,7 @@ DatasetMeta read_meta(const std::string& dir) {
       const core::ConfigNode text = files.at(role);
       if (std::find(file_roles().begin(), file_roles().end(), role) == file_roles().end()) {
         text.fail("unknown file role '" + role + "' (known: robot, intrinsics, calibration, bundle, subject, "
-                  "exercise, controller, session, tracker)");
+                  "exercise, controller, session, tracker, simulated_camera)");
       }
       meta.files.emplace_back(role, text.as_string());
     }

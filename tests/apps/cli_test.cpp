@@ -432,6 +432,12 @@ TEST(Cli, ReplayReproducesARecordingExactlyAndShowsWhatOtherTrackerSettingsChang
   EXPECT_EQ(a["torque_rms_difference_nm"].get<double>(), 0.0);
   EXPECT_TRUE(a["open_loop"].get<bool>());
   EXPECT_NE(slurp(base + "/same/report.html").find("Open loop"), std::string::npos);
+  // Self-contained: with a configuration folder that holds nothing, the dataset's copies suffice.
+  std::filesystem::create_directories(base + "/empty-config/robots");
+  const std::string alone = "EXOSERVO_CONFIG_DIR=" + base + "/empty-config " + EXOSERVO_BINARY + " replay " + base +
+                            "/data --quiet --out " + base + "/alone >" + base + "/alone.out 2>" + base + "/alone.err";
+  ASSERT_EQ(std::system(alone.c_str()), 0) << slurp(base + "/alone.err");
+  EXPECT_EQ(nlohmann::json::parse(slurp(base + "/alone/metrics.json"))["replay"]["gamma_hat_max_difference_m"], 0.0);
   // Another tracker: no region-of-interest tracking and a coarser full-frame search.
   std::string tracker = slurp(std::string(EXOSERVO_SOURCE_DIR) + "/config/vision/default.yaml");
   tracker.replace(tracker.find("roi_tracking: true"), 18, "roi_tracking: false");
