@@ -369,7 +369,8 @@ TEST(Cli, SimRecordsADatasetThatTheDatasetCommandsRead) {
   std::filesystem::remove_all(base);
 }
 
-// A real `exoservo sim --record`, killed with SIGKILL while it records: its dataset checks.
+// A real `exoservo sim --record`, killed with SIGKILL while it records rows and images: every
+// complete row and image reads back (`dataset check` decodes every image), and it replays.
 TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   const std::string base = ::testing::TempDir() + "/cli_killed_" + std::to_string(getpid());
   std::filesystem::remove_all(base);
@@ -378,8 +379,9 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   if (child == 0) {
     const std::string out = base + "/out";
     const std::string data = base + "/data";
-    execl(EXOSERVO_BINARY, EXOSERVO_BINARY, "sim", "--camera", "ideal", "--quiet", "--out", out.c_str(), "--record",
-          data.c_str(), static_cast<char*>(nullptr));
+    // The rendered camera: images are being written too when it dies.
+    execl(EXOSERVO_BINARY, EXOSERVO_BINARY, "sim", "--quiet", "--out", out.c_str(), "--record", data.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   // Kill it once it has recorded a few thousand ticks (however slow this build is).
@@ -387,8 +389,10 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   const std::string estimates = base + "/data/estimates/data.csv";
   for (int i = 0; i < 2000; ++i) {
     std::error_code ec;
+    const std::string images = base + "/data/cam0/data";
     if (std::filesystem::exists(estimates, ec) && std::filesystem::file_size(joints, ec) > 1000000 &&
-        std::filesystem::file_size(estimates, ec) > 100000) {
+        std::filesystem::file_size(estimates, ec) > 100000 && std::filesystem::exists(images, ec) &&
+        std::distance(std::filesystem::directory_iterator(images, ec), std::filesystem::directory_iterator()) >= 5) {
       break;
     }
     usleep(10000);
