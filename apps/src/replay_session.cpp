@@ -5,6 +5,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +126,87 @@ double loop_time(std::int64_t ns, double dt) {
   return to_ns(t) == ns ? t : from_ns(ns);
 }
 
+// Decodes the recorded images ahead of the replay on a thread of its own: PNG decoding costs about
+// as much as the tracking, and the two then overlap. (Not the loop's thread, not real time: a lock
+// and a condition variable are fine here.)
+class FramePrefetcher {
+ public:
+  explicit FramePrefetcher(std::string dataset) : dataset_(std::move(dataset)), thread_([this] { run(); }) {}
+  ~FramePrefetcher() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  FramePrefetcher(const FramePrefetcher&) = delete;
+  FramePrefetcher& operator=(const FramePrefetcher&) = delete;
+
+  /// The image captured at capture_ns, if the recording has one (earlier ones are skipped).
+  std::optional<vision::Image> at(std::int64_t capture_ns) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [this] { return !queue_.empty() || done_; });
+      if (queue_.empty()) {
+        if (!error_.empty()) {
+          throw DatasetError(error_);
+        }
+        return std::nullopt;
+      }
+      Decoded& front = queue_.front();
+      if (front.t_ns > capture_ns) {
+        return std::nullopt;  // no image for this one (a blocked view): replay the record
+      }
+      Decoded taken = std::move(front);
+      queue_.pop_front();
+      changed_.notify_all();
+      if (taken.t_ns == capture_ns) {
+        return std::move(taken.image);
+      }
+    }
+  }
+
+ private:
+  struct Decoded {
+    std::int64_t t_ns = 0;
+    vision::Image image;
+  };
+  static constexpr std::size_t kAhead = 8;
+
+  void run() {
+    try {
+      datasets::StreamReader<datasets::CameraRow> rows(dataset_, datasets::kCamera);
+      datasets::CameraRow row;
+      while (rows.next(row)) {
+        Decoded d{row.t_ns, vision::load_image(dataset_ + "/" + datasets::kCamera + "/data/" + row.filename)};
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return queue_.size() < kAhead || stop_; });
+        if (stop_) {
+          return;
+        }
+        queue_.push_back(std::move(d));
+        changed_.notify_all();
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+    changed_.notify_all();
+  }
+
+  std::string dataset_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Decoded> queue_;
+  bool done_ = false;
+  bool stop_ = false;
+  std::string error_;
+  std::thread thread_;  // last: started once everything above exists
+};
+
 class ReplayClock final : public core::Clock {
  public:
   double now() const noexcept override { return t_; }
@@ -182,7 +266,7 @@ class ReplayPacer final : public control::TickPacer {
         estimates_(dataset, datasets::kEstimates),
         measurements_(dataset, datasets::kMeasurements) {
     if (tracker_ != nullptr) {
-      camera_.emplace(dataset, datasets::kCamera);
+      frames_ = std::make_unique<FramePrefetcher>(dataset);
     }
   }
 
@@ -290,22 +374,7 @@ class ReplayPacer final : public control::TickPacer {
   }
 
   std::optional<vision::Image> image_at(std::int64_t capture_ns) {
-    if (!camera_) {
-      return std::nullopt;
-    }
-    while (!camera_done_ && (!frame_ || frame_->t_ns < capture_ns)) {
-      datasets::CameraRow row;
-      if (camera_->next(row)) {
-        frame_ = row;
-      } else {
-        camera_done_ = true;
-        frame_.reset();
-      }
-    }
-    if (!frame_ || frame_->t_ns != capture_ns) {
-      return std::nullopt;  // no image for it (a blocked view, recorded as such): replay the record
-    }
-    return vision::load_image(dataset_ + "/" + datasets::kCamera + "/data/" + frame_->filename);
+    return frames_ ? frames_->at(capture_ns) : std::nullopt;
   }
 
   std::string dataset_;
@@ -318,9 +387,7 @@ class ReplayPacer final : public control::TickPacer {
   datasets::StreamReader<datasets::JointRow> joints_;
   datasets::StreamReader<datasets::EstimateRow> estimates_;
   datasets::StreamReader<datasets::MeasurementRow> measurements_;
-  std::optional<datasets::StreamReader<datasets::CameraRow>> camera_;
-  std::optional<datasets::CameraRow> frame_;
-  bool camera_done_ = false;
+  std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
   datasets::JointRow row_;
   std::deque<datasets::MeasurementRow> ahead_;
