@@ -259,49 +259,58 @@ void export_tum(const std::string& dir, const std::string& path, bool truth) {
   if (fs::exists(path)) {
     throw DatasetError(path + ": exists; nothing was overwritten (choose another file)");
   }
-  std::string out = "# exoservo dataset " + fs::path(dir).filename().string() + ": the hand in the camera frame, " +
-                    (truth ? "true" : "as measured") + "\n# t tx ty tz qx qy qz qw\n";
+  if (truth && !has_stream(dir, kTruth)) {
+    throw DatasetError(dir + ": no truth/ (only a simulator's recording has it)");
+  }
+  // Streamed row by row into a temporary file beside `path`, renamed when complete: a 20-minute
+  // session's truth is never held in memory, and a failed export leaves nothing under `path`.
+  const std::string temp = path + ".partial";
+  std::ofstream out(temp, std::ios::trunc);
+  if (!out) {
+    throw DatasetError(path + ": cannot be written");
+  }
+  out << "# exoservo dataset " << fs::path(dir).filename().string() << ": the hand in the camera frame, "
+      << (truth ? "true" : "as measured") << "\n# t tx ty tz qx qy qz qw\n";
   std::uint64_t rows = 0;
   const auto put = [&](double t, const Isometry3& T) {
     const core::Quaternion q(T.linear());
     char buf[256];
     std::snprintf(buf, sizeof buf, "%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t, T.translation().x(),
                   T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
-    out += buf;
+    out << buf;
     ++rows;
   };
-  if (truth) {
-    if (!has_stream(dir, kTruth)) {
-      throw DatasetError(dir + ": no truth/ (only a simulator's recording has it)");
-    }
-    StreamReader<TruthRow> reader(dir, kTruth);
-    TruthRow row;
-    while (reader.next(row)) {
-      put(from_ns(row.t_ns), row.T_cam_tool);
-    }
-  } else {
-    StreamReader<MeasurementRow> reader(dir, kMeasurements);
-    MeasurementRow row;
-    while (reader.next(row)) {
-      if (row.measurement.valid()) {
-        put(row.measurement.t_capture, row.measurement.T_cam_tag);
+  try {
+    if (truth) {
+      StreamReader<TruthRow> reader(dir, kTruth);
+      TruthRow row;
+      while (reader.next(row)) {
+        put(from_ns(row.t_ns), row.T_cam_tool);
+      }
+    } else {
+      StreamReader<MeasurementRow> reader(dir, kMeasurements);
+      MeasurementRow row;
+      while (reader.next(row)) {
+        if (row.measurement.valid()) {
+          put(row.measurement.t_capture, row.measurement.T_cam_tag);
+        }
       }
     }
+  } catch (...) {
+    out.close();
+    fs::remove(temp);
+    throw;
   }
-  if (rows == 0) {
-    throw DatasetError(dir + ": no " + (truth ? "truth rows" : "valid measurement") + " to export");
-  }
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream f(temp, std::ios::trunc);
-    f << out;
-    if (!f) {
-      throw DatasetError(path + ": cannot be written");
-    }
+  out.close();
+  if (rows == 0 || !out) {
+    fs::remove(temp);
+    throw DatasetError(rows == 0 ? dir + ": no " + (truth ? "truth rows" : "valid measurement") + " to export"
+                                 : path + ": cannot be written");
   }
   std::error_code ec;
   fs::rename(temp, path, ec);
   if (ec) {
+    fs::remove(temp);
     throw DatasetError(path + ": cannot be written (" + ec.message() + ")");
   }
 }

@@ -319,6 +319,7 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   // Nothing to export; an export never overwrites.
   EXPECT_THROW(export_tum(dir, dir + "/x.tum", false), DatasetError);
   EXPECT_FALSE(fs::exists(dir + "/x.tum"));
+  EXPECT_FALSE(fs::exists(dir + "/x.tum.partial"));
   std::ofstream(dir + "/y.tum") << "keep\n";
   EXPECT_THROW(export_tum(dir, dir + "/y.tum", true), DatasetError);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(std::ifstream(dir + "/y.tum").rdbuf())), {}), "keep\n");
