@@ -198,7 +198,20 @@ void check_stream(const std::string& dir, const char* stream, CheckResult& resul
     StreamReader<Row> reader(dir, stream);
     Row row;
     std::uint64_t rows = 0;
+    std::int64_t last_tick = 0;
     while (reader.next(row)) {
+      const std::string where = std::string(stream) + "/data.csv line " + std::to_string(reader.line());
+      if constexpr (std::is_same_v<Row, JointRow> || std::is_same_v<Row, EstimateRow>) {
+        if (rows > 0 && time_of(row) == last_tick) {
+          result.problems.push_back(where + ": the same tick twice (" + std::to_string(last_tick) + " ns)");
+        }
+        last_tick = time_of(row);
+      }
+      if constexpr (std::is_same_v<Row, MeasurementRow>) {
+        if (to_ns(row.measurement.t_capture) > row.t_arrival_ns) {
+          result.problems.push_back(where + ": captured after it arrived");
+        }
+      }
       ++rows;
       if constexpr (std::is_same_v<Row, CameraRow>) {
         const std::string image = dir + "/" + kCamera + "/data/" + row.filename;

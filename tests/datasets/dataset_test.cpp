@@ -287,6 +287,22 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("line 12, column 1 (#timestamp [ns]): time goes backwards"), std::string::npos) << p;
+  // The same tick twice.
+  dir = spoiled("twice", [](const std::string& d) {
+    std::string row = std::to_string(500000LL * 9);
+    for (int i = 0; i < 28; ++i) {
+      row += ",0";
+    }
+    append(d + "/joints/data.csv", row + ",running\n");
+  });
+  p = first_problem(dir);
+  EXPECT_NE(p.find("joints/data.csv line 12: the same tick twice"), std::string::npos) << p;
+  // A measurement captured after it arrived.
+  dir = spoiled("future", [](const std::string& d) {
+    append(d + "/measurements/data.csv", "1000,2000,0,valid,0,0,1,0,0,0,1,0.1,80,2,1,full\n");
+  });
+  p = first_problem(dir);
+  EXPECT_NE(p.find("measurements/data.csv line 2: captured after it arrived"), std::string::npos) << p;
   // A missing and a corrupt image.
   dir = spoiled("noimage", [](const std::string& d) { fs::remove(d + "/cam0/data/0.png"); });
   EXPECT_NE(first_problem(dir).find("cam0/data.csv line 2"), std::string::npos) << first_problem(dir);
