@@ -15,6 +15,7 @@ add_executable(exoservo
   src/command_replay.cpp
   src/command_sim.cpp
   src/config_paths.cpp
+  src/dataset_import.cpp
   src/dataset_recording.cpp
   src/parse.cpp
   src/progress_bar.cpp

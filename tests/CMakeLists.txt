@@ -64,9 +64,11 @@ exoservo_add_test(datasets_test
   SOURCES datasets/dataset_test.cpp
   LIBS exoservo::datasets)
 
+find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(cli_test
-  SOURCES apps/cli_test.cpp
-  LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json)
+  SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp
+  LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
 add_dependencies(cli_test exoservo)
 
@@ -80,7 +82,6 @@ add_test(NAME install.consumer_project_links_kinematics
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
 set_tests_properties(install.consumer_project_links_kinematics PROPERTIES TIMEOUT 600)
 
-find_package(OpenCV REQUIRED COMPONENTS core calib3d videoio)
 exoservo_add_test(vision_test
   SOURCES vision/camera_file_test.cpp vision/camera_model_test.cpp vision/frame_source_test.cpp
           vision/simulated_camera_test.cpp vision/tracker_accuracy_test.cpp vision/tracker_test.cpp

@@ -1,11 +1,13 @@
-// exoservo dataset check|info|export: a recorded dataset (datasets/README.md) checked,
-// summarised, or its hand trajectory exported for standard trajectory tools.
+// exoservo dataset check|info|export|import: a recorded dataset (datasets/README.md) checked,
+// summarised, or its hand trajectory exported for standard trajectory tools; a video or a folder
+// of images made into a camera-only dataset.
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <memory>
 
 #include "commands.hpp"
+#include "dataset_import.hpp"
 #include "exoservo/datasets/reader.hpp"
 
 namespace exoservo::apps {
@@ -51,7 +53,7 @@ int run_info(const std::string& dir) {
 }  // namespace
 
 Command add_dataset_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("dataset", "Check, summarise or export a recorded dataset");
+  CLI::App* sub = app.add_subcommand("dataset", "Check, summarise, export or import a dataset");
   sub->require_subcommand(1);
   auto dir = std::make_shared<std::string>();
   auto tum = std::make_shared<std::string>();
@@ -64,7 +66,27 @@ Command add_dataset_command(CLI::App& app) {
   exp->add_option("DIR", *dir, "The dataset folder")->required();
   exp->add_option("--tum", *tum, "Output file (t tx ty tz qx qy qz qw)")->required();
   exp->add_flag("--truth", *truth, "The simulator's true pose instead of the measured one");
-  return {sub, [check, info, exp, dir, tum, truth]() {
+  auto import = std::make_shared<ImportRequest>();
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* imp = sub->add_subcommand("import", "A camera-only dataset from a folder of images or a video file");
+  imp->add_option("INPUT", import->input, "A folder of images (name order) or a video file")->required();
+  imp->add_option("--intrinsics", import->intrinsics, "The camera's intrinsics (OpenCV YAML/XML or ROS camera_info)")
+      ->required();
+  imp->add_option("--out", import->out_dir, "The new dataset folder, new or empty")->required();
+  imp->add_option("--fps", import->fps, "Frame rate: frame i captured at i / fps");
+  imp->add_option("--timestamps", import->timestamps,
+                  "CSV with one capture time per frame, integer ns in the first column ('#' lines skipped)");
+  imp->add_option("--bundle", import->bundle, "Tag bundle name or file the replay tracks")->capture_default_str();
+  imp->add_option("--tracker", import->tracker, "Detector settings name or file the replay uses")
+      ->capture_default_str();
+  imp->add_flag("--quiet", *quiet, "No progress");
+  return {sub, [check, info, exp, imp, dir, tum, truth, import, quiet]() {
+            if (imp->parsed()) {
+              ImportRequest request = *import;
+              request.show_progress = !*quiet;
+              fmt::print("{}", run_import(request));
+              return kExitOk;
+            }
             if (check->parsed()) {
               return run_check(*dir);
             }

@@ -1,23 +1,12 @@
 #include "dataset_recording.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/version.hpp"
 
 namespace exoservo::apps {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError(path + ": cannot be read for the recording");
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 datasets::SupervisorState supervisor_state(control::SafetyState s) noexcept {
   switch (s) {
@@ -93,7 +82,7 @@ Recording::Recording(const std::string& dir, const RecordingSource& source) : ga
   meta.seed = source.seed;
   meta.camera = source.camera;
   for (const auto& [role, path] : source.files) {
-    meta.files.emplace_back(role, slurp(path));
+    meta.files.emplace_back(role, datasets::file_copy(path));
   }
   meta.files.emplace_back("calibration", source.calibration_yaml);
   datasets::WriterConfig config;

@@ -8,6 +8,30 @@
 
 #include "exoservo/core/error.hpp"
 
+namespace exoservo::datasets {
+
+const char* status_word(core::MeasurementStatus s) noexcept {
+  switch (s) {
+    case core::MeasurementStatus::kValid:
+      return "valid";
+    case core::MeasurementStatus::kNoTags:
+      return "no_tags";
+    case core::MeasurementStatus::kAmbiguous:
+      return "ambiguous";
+    case core::MeasurementStatus::kRotationJump:
+      return "rotation_jump";
+    case core::MeasurementStatus::kHighReprojection:
+      return "high_reprojection";
+    case core::MeasurementStatus::kBadFrame:
+      return "bad_frame";
+    case core::MeasurementStatus::kDropped:
+      return "dropped";
+  }
+  return "unknown";
+}
+
+}  // namespace exoservo::datasets
+
 namespace exoservo::datasets::csv {
 namespace {
 
@@ -118,25 +142,6 @@ void append(std::string& out, const EstimateRow& r) {
   out += '\n';
 }
 
-const char* status_word(core::MeasurementStatus s) noexcept {
-  switch (s) {
-    case core::MeasurementStatus::kValid:
-      return "valid";
-    case core::MeasurementStatus::kNoTags:
-      return "no_tags";
-    case core::MeasurementStatus::kAmbiguous:
-      return "ambiguous";
-    case core::MeasurementStatus::kRotationJump:
-      return "rotation_jump";
-    case core::MeasurementStatus::kHighReprojection:
-      return "high_reprojection";
-    case core::MeasurementStatus::kBadFrame:
-      return "bad_frame";
-    case core::MeasurementStatus::kDropped:
-      return "dropped";
-  }
-  return "unknown";
-}
 
 Reader::Reader(const std::string& path, std::string name, const std::string& header)
     : in_(path), name_(std::move(name)) {

@@ -20,7 +20,6 @@ void append(std::string& out, const TruthRow& r);
 void append(std::string& out, const EstimateRow& r);
 
 /// The format's word for a tracker status (snake_case, no spaces), and back.
-const char* status_word(core::MeasurementStatus s) noexcept;
 
 class Reader {
  public:

@@ -6,6 +6,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
@@ -18,6 +19,23 @@ const std::vector<std::string>& file_roles() {
                                                  "subject",    "exercise",   "controller",  "session",
                                                  "tracker",    "simulated_camera"};
   return roles;
+}
+
+std::string file_copy(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw DatasetError(path + ": cannot be read to keep a copy in the dataset");
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<const char*> required_streams(const std::string& producer) {
+  if (producer == "import") {
+    return {kCamera};
+  }
+  return {kJoints, kMeasurements, kEvents, kEstimates};
 }
 
 std::string utc_now() {

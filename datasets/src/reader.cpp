@@ -166,23 +166,63 @@ bool has_stream(const std::string& dir, const char* stream) {
   return fs::exists(dir + "/" + stream + "/data.csv");
 }
 
+namespace {
+
+bool required(const DatasetMeta& meta, const char* stream) {
+  for (const char* s : required_streams(meta.producer)) {
+    if (std::string(s) == stream) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string missing_stream(const std::string& dir, const DatasetMeta& meta, const char* stream) {
+  return fs::path(dir).filename().string() + "/" + stream + "/data.csv: missing (a dataset produced by `" +
+         meta.producer + "` has it)";
+}
+
+// Every stream the dataset has, in the format's order, handed to `visit` with its row type.
+template <typename Visit>
+void for_each_stream(const std::string& dir, const DatasetMeta& meta, Visit&& visit,
+                     const std::function<void(const std::string&)>& missing) {
+  const auto one = [&](auto tag, const char* stream) {
+    if (has_stream(dir, stream)) {
+      visit(tag, stream);
+    } else if (required(meta, stream)) {
+      missing(missing_stream(dir, meta, stream));
+    }
+  };
+  one(JointRow{}, kJoints);
+  one(MeasurementRow{}, kMeasurements);
+  one(EventRow{}, kEvents);
+  one(TruthRow{}, kTruth);
+  one(EstimateRow{}, kEstimates);
+  one(CameraRow{}, kCamera);
+}
+
+}  // namespace
+
 DatasetSummary summarise(const std::string& dir) {
   DatasetSummary out;
   out.meta = read_meta(dir);
-  out.streams.push_back(summarise_stream<JointRow>(dir, kJoints, out.meta));
-  out.streams.push_back(summarise_stream<MeasurementRow>(dir, kMeasurements, out.meta));
-  out.streams.push_back(summarise_stream<EventRow>(dir, kEvents, out.meta));
-  if (has_stream(dir, kTruth)) {
-    out.streams.push_back(summarise_stream<TruthRow>(dir, kTruth, out.meta));
-  }
-  if (has_stream(dir, kEstimates)) {
-    out.streams.push_back(summarise_stream<EstimateRow>(dir, kEstimates, out.meta));
-  }
-  if (has_stream(dir, kCamera)) {
-    out.streams.push_back(summarise_stream<CameraRow>(dir, kCamera, out.meta));
-  }
-  const StreamSummary& joints = out.streams.front();
-  out.duration_s = joints.rows > 0 ? from_ns(joints.last_ns - joints.first_ns) : 0.0;
+  for_each_stream(
+      dir, out.meta,
+      [&](auto tag, const char* stream) {
+        out.streams.push_back(summarise_stream<decltype(tag)>(dir, stream, out.meta));
+      },
+      [](const std::string& problem) { throw DatasetError(problem); });
+  // The session's span: its ticks, or for a camera-only dataset its frames.
+  const auto span_of = [&](const char* stream) -> const StreamSummary* {
+    for (const StreamSummary& s : out.streams) {
+      if (s.stream == stream && s.rows > 0) {
+        return &s;
+      }
+    }
+    return nullptr;
+  };
+  const StreamSummary* span = span_of(kJoints) != nullptr ? span_of(kJoints) : span_of(kCamera);
+  out.duration_s = span != nullptr ? from_ns(span->last_ns - span->first_ns) : 0.0;
   out.bytes = file_size(dir + "/meta.yaml");
   for (const StreamSummary& s : out.streams) {
     out.bytes += s.bytes;
@@ -248,18 +288,9 @@ CheckResult check_dataset(const std::string& dir) {
   if (!meta.complete) {
     result.notes.push_back("meta.yaml: complete: false — the recording did not close cleanly (killed or crashed)");
   }
-  check_stream<JointRow>(dir, kJoints, result);
-  check_stream<MeasurementRow>(dir, kMeasurements, result);
-  check_stream<EventRow>(dir, kEvents, result);
-  if (has_stream(dir, kTruth)) {
-    check_stream<TruthRow>(dir, kTruth, result);
-  }
-  if (has_stream(dir, kEstimates)) {
-    check_stream<EstimateRow>(dir, kEstimates, result);
-  }
-  if (has_stream(dir, kCamera)) {
-    check_stream<CameraRow>(dir, kCamera, result);
-  }
+  for_each_stream(
+      dir, meta, [&](auto tag, const char* stream) { check_stream<decltype(tag)>(dir, stream, result); },
+      [&](const std::string& problem) { result.problems.push_back(problem); });
   for (const StreamCount& c : meta.streams) {
     if (c.dropped > 0) {
       result.notes.push_back(c.stream + ": " + std::to_string(c.dropped) + " rows the writer could not keep up with");
@@ -274,6 +305,10 @@ void export_tum(const std::string& dir, const std::string& path, bool truth) {
   }
   if (truth && !has_stream(dir, kTruth)) {
     throw DatasetError(dir + ": no truth/ (only a simulator's recording has it)");
+  }
+  if (!truth && !has_stream(dir, kMeasurements)) {
+    throw DatasetError(dir + ": no measurements/ (a camera-only dataset: `exoservo replay` tracks its images and "
+                       "writes the poses to its log.csv)");
   }
   // Streamed row by row into a temporary file beside `path`, renamed when complete: a 20-minute
   // session's truth is never held in memory, and a failed export leaves nothing under `path`.

@@ -163,10 +163,13 @@ struct DatasetWriter::Impl {
       const bool stopping = stop.load(std::memory_order_acquire);
       // Joints and estimates back to back: a kill between the two leaves the fewest joint rows
       // without their estimates (a replay stops at the last tick that has both).
-      bool any = drain(joints, fd_joints, kJoints, c_joints, buffer);
-      any = drain(estimates, fd_estimates, kEstimates, c_estimates, buffer) || any;
-      any = drain(measurements, fd_measurements, kMeasurements, c_measurements, buffer) || any;
-      any = drain(events, fd_events, kEvents, c_events, buffer) || any;
+      bool any = false;
+      if (config.loop) {
+        any = drain(joints, fd_joints, kJoints, c_joints, buffer);
+        any = drain(estimates, fd_estimates, kEstimates, c_estimates, buffer) || any;
+        any = drain(measurements, fd_measurements, kMeasurements, c_measurements, buffer) || any;
+        any = drain(events, fd_events, kEvents, c_events, buffer) || any;
+      }
       if (config.truth) {
         any = drain(truth, fd_truth, kTruth, c_truth, buffer) || any;
       }
@@ -262,13 +265,15 @@ DatasetWriter::DatasetWriter(const std::string& dir, DatasetMeta meta, WriterCon
   make_empty_dir(dir);
   d.meta.complete = false;
   write_meta(dir, d.meta);
-  d.fd_joints = open_stream(dir, kJoints, joints_header());
-  d.fd_measurements = open_stream(dir, kMeasurements, measurements_header());
-  d.fd_events = open_stream(dir, kEvents, events_header());
+  if (config.loop) {
+    d.fd_joints = open_stream(dir, kJoints, joints_header());
+    d.fd_measurements = open_stream(dir, kMeasurements, measurements_header());
+    d.fd_events = open_stream(dir, kEvents, events_header());
+    d.fd_estimates = open_stream(dir, kEstimates, estimates_header());
+  }
   if (config.truth) {
     d.fd_truth = open_stream(dir, kTruth, truth_header());
   }
-  d.fd_estimates = open_stream(dir, kEstimates, estimates_header());
   if (config.images) {
     d.fd_camera = open_stream(dir, kCamera, camera_header());
     std::error_code ec;
@@ -288,9 +293,14 @@ DatasetWriter::~DatasetWriter() {
 
 namespace {
 
-// One push: at once, or (virtual time only) after the writer has made room.
+// One push: at once, or (virtual time only) after the writer has made room; counted as dropped
+// when the dataset has no such stream.
 template <typename Ring, typename Row, typename Counters>
-bool push(Ring& ring, const Row& row, Counters& counters, bool wait) noexcept {
+bool push(Ring& ring, const Row& row, Counters& counters, bool wait, bool stream = true) noexcept {
+  if (!stream) {
+    counters.dropped.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
   while (!ring.push(row)) {
     if (!wait) {
       counters.dropped.fetch_add(1, std::memory_order_relaxed);
@@ -305,27 +315,23 @@ bool push(Ring& ring, const Row& row, Counters& counters, bool wait) noexcept {
 
 bool DatasetWriter::joints(const JointRow& row) noexcept {
   Impl& d = *impl_;
-  return push(d.joints, row, d.c_joints, d.config.wait_when_full);
+  return push(d.joints, row, d.c_joints, d.config.wait_when_full, d.config.loop);
 }
 
 bool DatasetWriter::measurement(const MeasurementRow& row) noexcept {
-  return push(impl_->measurements, row, impl_->c_measurements, impl_->config.wait_when_full);
+  return push(impl_->measurements, row, impl_->c_measurements, impl_->config.wait_when_full, impl_->config.loop);
 }
 
 bool DatasetWriter::event(const EventRow& row) noexcept {
-  return push(impl_->events, row, impl_->c_events, impl_->config.wait_when_full);
+  return push(impl_->events, row, impl_->c_events, impl_->config.wait_when_full, impl_->config.loop);
 }
 
 bool DatasetWriter::truth(const TruthRow& row) noexcept {
-  if (!impl_->config.truth) {
-    impl_->c_truth.dropped.fetch_add(1, std::memory_order_relaxed);
-    return false;
-  }
-  return push(impl_->truth, row, impl_->c_truth, impl_->config.wait_when_full);
+  return push(impl_->truth, row, impl_->c_truth, impl_->config.wait_when_full, impl_->config.truth);
 }
 
 bool DatasetWriter::estimate(const EstimateRow& row) noexcept {
-  return push(impl_->estimates, row, impl_->c_estimates, impl_->config.wait_when_full);
+  return push(impl_->estimates, row, impl_->c_estimates, impl_->config.wait_when_full, impl_->config.loop);
 }
 
 bool DatasetWriter::frame(std::int64_t t_capture_ns, std::uint64_t sequence, const vision::Image& image) noexcept {
@@ -365,10 +371,13 @@ void DatasetWriter::close() {
   d.finish();
   d.closed = true;
   const WriterStats s = d.stats();
-  d.meta.streams = {{kJoints, s.joints, s.joints_dropped},
-                    {kMeasurements, s.measurements, s.measurements_dropped},
-                    {kEvents, s.events, s.events_dropped},
-                    {kEstimates, s.estimates, s.estimates_dropped}};
+  d.meta.streams.clear();
+  if (d.config.loop) {
+    d.meta.streams = {{kJoints, s.joints, s.joints_dropped},
+                      {kMeasurements, s.measurements, s.measurements_dropped},
+                      {kEvents, s.events, s.events_dropped},
+                      {kEstimates, s.estimates, s.estimates_dropped}};
+  }
   if (d.config.truth) {
     d.meta.streams.push_back({kTruth, s.truth, s.truth_dropped});
   }

@@ -16,37 +16,16 @@
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/image.hpp"
 #include "exoservo/vision/simulated_camera.hpp"
+#include "cli_run.hpp"
 #include "models.hpp"
 
 namespace exoservo {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-CliRun run(const std::string& args) {
-  // CTest runs test cases in parallel processes: each gets its own capture files.
-  const std::string stem = ::testing::TempDir() + "/cli_" + std::to_string(getpid());
-  const std::string out = stem + ".out";
-  const std::string err = stem + ".err";
-  const std::string command = std::string(EXOSERVO_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using testing::CliRun;
+using testing::fresh_dir;
+using testing::run;
+using testing::slurp;
 
 TEST(Cli, VersionAndHelpSucceed) {
   const CliRun version = run("--version");
@@ -135,12 +114,6 @@ TEST(Cli, ABrokenRobotFileIsNamedInTheError) {
   const CliRun r = run("model --robot " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
-}
-
-std::string fresh_dir(const std::string& stem) {
-  const std::string dir = ::testing::TempDir() + "/" + stem + "_" + std::to_string(getpid());
-  std::filesystem::remove_all(dir);
-  return dir;
 }
 
 TEST(Cli, ListsWhatIsShipped) {

@@ -1,6 +1,7 @@
 #include "exoservo/vision/frame_source.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,44 @@ bool is_image_file(const fs::path& p) {
   return false;
 }
 
+// Name order as a person reads it: runs of digits compare as numbers, so frame2.png comes before
+// frame10.png, and the <ns>.png of a dataset's cam0/data/ come in time order.
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool da = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool db = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (da && db) {
+      std::size_t ie = i;
+      std::size_t je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie])) != 0) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je])) != 0) ++je;
+      // Compare the runs without their leading zeros: the longer is larger, else digit by digit.
+      std::size_t is = i;
+      std::size_t js = j;
+      while (is + 1 < ie && a[is] == '0') ++is;
+      while (js + 1 < je && b[js] == '0') ++js;
+      if (ie - is != je - js) {
+        return ie - is < je - js;
+      }
+      const int c = a.compare(is, ie - is, b, js, je - js);
+      if (c != 0) {
+        return c < 0;
+      }
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) {
+        return a[i] < b[j];
+      }
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
 class FolderSource final : public FrameSource {
  public:
   FolderSource(const std::string& dir, double rate_hz) : dir_(dir), rate_hz_(rate_hz) {
@@ -38,7 +77,11 @@ class FolderSource final : public FrameSource {
         files_.push_back(entry.path());
       }
     }
-    std::sort(files_.begin(), files_.end());
+    std::sort(files_.begin(), files_.end(), [](const fs::path& a, const fs::path& b) {
+      const std::string na = a.filename().string();
+      const std::string nb = b.filename().string();
+      return natural_less(na, nb) || (!natural_less(nb, na) && na < nb);  // "01" and "1": a total order
+    });
     if (files_.empty()) {
       throw InputError(dir + ": the folder holds no images (png, jpg, bmp, pgm, ppm, tif, webp)");
     }

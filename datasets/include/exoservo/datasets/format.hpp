@@ -34,6 +34,9 @@ double from_ns(std::int64_t ns) noexcept;
 enum class SupervisorState : std::uint8_t { kRunning, kHolding, kStopped };
 const char* to_string(SupervisorState s) noexcept;
 
+/// A tracker status as the format writes it (`valid`, `no_tags`, `ambiguous`, ...).
+const char* status_word(core::MeasurementStatus s) noexcept;
+
 /// One control tick: what the encoders gave and what was commanded and sent.
 struct JointRow {
   std::int64_t t_ns = 0;

@@ -34,6 +34,13 @@ struct DatasetMeta {
 /// The roles `files` may hold.
 const std::vector<std::string>& file_roles();
 
+/// A file's text, as `files` keeps it. Throws DatasetError naming the file when it cannot be read.
+std::string file_copy(const std::string& path);
+
+/// The streams a dataset from this producer must have: a session's (`sim`, `run`) the loop's
+/// joints, measurements, events and estimates; an imported video's (`import`) only cam0.
+std::vector<const char*> required_streams(const std::string& producer);
+
 /// Writes DIR/meta.yaml atomically (a temporary file renamed into place).
 void write_meta(const std::string& dir, const DatasetMeta& meta);
 /// Reads and validates DIR/meta.yaml: the format and version, no unknown key, the producer and

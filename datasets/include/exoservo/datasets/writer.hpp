@@ -26,6 +26,9 @@ struct WriterConfig {
   std::size_t image_slots = 8;                   ///< frames waiting for the PNG encoder
   bool truth = false;                            ///< the producer is a simulator: truth/ is written
   bool images = false;                           ///< cam0/ has images (else only measurements)
+  /// The loop's streams (joints, measurements, events, estimates) are written; false for a
+  /// camera-only dataset (`dataset import`), whose rows of those kinds are counted as dropped.
+  bool loop = true;
   /// Producers in virtual time (`sim`) wait for room instead of dropping: nothing is lost and the
   /// simulation runs at the writer's pace. A live run never waits (false).
   bool wait_when_full = false;

@@ -2,8 +2,9 @@
 //   v4l2:/dev/videoN or an integer index   a camera through OpenCV VideoCapture
 //   file:PATH or a video file path         a video file through VideoCapture
 //   rtsp://..., http://...                  a network stream through VideoCapture
-//   a folder                                images in name order; timestamps from the folder's
-//                                           timestamps.csv (file,t_s) or a fixed rate
+//   a folder                                images in natural name order (frame2 before frame10);
+//                                           timestamps from the folder's timestamps.csv (file,t_s)
+//                                           or a fixed rate
 //   kinect or kinect:N                      Kinect v1 through libfreenect (RGB + registered depth)
 #pragma once
 

@@ -1,0 +1,248 @@
+// The datasets' commands on the shipped sample (datasets/samples/README.md) and on imported
+// videos and image folders: check, info, export, import, and replay, camera-only included.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_run.hpp"
+
+namespace exoservo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliRun;
+using testing::fresh_dir;
+using testing::run;
+using testing::slurp;
+
+const std::string kSample = std::string(EXOSERVO_SOURCE_DIR) + "/datasets/samples/reach-short";
+const std::string kIntrinsics = std::string(EXOSERVO_SOURCE_DIR) + "/config/cameras/kinect-v1.yaml";
+
+std::uint64_t folder_bytes(const std::string& dir) {
+  std::uint64_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) {
+      n += e.file_size();
+    }
+  }
+  return n;
+}
+
+std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+// The recorded valid measurements' positions by capture time (ns), from measurements/data.csv.
+std::map<std::int64_t, std::array<double, 3>> recorded_positions(const std::string& dataset) {
+  std::map<std::int64_t, std::array<double, 3>> out;
+  std::istringstream in(slurp(dataset + "/measurements/data.csv"));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) {
+      f.push_back(x);
+    }
+    if (f.size() > 6 && f[3] == "valid") {
+      out[std::stoll(f[1])] = {std::stod(f[4]), std::stod(f[5]), std::stod(f[6])};
+    }
+  }
+  return out;
+}
+
+TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
+  // The budget for a sample kept in the repository.
+  EXPECT_LT(folder_bytes(kSample), 5'000'000u);
+  const CliRun check = run("dataset check " + kSample);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("a valid exoservo.dataset/1 dataset"), std::string::npos) << check.out;
+  const CliRun info = run("dataset info " + kSample);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  for (const char* stream : {"joints", "measurements", "events", "truth", "estimates", "cam0"}) {
+    EXPECT_NE(info.out.find(stream), std::string::npos) << stream << "\n" << info.out;
+  }
+  const std::string base = fresh_dir("cli_sample");
+  fs::create_directories(base);
+  ASSERT_EQ(run("dataset export " + kSample + " --tum " + base + "/measured.tum").exit_code, 0);
+  ASSERT_EQ(run("dataset export " + kSample + " --tum " + base + "/true.tum --truth").exit_code, 0);
+  // One line per valid measurement, one per tick, plus the two header lines.
+  EXPECT_EQ(lines(slurp(base + "/measured.tum")), recorded_positions(kSample).size() + 2);
+  EXPECT_EQ(lines(slurp(base + "/true.tum")), lines(slurp(kSample + "/truth/data.csv")) - 1 + 2);
+
+  // Replayed with its own files it reproduces itself to the bit. If this fails after a change to
+  // the loop made on purpose, record the sample again (datasets/samples/README.md).
+  const CliRun replay = run("replay " + kSample + " --quiet --out " + base + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(base + "/replay/metrics.json"))["replay"];
+  EXPECT_EQ(r["mode"], "tracker on the recorded images");
+  EXPECT_GT(r["measurements_compared"].get<int>(), 40);
+  EXPECT_EQ(r["status_differences"], 0);
+  EXPECT_EQ(r["max_position_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(r["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(r["torque_rms_difference_nm"].get<double>(), 0.0);
+  fs::remove_all(base);
+}
+
+// A camera-only dataset from the sample's own images: the tracker alone, run again without the
+// loop's predictions, finds the poses the loop measured.
+TEST(Cli, ImportMakesACameraOnlyDatasetThatReplaysVisionOnly) {
+  const std::string base = fresh_dir("cli_import");
+  // A folder of images with the capture times of a EuRoC-style CSV (the sample's cam0/data.csv).
+  const CliRun imported = run("dataset import " + kSample + "/cam0/data --timestamps " + kSample +
+                              "/cam0/data.csv --intrinsics " + kIntrinsics + " --quiet --out " + base + "/folder");
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  const CliRun check = run("dataset check " + base + "/folder");
+  EXPECT_EQ(check.exit_code, 0) << check.err << check.out;
+  const CliRun info = run("dataset info " + base + "/folder");
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("import by exoservo"), std::string::npos) << info.out;
+  // Same images, same times: the imported capture times and names are the recorded ones (the
+  // sequence numbers count the imported frames: the recording's skip where its camera dropped one).
+  const auto without_sequence = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) {
+      out += line.substr(0, line.rfind(',')) + "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(without_sequence(slurp(base + "/folder/cam0/data.csv")), without_sequence(slurp(kSample + "/cam0/data.csv")));
+  // Camera-only datasets have no measurements to export.
+  const CliRun exported = run("dataset export " + base + "/folder --tum " + base + "/x.tum");
+  EXPECT_EQ(exported.exit_code, 2);
+  EXPECT_NE(exported.err.find("camera-only"), std::string::npos) << exported.err;
+
+  const CliRun replay = run("replay " + base + "/folder --quiet --out " + base + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(base + "/replay/metrics.json"))["replay"];
+  EXPECT_TRUE(r["camera_only"].get<bool>());
+  const std::size_t images = lines(slurp(kSample + "/cam0/data.csv")) - 1;
+  EXPECT_EQ(r["frames_tracked"].get<std::size_t>(), images);
+  EXPECT_GT(r["detection_rate"].get<double>(), 0.9);
+  EXPECT_NE(slurp(base + "/replay/report.html").find("Camera only"), std::string::npos);
+  // Against the loop's measurements of the same images. Where the region searched and the
+  // prediction are the same the corners, and so the poses, are the same; where they are not
+  // (the loop predicted from the encoders, this replay from the last pose) the detector works at
+  // another decimation: corner noise of ~0.2 px moves a single 6 cm tag's depth at 0.74 m by
+  // z²σ/(f·L) ≈ 3.5 mm. Most poses therefore agree closely, every one within a few such σ.
+  const std::map<std::int64_t, std::array<double, 3>> recorded = recorded_positions(kSample);
+  std::istringstream log(slurp(base + "/replay/log.csv"));
+  std::string line;
+  std::getline(log, line);
+  std::vector<double> differences;
+  while (std::getline(log, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) {
+      f.push_back(x);
+    }
+    ASSERT_EQ(f.size(), 13u) << line;
+    const auto t = static_cast<std::int64_t>(std::llround(std::stod(f[0]) * 1e9));
+    const auto it = recorded.find(t);
+    if (f[2] == "valid" && it != recorded.end()) {
+      double d = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        d = std::max(d, std::abs(std::stod(f[3 + static_cast<std::size_t>(i)]) - it->second[static_cast<std::size_t>(i)]));
+      }
+      differences.push_back(d);
+    }
+  }
+  ASSERT_GT(differences.size(), recorded.size() * 9 / 10);
+  std::sort(differences.begin(), differences.end());
+  EXPECT_LT(differences[differences.size() / 2], 0.5e-3);
+  EXPECT_LT(differences.back(), 10e-3);
+
+  // A video (MJPEG, lossy) at a frame rate: the same session, tracked through compression.
+  const std::string video = base + "/session.avi";
+  {
+    cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(640, 480), true);
+    ASSERT_TRUE(writer.isOpened());
+    std::istringstream rows(slurp(kSample + "/cam0/data.csv"));
+    std::getline(rows, line);
+    while (std::getline(rows, line)) {
+      const std::string file = line.substr(line.find(',') + 1, line.rfind(',') - line.find(',') - 1);
+      const cv::Mat gray = cv::imread(kSample + "/cam0/data/" + file, cv::IMREAD_GRAYSCALE);
+      ASSERT_FALSE(gray.empty()) << file;
+      cv::Mat bgr;
+      cv::merge(std::vector<cv::Mat>{gray, gray, gray}, bgr);
+      writer.write(bgr);
+    }
+  }
+  const CliRun from_video =
+      run("dataset import " + video + " --fps 30 --intrinsics " + kIntrinsics + " --quiet --out " + base + "/video");
+  ASSERT_EQ(from_video.exit_code, 0) << from_video.err;
+  EXPECT_EQ(lines(slurp(base + "/video/cam0/data.csv")) - 1, images);
+  EXPECT_NE(slurp(base + "/video/cam0/data.csv").find("\n33333333,33333333.png,1\n"), std::string::npos);
+  const CliRun video_replay = run("replay " + base + "/video --quiet --out " + base + "/video-replay");
+  ASSERT_EQ(video_replay.exit_code, 0) << video_replay.err;
+  const nlohmann::json v = nlohmann::json::parse(slurp(base + "/video-replay/metrics.json"))["replay"];
+  EXPECT_GT(v["detection_rate"].get<double>(), 0.9);
+  fs::remove_all(base);
+}
+
+TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
+  const std::string base = fresh_dir("cli_import_bad");
+  fs::create_directories(base + "/images");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(kSample + "/cam0/data")) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (std::size_t i = 0; i < 4; ++i) {
+    fs::copy_file(kSample + "/cam0/data/" + names[i], base + "/images/frame" + std::to_string(i) + ".png");
+  }
+  const std::string import = "dataset import " + base + "/images --intrinsics " + kIntrinsics + " --quiet --out " +
+                             base + "/out";
+  struct Case {
+    std::string extra;
+    std::string message;
+  };
+  std::ofstream(base + "/backwards.csv") << "#timestamp [ns]\n0\n100\n50\n150\n";
+  std::ofstream(base + "/short.csv") << "0\n33000000\n";
+  std::ofstream(base + "/words.csv") << "0\nsoon\n";
+  for (const Case& c : {Case{"", "no capture times: give --fps HZ or --timestamps CSV"},
+                        Case{" --fps 30 --timestamps " + base + "/short.csv", "give one of them, not both"},
+                        Case{" --timestamps " + base + "/backwards.csv", "backwards.csv line 4, column 1: time does not increase"},
+                        Case{" --timestamps " + base + "/words.csv", "words.csv line 2, column 1: 'soon' is not a timestamp"},
+                        Case{" --timestamps " + base + "/short.csv", "short.csv has only 2 timestamps"},
+                        Case{" --fps -3", "a frame rate is positive"},
+                        Case{" --fps 30 --bundle nonexistent", "nonexistent"}}) {
+    const CliRun r = run(import + c.extra);
+    EXPECT_EQ(r.exit_code, 2) << c.extra;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.extra << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(base + "/out")) << c.extra;
+  }
+  // A corrupt image midway: named, and what was written before it is removed.
+  std::ofstream(base + "/images/frame2.png", std::ios::trunc) << "not a png";
+  const CliRun corrupt = run(import + " --fps 30");
+  EXPECT_EQ(corrupt.exit_code, 2);
+  EXPECT_NE(corrupt.err.find("frame2.png"), std::string::npos) << corrupt.err;
+  EXPECT_FALSE(fs::exists(base + "/out"));
+  // Images of another size than the intrinsics say.
+  fs::remove(base + "/images/frame2.png");
+  const cv::Mat small(240, 320, CV_8UC1, cv::Scalar(100));
+  cv::imwrite(base + "/images/frame9.png", small);
+  const CliRun size = run(import + " --fps 30");
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_NE(size.err.find("320×240 px"), std::string::npos) << size.err;
+  EXPECT_FALSE(fs::exists(base + "/out"));
+  // A replay of a camera-only dataset has no loop for a controller.
+  fs::remove(base + "/images/frame9.png");
+  ASSERT_EQ(run(import + " --fps 30").exit_code, 0);
+  const CliRun controller = run("replay " + base + "/out --quiet --controller adaptive-tde --out " + base + "/r");
+  EXPECT_EQ(controller.exit_code, 2);
+  EXPECT_NE(controller.err.find("camera-only"), std::string::npos) << controller.err;
+  EXPECT_FALSE(fs::exists(base + "/r"));
+  fs::remove_all(base);
+}
+
+}  // namespace
+}  // namespace exoservo
