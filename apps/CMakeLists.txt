@@ -3,9 +3,9 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-# The command line. Subcommands live in one file each (command_<name>.cpp).
-add_executable(exoservo
-  src/main.cpp
+# The command line. Subcommands live in one file each (command_<name>.cpp); everything but main()
+# is a library, so that the benchmarks time a replay or a session exactly as the command runs it.
+add_library(exoservo_cli STATIC
   src/command_compare.cpp
   src/command_dataset.cpp
   src/command_detect.cpp
@@ -22,13 +22,17 @@ add_executable(exoservo
   src/replay_session.cpp
   src/run_session.cpp
   src/session_config.cpp)
-target_link_libraries(exoservo PRIVATE exoservo::sim exoservo::vision exoservo::datasets exoservo::report CLI11::CLI11 fmt::fmt
-                                       nlohmann_json::nlohmann_json yaml-cpp)
-target_compile_definitions(exoservo PRIVATE
+target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::report
+                                   PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_definitions(exoservo_cli PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+exoservo_warnings(exoservo_cli)
+add_executable(exoservo src/main.cpp)
+target_link_libraries(exoservo PRIVATE exoservo_cli CLI11::CLI11 fmt::fmt)
 exoservo_warnings(exoservo)
 install(TARGETS exoservo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # CLI11 (2.1, header-only, no compiled mode) costs about 8 s of compilation in every file that
 # includes it, and every subcommand does: two unity batches parse it twice instead of eight times
 # (this target's build 57 s → 21 s on two cores). The sources stay one file per subcommand.
-set_target_properties(exoservo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+set_target_properties(exoservo_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)

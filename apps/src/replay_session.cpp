@@ -208,6 +208,109 @@ class FramePrefetcher {
   std::thread thread_;  // last: started once everything above exists
 };
 
+// One recorded tick: the encoders and commands, and the estimators' state after it.
+struct RecordedTick {
+  datasets::JointRow joints;
+  datasets::EstimateRow estimate;
+};
+
+// Parses the recorded ticks ahead of the replay on a thread of its own, in blocks: parsing the
+// two 2 kHz streams costs about half as much as the tick itself, and the two cores then share the
+// work. A bad row is thrown on the replay's thread when the replay reaches it (nothing is written
+// to --out before the replay ends). Not the loop's thread, not real time: a lock per block is fine.
+class TickPrefetcher {
+ public:
+  explicit TickPrefetcher(std::string dataset) : dataset_(std::move(dataset)), thread_([this] { run(); }) {}
+  ~TickPrefetcher() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  TickPrefetcher(const TickPrefetcher&) = delete;
+  TickPrefetcher& operator=(const TickPrefetcher&) = delete;
+
+  /// The next recorded tick; false after the last one that has both rows.
+  bool next(RecordedTick& tick) {
+    if (index_ == current_.size()) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return !blocks_.empty() || done_; });
+      if (blocks_.empty()) {
+        if (!error_.empty()) {
+          throw DatasetError(error_);
+        }
+        return false;
+      }
+      current_ = std::move(blocks_.front());
+      blocks_.pop_front();
+      index_ = 0;
+      changed_.notify_all();
+    }
+    tick = current_[index_++];
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 1024;  // half a second of ticks
+  static constexpr std::size_t kAhead = 4;
+
+  void run() {
+    try {
+      datasets::StreamReader<datasets::JointRow> joints(dataset_, datasets::kJoints);
+      datasets::StreamReader<datasets::EstimateRow> estimates(dataset_, datasets::kEstimates);
+      std::vector<RecordedTick> block;
+      block.reserve(kBlock);
+      RecordedTick t;
+      bool more = true;
+      while (more) {
+        more = joints.next(t.joints);
+        // A recording killed mid-write may hold a few joint rows whose estimates it never wrote:
+        // the replay ends at the last tick with both.
+        if (more && !estimates.next(t.estimate)) {
+          more = false;
+        } else if (more && t.estimate.t_ns != t.joints.t_ns) {
+          throw DatasetError(dataset_ + "/estimates/data.csv line " + std::to_string(estimates.line()) +
+                             ": no estimate for the tick at " + std::to_string(t.joints.t_ns) +
+                             " ns of joints/data.csv line " + std::to_string(joints.line()));
+        }
+        if (more) {
+          block.push_back(t);
+        }
+        if (block.size() == kBlock || (!more && !block.empty())) {
+          std::unique_lock<std::mutex> lock(mutex_);
+          changed_.wait(lock, [this] { return blocks_.size() < kAhead || stop_; });
+          if (stop_) {
+            return;
+          }
+          blocks_.push_back(std::move(block));
+          block = {};
+          block.reserve(kBlock);
+          changed_.notify_all();
+        }
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+    changed_.notify_all();
+  }
+
+  std::string dataset_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<RecordedTick>> blocks_;
+  std::vector<RecordedTick> current_;  // the replay's thread only
+  std::size_t index_ = 0;
+  bool done_ = false;
+  bool stop_ = false;
+  std::string error_;
+  std::thread thread_;  // last: started once everything above exists
+};
+
 class ReplayClock final : public core::Clock {
  public:
   double now() const noexcept override { return t_; }
@@ -263,8 +366,7 @@ class ReplayPacer final : public control::TickPacer {
         mailbox_(mailbox),
         tracker_(tracker),
         figures_(figures),
-        joints_(dataset, datasets::kJoints),
-        estimates_(dataset, datasets::kEstimates),
+        ticks_(dataset),
         measurements_(dataset, datasets::kMeasurements) {
     if (tracker_ != nullptr) {
       frames_ = std::make_unique<FramePrefetcher>(dataset);
@@ -273,23 +375,27 @@ class ReplayPacer final : public control::TickPacer {
 
   /// Loads the first recorded tick; false when there is none.
   bool start() {
-    if (!joints_.next(row_)) {
+    if (!ticks_.next(row_)) {
       return false;
     }
-    clock_.set(loop_time(row_.t_ns, dt_));
-    driver_.set(row_, clock_.now());
+    clock_.set(loop_time(row_.joints.t_ns, dt_));
+    driver_.set(row_.joints, clock_.now());
     return true;
   }
 
   void await_next_tick(const control::TickRecord& done) override {
     compare(done);
-    capture(row_.t_ns);
-    if (!joints_.next(row_)) {
+    capture(row_.joints.t_ns);
+    if (!ticks_.next(row_)) {
+      if (ended_) {  // the loop went on: fewer whole ticks than counted (a row changed meanwhile)
+        throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than counted before the replay");
+      }
+      ended_ = true;
       return;  // the recording ends: the loop's tick count ends with it
     }
-    clock_.set(loop_time(row_.t_ns, dt_));
-    driver_.set(row_, clock_.now());
-    while (!scheduled_.empty() && scheduled_.front().first <= row_.t_ns) {
+    clock_.set(loop_time(row_.joints.t_ns, dt_));
+    driver_.set(row_.joints, clock_.now());
+    while (!scheduled_.empty() && scheduled_.front().first <= row_.joints.t_ns) {
       mailbox_.post(scheduled_.front().second);
       scheduled_.pop_front();
     }
@@ -297,11 +403,7 @@ class ReplayPacer final : public control::TickPacer {
 
  private:
   void compare(const control::TickRecord& done) {
-    datasets::EstimateRow e;
-    if (!estimates_.next(e) || e.t_ns != row_.t_ns) {
-      throw DatasetError(dataset_ + "/estimates/data.csv line " + std::to_string(estimates_.line()) +
-                         ": no estimate for the tick at " + std::to_string(row_.t_ns) + " ns of joints/data.csv");
-    }
+    const datasets::EstimateRow& e = row_.estimate;
     double gamma_diff = 0.0;
     std::array<double, 10> g{};
     for (int i = 0; i < 5; ++i) {
@@ -309,7 +411,7 @@ class ReplayPacer final : public control::TickPacer {
       g[static_cast<std::size_t>(i)] = done.gamma_hat[i];
       g[static_cast<std::size_t>(i) + 5] = e.gamma[static_cast<std::size_t>(i)];
     }
-    const double torque_diff = (done.tau_sent - row_.tau_sent).norm();
+    const double torque_diff = (done.tau_sent - row_.joints.tau_sent).norm();
     figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
     figures_.torque_sq += torque_diff * torque_diff;
     if (figures_.ticks++ % figures_.stride == 0) {  // bounded memory: the series at the log's rate
@@ -385,12 +487,12 @@ class ReplayPacer final : public control::TickPacer {
   core::MeasurementMailbox& mailbox_;
   vision::TagTracker* tracker_;
   ReplayFigures& figures_;
-  datasets::StreamReader<datasets::JointRow> joints_;
-  datasets::StreamReader<datasets::EstimateRow> estimates_;
+  TickPrefetcher ticks_;
+  bool ended_ = false;
   datasets::StreamReader<datasets::MeasurementRow> measurements_;
   std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
-  datasets::JointRow row_;
+  RecordedTick row_;
   std::deque<datasets::MeasurementRow> ahead_;
   std::deque<std::pair<std::int64_t, core::PoseMeasurement>> scheduled_;
 };
@@ -429,26 +531,16 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
   return html + "</body></html>\n";
 }
 
-// Every stream the replay reads, parsed once before anything runs (so that a bad row is reported
-// before --out exists), and the number of ticks to replay: the joints that have their estimates
-// (a recording killed mid-write may hold a few joint rows whose estimates it never wrote).
+// What can be checked before the replay runs (headers, measurements, images), and the number of
+// ticks to replay: the joints that have their estimates (a recording killed mid-write may hold a
+// few joint rows whose estimates it never wrote).
 std::uint64_t validate_streams(const std::string& dataset, bool images) {
-  std::uint64_t joints = 0;
-  std::uint64_t estimates = 0;
-  {
-    datasets::StreamReader<datasets::JointRow> r(dataset, datasets::kJoints);
-    datasets::JointRow row;
-    while (r.next(row)) {
-      ++joints;
-    }
-  }
-  {
-    datasets::StreamReader<datasets::EstimateRow> r(dataset, datasets::kEstimates);
-    datasets::EstimateRow row;
-    while (r.next(row)) {
-      ++estimates;
-    }
-  }
+  // The two 2 kHz streams are parsed once, during the replay (TickPrefetcher), and a bad row there
+  // ends it with nothing written: here they are only counted. Their headers are checked now.
+  { datasets::StreamReader<datasets::JointRow> header(dataset, datasets::kJoints); }
+  { datasets::StreamReader<datasets::EstimateRow> header(dataset, datasets::kEstimates); }
+  const std::uint64_t joints = datasets::count_rows(dataset, datasets::kJoints);
+  const std::uint64_t estimates = datasets::count_rows(dataset, datasets::kEstimates);
   {
     datasets::StreamReader<datasets::MeasurementRow> r(dataset, datasets::kMeasurements);
     datasets::MeasurementRow row;
@@ -482,6 +574,10 @@ std::uint64_t validate_streams(const std::string& dataset, bool images) {
 // the better-fitting solution of an ambiguous one, is the next frame's prediction when it is fresh:
 // the tracker then goes on by temporal consistency, as a vision-only tracker does.
 std::string replay_camera_only(const ReplayRequest& request, const ExtractedFiles& files) {
+  if (request.recorded_measurements) {
+    throw InputError("--recorded-measurements: " + request.dataset +
+                     " is camera-only (imported): it has no recorded measurements, only images to track");
+  }
   for (const auto& [option, value] : {std::pair<const char*, const std::string&>{"--controller", request.controller},
                                       {"--calibration", request.calibration}}) {
     if (!value.empty()) {
@@ -623,14 +719,17 @@ std::string run_replay(const ReplayRequest& request) {
   if (meta.producer == "import") {
     return replay_camera_only(request, ExtractedFiles(request.dataset, meta));
   }
-  const bool has_images = datasets::has_stream(request.dataset, datasets::kCamera);
+  const bool has_images = datasets::has_stream(request.dataset, datasets::kCamera) && !request.recorded_measurements;
   for (const auto& [option, value] : {std::pair<const char*, const std::string&>{"--tracker", request.tracker},
                                       {"--intrinsics", request.intrinsics},
                                       {"--bundle", request.bundle}}) {
     if (!has_images && !value.empty()) {
-      throw InputError(std::string(option) + ": " + request.dataset +
-                       " has no images (cam0/) to track again: it was recorded with the ideal camera; replay it "
-                       "without " + option + " to run the estimators on its recorded measurements");
+      throw InputError(std::string(option) + ": " +
+                       (request.recorded_measurements
+                            ? std::string("--recorded-measurements replays the recorded measurements: no tracker runs")
+                            : request.dataset +
+                                  " has no images (cam0/) to track again: it was recorded with the ideal camera; "
+                                  "replay it without " + option + " to run the estimators on its recorded measurements"));
     }
   }
   if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {

@@ -19,6 +19,8 @@ struct ReplayRequest {
   std::string bundle;       ///< bundle name or file; "": the dataset's copy
   std::string controller;   ///< controller name or file; "": the dataset's copy
   std::string calibration;  ///< a file with `T_base_cam: [16]`; "": the dataset's copy
+  /// The recorded measurements, not the tracker on the images: the estimators and the law only.
+  bool recorded_measurements = false;
   bool show_progress = true;
 };
 

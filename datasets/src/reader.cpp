@@ -162,6 +162,17 @@ template class StreamReader<TruthRow>;
 template class StreamReader<CameraRow>;
 template class StreamReader<EstimateRow>;
 
+std::uint64_t count_rows(const std::string& dir, const char* stream) {
+  std::ifstream in(dir + "/" + stream + "/data.csv", std::ios::binary);
+  std::vector<char> buffer(std::size_t{1} << 20);
+  std::uint64_t lines = 0;
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    lines += static_cast<std::uint64_t>(std::count(buffer.data(), buffer.data() + in.gcount(), '\n'));
+  }
+  return lines > 0 ? lines - 1 : 0;
+}
+
 bool has_stream(const std::string& dir, const char* stream) {
   return fs::exists(dir + "/" + stream + "/data.csv");
 }

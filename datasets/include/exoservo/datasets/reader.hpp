@@ -44,6 +44,10 @@ extern template class StreamReader<TruthRow>;
 extern template class StreamReader<CameraRow>;
 extern template class StreamReader<EstimateRow>;
 
+/// The complete rows of a stream (lines ended by a newline, header not counted), without parsing
+/// them: a replay's length before it starts. 0 when the stream is absent.
+std::uint64_t count_rows(const std::string& dir, const char* stream);
+
 /// Which streams a dataset has (joints, measurements and events always; truth and cam0 if written).
 bool has_stream(const std::string& dir, const char* stream);
 
