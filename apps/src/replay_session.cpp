@@ -208,10 +208,13 @@ class FramePrefetcher {
   std::thread thread_;  // last: started once everything above exists
 };
 
-// One recorded tick: the encoders and commands, and the estimators' state after it.
+// One recorded tick: the encoders and commands, the estimators' state after it, and (from a
+// simulator) the truth, which only the scoring reads.
 struct RecordedTick {
   datasets::JointRow joints;
   datasets::EstimateRow estimate;
+  datasets::TruthRow truth;
+  bool has_truth = false;
 };
 
 // Parses the recorded ticks ahead of the replay on a thread of its own, in blocks: parsing the
@@ -260,6 +263,10 @@ class TickPrefetcher {
     try {
       datasets::StreamReader<datasets::JointRow> joints(dataset_, datasets::kJoints);
       datasets::StreamReader<datasets::EstimateRow> estimates(dataset_, datasets::kEstimates);
+      std::optional<datasets::StreamReader<datasets::TruthRow>> truth;
+      if (datasets::has_stream(dataset_, datasets::kTruth)) {
+        truth.emplace(dataset_, datasets::kTruth);
+      }
       std::vector<RecordedTick> block;
       block.reserve(kBlock);
       RecordedTick t;
@@ -274,6 +281,13 @@ class TickPrefetcher {
           throw DatasetError(dataset_ + "/estimates/data.csv line " + std::to_string(estimates.line()) +
                              ": no estimate for the tick at " + std::to_string(t.joints.t_ns) +
                              " ns of joints/data.csv line " + std::to_string(joints.line()));
+        }
+        // The truth, tick for tick, while it lasts (a killed recording may have written fewer).
+        t.has_truth = more && truth && truth->next(t.truth);
+        if (t.has_truth && t.truth.t_ns != t.joints.t_ns) {
+          throw DatasetError(dataset_ + "/truth/data.csv line " + std::to_string(truth->line()) + ": the tick at " +
+                             std::to_string(t.truth.t_ns) + " ns, where joints/data.csv line " +
+                             std::to_string(joints.line()) + " has " + std::to_string(t.joints.t_ns) + " ns");
         }
         if (more) {
           block.push_back(t);
@@ -349,7 +363,16 @@ struct ReplayFigures {
   double torque_sq = 0.0;
   std::uint64_t ticks = 0;
   std::vector<double> t, gamma_diff_mm, torque_diff, position_diff_t, position_diff_mm;
-  std::vector<std::array<double, 10>> gamma;  // replayed (5), recorded (5), every tick
+  std::vector<std::array<double, 10>> gamma;  // replayed (5), recorded (5), every stride-th tick
+  std::array<double, 10> gamma_last{};        // ... after the last tick
+  // Against the simulator's truth (the true hand pose in the true camera frame, at the tick the
+  // image was captured in), the replayed and the recorded valid measurements.
+  struct AgainstTruth {
+    std::uint64_t replayed = 0, recorded = 0;
+    double replayed_sq = 0.0, recorded_sq = 0.0, replayed_max_m = 0.0, replayed_rotation_max_deg = 0.0;
+    std::array<double, 5> gamma_true{};
+    bool any = false;
+  } truth;
 };
 
 // Between ticks: compare the tick with the recording, run the tracker on the frames captured at
@@ -404,6 +427,10 @@ class ReplayPacer final : public control::TickPacer {
  private:
   void compare(const control::TickRecord& done) {
     const datasets::EstimateRow& e = row_.estimate;
+    if (row_.has_truth) {
+      figures_.truth.gamma_true = row_.truth.gamma;
+      figures_.truth.any = true;
+    }
     double gamma_diff = 0.0;
     std::array<double, 10> g{};
     for (int i = 0; i < 5; ++i) {
@@ -413,6 +440,7 @@ class ReplayPacer final : public control::TickPacer {
     }
     const double torque_diff = (done.tau_sent - row_.joints.tau_sent).norm();
     figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
+    figures_.gamma_last = g;
     figures_.torque_sq += torque_diff * torque_diff;
     if (figures_.ticks++ % figures_.stride == 0) {  // bounded memory: the series at the log's rate
       figures_.t.push_back(done.t);
@@ -473,7 +501,29 @@ class ReplayPacer final : public control::TickPacer {
       figures_.position_diff_t.push_back(replayed.t_capture);
       figures_.position_diff_mm.push_back(dp * 1000.0);
     }
+    if (row_.has_truth) {
+      score_against_truth(replayed, recorded.measurement);
+    }
     scheduled_.emplace_back(recorded.t_arrival_ns, replayed);  // the recorded arrival delay
+  }
+
+  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded) {
+    ReplayFigures::AgainstTruth& s = figures_.truth;
+    const core::Isometry3& T_true = row_.truth.T_cam_tool;
+    if (replayed.valid()) {
+      const double e = (replayed.T_cam_tag.translation() - T_true.translation()).norm();
+      ++s.replayed;
+      s.replayed_sq += e * e;
+      s.replayed_max_m = std::max(s.replayed_max_m, e);
+      s.replayed_rotation_max_deg = std::max(
+          s.replayed_rotation_max_deg,
+          core::rad_to_deg(Eigen::AngleAxisd(replayed.T_cam_tag.linear() * T_true.linear().transpose()).angle()));
+    }
+    if (recorded.valid()) {
+      const double e = (recorded.T_cam_tag.translation() - T_true.translation()).norm();
+      ++s.recorded;
+      s.recorded_sq += e * e;
+    }
   }
 
   std::optional<vision::Image> image_at(std::int64_t capture_ns) {
@@ -529,6 +579,14 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
                               {"Measured hand position, replayed minus recorded", "capture time (s)", "mm"});
   }
   return html + "</body></html>\n";
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 // What can be checked before the replay runs (headers, measurements, images), and the number of
@@ -805,13 +863,34 @@ std::string run_replay(const ReplayRequest& request) {
   replay["torque_rms_difference_nm"] =
       figures.ticks > 0 ? std::sqrt(figures.torque_sq / static_cast<double>(figures.ticks)) : 0.0;
   replay["real_time_factor"] = stats.wall_seconds > 0 ? duration / stats.wall_seconds : 0.0;
+  // The tick body's own wall time bounds the factor at dt / tick: the rest is the pacer's.
+  replay["tick_us_median"] = median(stats.tick_us);
+  if (figures.truth.any) {
+    const ReplayFigures::AgainstTruth& t = figures.truth;
+    nlohmann::ordered_json truth;
+    truth["what"] = "valid measurements against the true hand pose in the true camera frame; final γ̂ minus the true parameters";
+    truth["measurements_replayed"] = t.replayed;
+    truth["position_error_rms_m"] = t.replayed > 0 ? std::sqrt(t.replayed_sq / static_cast<double>(t.replayed)) : 0.0;
+    truth["position_error_max_m"] = t.replayed_max_m;
+    truth["rotation_error_max_deg"] = t.replayed_rotation_max_deg;
+    truth["recorded_position_error_rms_m"] =
+        t.recorded > 0 ? std::sqrt(t.recorded_sq / static_cast<double>(t.recorded)) : 0.0;
+    std::vector<double> replayed_error, recorded_error;
+    for (std::size_t i = 0; i < 5; ++i) {
+      replayed_error.push_back(figures.gamma_last[i] - t.gamma_true[i]);
+      recorded_error.push_back(figures.gamma_last[i + 5] - t.gamma_true[i]);
+    }
+    truth["gamma_hat_final_error_m"] = replayed_error;
+    truth["recorded_gamma_hat_final_error_m"] = recorded_error;
+    replay["against_truth"] = truth;
+  }
   nlohmann::ordered_json j;
   j["schema"] = "exoservo.metrics/1";
   j["dataset"] = request.dataset;
   j["duration_s"] = duration;
   j["replay"] = replay;
-  if (!figures.gamma.empty()) {
-    const auto& last = figures.gamma.back();
+  if (figures.ticks > 0) {
+    const auto& last = figures.gamma_last;
     j["gamma_hat_final"] = std::vector<double>(last.begin(), last.begin() + 5);
     j["gamma_hat_final_recorded"] = std::vector<double>(last.begin() + 5, last.end());
   }
@@ -836,13 +915,22 @@ std::string run_replay(const ReplayRequest& request) {
       "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
       "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
       "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
-      "{:.4g} N·m\n  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
+      "{:.4g} N·m\n{}  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
       request.dataset, replay["mode"].get<std::string>(), request.out_dir,
       meta.complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
       figures.measurements, figures.frames_tracked,
       100.0 * replay["detection_rate"].get<double>(), figures.compared, figures.max_position_difference_m * 1000.0,
       figures.max_rotation_difference_deg, figures.status_differences, figures.gamma_max_difference_m * 1000.0,
-      replay["torque_rms_difference_nm"].get<double>(), duration, stats.wall_seconds,
+      replay["torque_rms_difference_nm"].get<double>(),
+      figures.truth.any
+          ? fmt::format("  against the truth: measured position RMS {:.3g} mm (recorded {:.3g} mm), final γ̂ − true d_e "
+                        "{:+.2f} mm, d_w {:+.2f} mm\n",
+                        replay["against_truth"]["position_error_rms_m"].get<double>() * 1000.0,
+                        replay["against_truth"]["recorded_position_error_rms_m"].get<double>() * 1000.0,
+                        replay["against_truth"]["gamma_hat_final_error_m"][0].get<double>() * 1000.0,
+                        replay["against_truth"]["gamma_hat_final_error_m"][1].get<double>() * 1000.0)
+          : std::string(),
+      duration, stats.wall_seconds,
       replay["real_time_factor"].get<double>());
 }
 

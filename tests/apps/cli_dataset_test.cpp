@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -88,6 +89,47 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_EQ(r["max_position_difference_m"].get<double>(), 0.0);
   EXPECT_EQ(r["gamma_hat_max_difference_m"].get<double>(), 0.0);
   EXPECT_EQ(r["torque_rms_difference_nm"].get<double>(), 0.0);
+  // Scored against the simulator's truth: the replayed measurements are the recorded ones, so
+  // their errors are too, and the RMS is the one computed here from the files themselves
+  // (measurements/ against truth/ at the tick of capture). The camera's scale error
+  // (uncertainty.camera_scale: the true focal length 0.5 % longer than the intrinsics say) alone
+  // would shorten every depth by 0.5 % of ~0.74 m, 3.7 mm: the error is of that order, not zero.
+  const nlohmann::json truth = r["against_truth"];
+  EXPECT_EQ(truth["measurements_replayed"], r["measurements_compared"]);
+  EXPECT_EQ(truth["position_error_rms_m"], truth["recorded_position_error_rms_m"]);
+  {
+    std::map<std::int64_t, std::array<double, 3>> true_positions;
+    std::istringstream in(slurp(kSample + "/truth/data.csv"));
+    std::string row;
+    std::getline(in, row);
+    while (std::getline(in, row)) {
+      std::vector<double> f;
+      std::stringstream fields(row);
+      for (std::string x; std::getline(fields, x, ',');) {
+        f.push_back(std::stod(x));
+      }
+      true_positions[static_cast<std::int64_t>(f[0])] = {f[8], f[9], f[10]};
+    }
+    double sq = 0.0;
+    std::size_t n = 0;
+    for (const auto& [t, p] : recorded_positions(kSample)) {
+      const std::array<double, 3>& q = true_positions.at(t);
+      sq += (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+      ++n;
+    }
+    const double rms = std::sqrt(sq / static_cast<double>(n));
+    EXPECT_NEAR(truth["position_error_rms_m"].get<double>(), rms, 1e-12);
+    EXPECT_GT(rms, 0.2e-3);
+    EXPECT_LT(rms, 2.0 * 0.005 * 0.74);
+  }
+  EXPECT_EQ(truth["gamma_hat_final_error_m"], truth["recorded_gamma_hat_final_error_m"]);
+  // The estimators alone, on the recorded measurements: no tracker, and the same γ̂ and torques.
+  const CliRun estimators = run("replay " + kSample + " --recorded-measurements --quiet --out " + base + "/estimators");
+  ASSERT_EQ(estimators.exit_code, 0) << estimators.err;
+  const nlohmann::json e = nlohmann::json::parse(slurp(base + "/estimators/metrics.json"))["replay"];
+  EXPECT_EQ(e["frames_tracked"], 0);
+  EXPECT_EQ(e["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(e["torque_rms_difference_nm"].get<double>(), 0.0);
   fs::remove_all(base);
 }
 

@@ -456,6 +456,21 @@ TEST(Cli, ReplayRefusesWhatItCannotDoBeforeWritingAnything) {
   const CliRun full = run("replay " + base + "/data --quiet --out " + base + "/sim");
   EXPECT_EQ(full.exit_code, 2);
   EXPECT_NE(full.err.find("not empty"), std::string::npos) << full.err;
+  // A row spoilt in the middle of a 2 kHz stream is found while replaying (they are parsed once,
+  // on the replay's reading thread): named with its line and column, and --out stays empty.
+  {
+    std::string joints = slurp(base + "/data/joints/data.csv");
+    std::size_t at = 0;
+    for (int line = 1; line <= 1000; ++line) {
+      at = joints.find('\n', at) + 1;  // the start of line 1001
+    }
+    joints.replace(joints.find(',', at) + 1, 3, "x.y");
+    std::ofstream(base + "/data/joints/data.csv", std::ios::trunc) << joints;
+  }
+  const CliRun spoilt = run("replay " + base + "/data --quiet --out " + base + "/d");
+  EXPECT_EQ(spoilt.exit_code, 2);
+  EXPECT_NE(spoilt.err.find("joints/data.csv line 1001, column 2 (q1_rad)"), std::string::npos) << spoilt.err;
+  EXPECT_FALSE(std::filesystem::exists(base + "/d"));
   // A dataset whose estimates were cut: named.
   std::filesystem::remove(base + "/data/estimates/data.csv");
   const CliRun cut = run("replay " + base + "/data --quiet --out " + base + "/c");
