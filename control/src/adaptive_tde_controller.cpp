@@ -178,8 +178,8 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   // Known dynamics on the estimated model: f = M̄⁻¹ (−C0 q̇ − G0) (3).
   core::Matrix7 M0 = kinematics::mass_matrix(model.model(), model.frames());
   M0.diagonal() += armature_extra_;
-  const Vector7 bias = kinematics::coriolis_torque(model.model(), model.frames(), dq) +
-                       kinematics::gravity_torque(model.model(), model.frames());
+  // C0 q̇ + G0 in one Newton–Euler pass (inverse dynamics at q̈ = 0): half the cost of the two apart.
+  const Vector7 bias = kinematics::inverse_dynamics(model.model(), model.frames(), dq, Vector7::Zero());
   const Vector7 f = Eigen::LLT<core::Matrix7>(M0).solve(-bias);
 
   const Vector7& H_hat = tde_.update(dq, f_previous_, U_previous_);             // (24)
