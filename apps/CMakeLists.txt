@@ -19,6 +19,9 @@ add_library(exoservo_cli STATIC
   src/dataset_recording.cpp
   src/parse.cpp
   src/progress_bar.cpp
+  src/replay_camera_only.cpp
+  src/replay_files.cpp
+  src/replay_pacer.cpp
   src/replay_session.cpp
   src/run_session.cpp
   src/session_config.cpp)

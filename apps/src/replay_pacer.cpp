@@ -1,0 +1,250 @@
+#include "replay_pacer.hpp"
+
+#include <cmath>
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/vision/tag_tracker.hpp"
+
+namespace exoservo::apps {
+
+using datasets::to_ns;
+
+double loop_time(std::int64_t ns, double dt) {
+  const auto k = static_cast<std::int64_t>(std::llround(static_cast<double>(ns) * 1e-9 / dt));
+  const double t = static_cast<double>(k) * dt;
+  return to_ns(t) == ns ? t : datasets::from_ns(ns);
+}
+
+FramePrefetcher::FramePrefetcher(const std::string& dataset)
+    : ahead_(8, [dataset](const ReadAhead<Decoded>::Push& push) {
+        datasets::StreamReader<datasets::CameraRow> rows(dataset, datasets::kCamera);
+        datasets::CameraRow row;
+        while (rows.next(row)) {
+          if (!push({row.t_ns, vision::load_image(dataset + "/" + datasets::kCamera + "/data/" + row.filename)})) {
+            return;
+          }
+        }
+      }) {}
+
+std::optional<vision::Image> FramePrefetcher::at(std::int64_t capture_ns) {
+  while (Decoded* front = ahead_.front()) {
+    if (front->t_ns > capture_ns) {
+      return std::nullopt;  // no image for this one (a blocked view): replay the record
+    }
+    Decoded taken = std::move(*front);
+    ahead_.pop();
+    if (taken.t_ns == capture_ns) {
+      return std::move(taken.image);
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr std::size_t kTicksPerBlock = 1024;  // half a second at 2 kHz
+
+// The tick streams, read in step: joints, their estimates, and the truth while it lasts.
+void read_ticks(const std::string& dataset, const ReadAhead<std::vector<RecordedTick>>::Push& push) {
+  datasets::StreamReader<datasets::JointRow> joints(dataset, datasets::kJoints);
+  datasets::StreamReader<datasets::EstimateRow> estimates(dataset, datasets::kEstimates);
+  std::optional<datasets::StreamReader<datasets::TruthRow>> truth;
+  if (datasets::has_stream(dataset, datasets::kTruth)) {
+    truth.emplace(dataset, datasets::kTruth);
+  }
+  std::vector<RecordedTick> block;
+  block.reserve(kTicksPerBlock);
+  RecordedTick t;
+  // A recording killed mid-write may hold a few joint rows whose estimates it never wrote: the
+  // replay ends at the last tick with both.
+  while (joints.next(t.joints) && estimates.next(t.estimate)) {
+    if (t.estimate.t_ns != t.joints.t_ns) {
+      throw DatasetError(dataset + "/estimates/data.csv line " + std::to_string(estimates.line()) +
+                         ": no estimate for the tick at " + std::to_string(t.joints.t_ns) +
+                         " ns of joints/data.csv line " + std::to_string(joints.line()));
+    }
+    t.has_truth = truth && truth->next(t.truth);
+    if (t.has_truth && t.truth.t_ns != t.joints.t_ns) {
+      throw DatasetError(dataset + "/truth/data.csv line " + std::to_string(truth->line()) + ": the tick at " +
+                         std::to_string(t.truth.t_ns) + " ns, where joints/data.csv line " +
+                         std::to_string(joints.line()) + " has " + std::to_string(t.joints.t_ns) + " ns");
+    }
+    block.push_back(t);
+    if (block.size() == kTicksPerBlock) {
+      if (!push(std::move(block))) {
+        return;
+      }
+      block = {};
+      block.reserve(kTicksPerBlock);
+    }
+  }
+  if (!block.empty()) {
+    push(std::move(block));
+  }
+}
+
+}  // namespace
+
+TickPrefetcher::TickPrefetcher(const std::string& dataset)
+    : ahead_(4, [dataset](const ReadAhead<std::vector<RecordedTick>>::Push& push) { read_ticks(dataset, push); }) {}
+
+bool TickPrefetcher::next(RecordedTick& tick) {
+  if (index_ == current_.size()) {
+    std::vector<RecordedTick>* block = ahead_.front();
+    if (block == nullptr) {
+      return false;
+    }
+    current_ = std::move(*block);
+    ahead_.pop();
+    index_ = 0;
+  }
+  tick = current_[index_++];
+  return true;
+}
+
+ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
+                         core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures)
+    : dataset_(dataset),
+      dt_(dt),
+      clock_(clock),
+      driver_(driver),
+      mailbox_(mailbox),
+      tracker_(tracker),
+      figures_(figures),
+      ticks_(dataset),
+      measurements_(dataset, datasets::kMeasurements) {
+  if (tracker_ != nullptr) {
+    frames_ = std::make_unique<FramePrefetcher>(dataset);
+  }
+}
+
+bool ReplayPacer::start() {
+  if (!ticks_.next(row_)) {
+    return false;
+  }
+  clock_.set(loop_time(row_.joints.t_ns, dt_));
+  driver_.set(row_.joints, clock_.now());
+  return true;
+}
+
+void ReplayPacer::await_next_tick(const control::TickRecord& done) {
+  compare(done);
+  capture(row_.joints.t_ns);
+  if (!ticks_.next(row_)) {
+    if (ended_) {  // the loop went on: fewer whole ticks than counted (a row changed meanwhile)
+      throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than counted before the replay");
+    }
+    ended_ = true;
+    return;  // the recording ends: the loop's tick count ends with it
+  }
+  clock_.set(loop_time(row_.joints.t_ns, dt_));
+  driver_.set(row_.joints, clock_.now());
+  while (!scheduled_.empty() && scheduled_.front().first <= row_.joints.t_ns) {
+    mailbox_.post(scheduled_.front().second);
+    scheduled_.pop_front();
+  }
+}
+
+void ReplayPacer::compare(const control::TickRecord& done) {
+  const datasets::EstimateRow& e = row_.estimate;
+  if (row_.has_truth) {
+    figures_.truth.gamma_true = row_.truth.gamma;
+    figures_.truth.any = true;
+  }
+  double gamma_diff = 0.0;
+  std::array<double, 10> g{};
+  for (int i = 0; i < 5; ++i) {
+    gamma_diff = std::max(gamma_diff, std::abs(done.gamma_hat[i] - e.gamma[static_cast<std::size_t>(i)]));
+    g[static_cast<std::size_t>(i)] = done.gamma_hat[i];
+    g[static_cast<std::size_t>(i) + 5] = e.gamma[static_cast<std::size_t>(i)];
+  }
+  const double torque_diff = (done.tau_sent - row_.joints.tau_sent).norm();
+  figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
+  figures_.gamma_last = g;
+  figures_.torque_sq += torque_diff * torque_diff;
+  if (figures_.ticks++ % figures_.stride == 0) {  // bounded memory: the series at the log's rate
+    figures_.t.push_back(done.t);
+    figures_.gamma_diff_mm.push_back(gamma_diff * 1000.0);
+    figures_.torque_diff.push_back(torque_diff);
+    figures_.gamma.push_back(g);
+  }
+}
+
+// The recorded measurements captured by this tick, in capture order (they are stored by arrival:
+// read a second ahead so that none captured earlier is still unread).
+void ReplayPacer::capture(std::int64_t now_ns) {
+  datasets::MeasurementRow m;
+  while (!measurements_done_ && (ahead_.empty() || ahead_.back().t_arrival_ns <= now_ns + 1000000000LL)) {
+    if (measurements_.next(m)) {
+      ahead_.push_back(m);
+    } else {
+      measurements_done_ = true;
+    }
+  }
+  for (auto it = ahead_.begin(); it != ahead_.end();) {
+    const std::int64_t capture_ns = to_ns(it->measurement.t_capture);
+    if (capture_ns > now_ns) {
+      ++it;
+      continue;
+    }
+    schedule(*it, capture_ns);
+    it = ahead_.erase(it);
+  }
+}
+
+void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_t capture_ns) {
+  core::PoseMeasurement replayed = recorded.measurement;
+  replayed.t_capture = loop_time(capture_ns, dt_);
+  if (const std::optional<vision::Image> image = frames_ ? frames_->at(capture_ns) : std::nullopt) {
+    vision::Frame frame;
+    frame.image = *image;
+    frame.t_capture = replayed.t_capture;
+    frame.sequence = recorded.measurement.sequence;
+    // As the live rig does: the loop's newest prediction, unless the loop stopped publishing.
+    const std::optional<core::PosePrior> prior = mailbox_.prior();
+    const bool fresh = prior && replayed.t_capture - prior->t <= sim::CameraRig::kMaxPriorAge;
+    replayed = tracker_->track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+    ++figures_.frames_tracked;
+    figures_.tracked_valid += replayed.valid() ? 1 : 0;
+  }
+  ++figures_.measurements;
+  figures_.valid += replayed.valid() ? 1 : 0;
+  if (replayed.status != recorded.measurement.status) {
+    ++figures_.status_differences;
+  } else if (replayed.valid()) {
+    ++figures_.compared;
+    const double dp = (replayed.T_cam_tag.translation() - recorded.measurement.T_cam_tag.translation()).norm();
+    const double dr = core::rad_to_deg(
+        Eigen::AngleAxisd(replayed.T_cam_tag.linear() * recorded.measurement.T_cam_tag.linear().transpose()).angle());
+    figures_.max_position_difference_m = std::max(figures_.max_position_difference_m, dp);
+    figures_.max_rotation_difference_deg = std::max(figures_.max_rotation_difference_deg, dr);
+    figures_.position_diff_t.push_back(replayed.t_capture);
+    figures_.position_diff_mm.push_back(dp * 1000.0);
+  }
+  if (row_.has_truth) {
+    score_against_truth(replayed, recorded.measurement);
+  }
+  scheduled_.emplace_back(recorded.t_arrival_ns, replayed);  // the recorded arrival delay
+}
+
+void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded) {
+  ReplayFigures::AgainstTruth& s = figures_.truth;
+  const core::Isometry3& T_true = row_.truth.T_cam_tool;
+  if (replayed.valid()) {
+    const double e = (replayed.T_cam_tag.translation() - T_true.translation()).norm();
+    ++s.replayed;
+    s.replayed_sq += e * e;
+    s.replayed_max_m = std::max(s.replayed_max_m, e);
+    s.replayed_rotation_max_deg = std::max(
+        s.replayed_rotation_max_deg,
+        core::rad_to_deg(Eigen::AngleAxisd(replayed.T_cam_tag.linear() * T_true.linear().transpose()).angle()));
+  }
+  if (recorded.valid()) {
+    const double e = (recorded.T_cam_tag.translation() - T_true.translation()).norm();
+    ++s.recorded;
+    s.recorded_sq += e * e;
+  }
+}
+
+}  // namespace exoservo::apps
