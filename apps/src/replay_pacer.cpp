@@ -45,14 +45,10 @@ namespace {
 
 constexpr std::size_t kTicksPerBlock = 1024;  // half a second at 2 kHz
 
-// The tick streams, read in step: joints, their estimates, and the truth while it lasts.
+// The tick streams, read in step: joints and their estimates.
 void read_ticks(const std::string& dataset, const ReadAhead<std::vector<RecordedTick>>::Push& push) {
   datasets::StreamReader<datasets::JointRow> joints(dataset, datasets::kJoints);
   datasets::StreamReader<datasets::EstimateRow> estimates(dataset, datasets::kEstimates);
-  std::optional<datasets::StreamReader<datasets::TruthRow>> truth;
-  if (datasets::has_stream(dataset, datasets::kTruth)) {
-    truth.emplace(dataset, datasets::kTruth);
-  }
   std::vector<RecordedTick> block;
   block.reserve(kTicksPerBlock);
   RecordedTick t;
@@ -63,12 +59,6 @@ void read_ticks(const std::string& dataset, const ReadAhead<std::vector<Recorded
       throw DatasetError(dataset + "/estimates/data.csv line " + std::to_string(estimates.line()) +
                          ": no estimate for the tick at " + std::to_string(t.joints.t_ns) +
                          " ns of joints/data.csv line " + std::to_string(joints.line()));
-    }
-    t.has_truth = truth && truth->next(t.truth);
-    if (t.has_truth && t.truth.t_ns != t.joints.t_ns) {
-      throw DatasetError(dataset + "/truth/data.csv line " + std::to_string(truth->line()) + ": the tick at " +
-                         std::to_string(t.truth.t_ns) + " ns, where joints/data.csv line " +
-                         std::to_string(joints.line()) + " has " + std::to_string(t.joints.t_ns) + " ns");
     }
     block.push_back(t);
     if (block.size() == kTicksPerBlock) {
@@ -117,6 +107,15 @@ ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clo
   if (tracker_ != nullptr) {
     frames_ = std::make_unique<FramePrefetcher>(dataset);
   }
+  // The truth is read only where it scores: at the capture ticks, and its (constant) true
+  // parameters from the first row.
+  if (datasets::has_stream(dataset, datasets::kTruth)) {
+    truth_.emplace(dataset, datasets::kTruth);
+    if (truth_->next(truth_row_)) {
+      figures_.truth.gamma_true = truth_row_.gamma;
+      figures_.truth.any = true;
+    }
+  }
 }
 
 bool ReplayPacer::start() {
@@ -148,10 +147,6 @@ void ReplayPacer::await_next_tick(const control::TickRecord& done) {
 
 void ReplayPacer::compare(const control::TickRecord& done) {
   const datasets::EstimateRow& e = row_.estimate;
-  if (row_.has_truth) {
-    figures_.truth.gamma_true = row_.truth.gamma;
-    figures_.truth.any = true;
-  }
   double gamma_diff = 0.0;
   std::array<double, 10> g{};
   for (int i = 0; i < 5; ++i) {
@@ -222,15 +217,23 @@ void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_
     figures_.position_diff_t.push_back(replayed.t_capture);
     figures_.position_diff_mm.push_back(dp * 1000.0);
   }
-  if (row_.has_truth) {
-    score_against_truth(replayed, recorded.measurement);
+  if (figures_.truth.any) {
+    score_against_truth(replayed, recorded.measurement, capture_ns);
   }
   scheduled_.emplace_back(recorded.t_arrival_ns, replayed);  // the recorded arrival delay
 }
 
-void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded) {
+void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
+                                      std::int64_t capture_ns) {
+  // The truth at the tick the image was captured in (capture times are on the tick grid in `sim`).
+  if (truth_row_.t_ns < capture_ns && !truth_->next_at_or_after(capture_ns, truth_row_)) {
+    return;  // a killed recording's truth may end before its last measurements
+  }
+  if (truth_row_.t_ns - capture_ns > to_ns(dt_)) {
+    return;  // no truth row at this capture (a gap in truth/)
+  }
   ReplayFigures::AgainstTruth& s = figures_.truth;
-  const core::Isometry3& T_true = row_.truth.T_cam_tool;
+  const core::Isometry3& T_true = truth_row_.T_cam_tool;
   if (replayed.valid()) {
     const double e = (replayed.T_cam_tag.translation() - T_true.translation()).norm();
     ++s.replayed;

@@ -44,13 +44,10 @@ class FramePrefetcher {
   ReadAhead<Decoded> ahead_;
 };
 
-/// One recorded tick: the encoders and commands, the estimators' state after it, and (from a
-/// simulator) the truth, which only the scoring reads.
+/// One recorded tick: the encoders and commands, and the estimators' state after it.
 struct RecordedTick {
   datasets::JointRow joints;
   datasets::EstimateRow estimate;
-  datasets::TruthRow truth;
-  bool has_truth = false;
 };
 
 /// The recorded ticks, parsed ahead in blocks on a thread of their own: parsing the 2 kHz streams
@@ -136,7 +133,8 @@ class ReplayPacer final : public control::TickPacer {
   void compare(const control::TickRecord& done);
   void capture(std::int64_t now_ns);
   void schedule(const datasets::MeasurementRow& recorded, std::int64_t capture_ns);
-  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded);
+  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
+                           std::int64_t capture_ns);
 
   std::string dataset_;
   double dt_;
@@ -151,6 +149,8 @@ class ReplayPacer final : public control::TickPacer {
   std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
   RecordedTick row_;
+  std::optional<datasets::StreamReader<datasets::TruthRow>> truth_;  ///< scoring only
+  datasets::TruthRow truth_row_;
   std::deque<datasets::MeasurementRow> ahead_;
   std::deque<std::pair<std::int64_t, core::PoseMeasurement>> scheduled_;
 };

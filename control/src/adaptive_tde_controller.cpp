@@ -101,8 +101,7 @@ JointReference joint_reference(const TaskJacobian<M>& task, const TaskErrors<M>&
   kinematics::PseudoInverse<M> pinv;
   kinematics::damped_pseudo_inverse<M>(J, damping, pinv);
   const Matrix7M<M>& J_pinv = pinv.J_pinv;
-  const MatrixM A = J * J.transpose() + pinv.damping * pinv.damping * MatrixM::Identity();
-  const MatrixM A_inv = Eigen::LLT<MatrixM>(A).solve(MatrixM::Identity());
+  const MatrixM& A_inv = pinv.A_inv;
   const MatrixM A_dot = J_dot * J.transpose() + J * J_dot.transpose();
   const Matrix7M<M> J_pinv_dot = J_dot.transpose() * A_inv - J_pinv * A_dot * A_inv;
   // Null space: pull the redundant degrees toward the posture.
@@ -180,7 +179,10 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   M0.diagonal() += armature_extra_;
   // C0 q̇ + G0 in one Newton–Euler pass (inverse dynamics at q̈ = 0): half the cost of the two apart.
   const Vector7 bias = kinematics::inverse_dynamics(model.model(), model.frames(), dq, Vector7::Zero());
-  const Vector7 f = Eigen::LLT<core::Matrix7>(M0).solve(-bias);
+  // Solved in place on a plain vector: Eigen then substitutes column by column instead of running
+  // its blocked matrix kernels on an expression (a third of the solve's time).
+  Vector7 f = -bias;
+  Eigen::LLT<core::Matrix7>(M0).solveInPlace(f);
 
   const Vector7& H_hat = tde_.update(dq, f_previous_, U_previous_);             // (24)
   const Vector7 eps_hat = g.k4 > 0.0 ? recursive_.update(ref.s) : Vector7::Zero();  // (25)

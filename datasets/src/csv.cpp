@@ -1,5 +1,6 @@
 #include "csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -166,6 +167,14 @@ Reader::Reader(const std::string& path, std::string name, const std::string& hea
 }
 
 bool Reader::next() {
+  if (!next_unsplit()) {
+    return false;
+  }
+  split();
+  return true;
+}
+
+bool Reader::next_unsplit() {
   if (!std::getline(in_, line_text_)) {
     return false;
   }
@@ -174,6 +183,12 @@ bool Reader::next() {
     truncated_tail_ = !line_text_.empty();
     return false;
   }
+  fields_.clear();
+  fields_.emplace_back(line_text_.data(), std::min(line_text_.find(','), line_text_.size()));
+  return true;
+}
+
+void Reader::split() {
   fields_.clear();
   std::size_t start = 0;
   for (std::size_t i = 0; i <= line_text_.size(); ++i) {
@@ -186,7 +201,6 @@ bool Reader::next() {
     throw DatasetError(name_ + " line " + std::to_string(line_) + ": " + std::to_string(fields_.size()) +
                        " columns, expected " + std::to_string(headers_.size()));
   }
-  return true;
 }
 
 void Reader::fail(std::size_t column, const std::string& what) const {

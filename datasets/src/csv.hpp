@@ -29,6 +29,10 @@ class Reader {
   /// Reads the next complete row; false at the end. A last line without its newline (a recording
   /// killed mid-write) is not returned: truncated_tail() says so.
   bool next();
+  /// Reads the next complete row but delimits only its first column (a row being skipped: its
+  /// timestamp is all that is read); split() delimits the rest.
+  bool next_unsplit();
+  void split();
   bool truncated_tail() const noexcept { return truncated_tail_; }
   std::size_t line() const noexcept { return line_; }
   const std::string& name() const noexcept { return name_; }

@@ -147,6 +147,27 @@ bool StreamReader<Row>::next(Row& row) {
 }
 
 template <typename Row>
+bool StreamReader<Row>::next_at_or_after(std::int64_t t_ns, Row& row) {
+  Impl& d = *impl_;
+  for (;;) {
+    if (!d.reader.next_unsplit()) {
+      return false;
+    }
+    const std::int64_t t = d.reader.integer(0);
+    if (!d.first && t < d.last_ns) {
+      d.reader.fail(0, "time goes backwards (" + std::to_string(t) + " ns after " + std::to_string(d.last_ns) + " ns)");
+    }
+    d.first = false;
+    d.last_ns = t;
+    if (t >= t_ns) {
+      d.reader.split();
+      row = parse<Row>(d.reader);
+      return true;
+    }
+  }
+}
+
+template <typename Row>
 bool StreamReader<Row>::truncated_tail() const noexcept {
   return impl_->reader.truncated_tail();
 }

@@ -1,6 +1,8 @@
 #include "exoservo/kinematics/pseudo_inverse.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
 
 namespace exoservo::kinematics {
 
@@ -10,11 +12,18 @@ void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J, con
   using Square = Eigen::Matrix<double, Rows, Rows>;
   const Square JJt = J * J.transpose();
 
-  // w = √det(J Jᵀ) = Π L_ii from the Cholesky factor; a failed factorisation means w = 0.
-  Eigen::LLT<Square> llt(JJt);
+  // w = √det(J Jᵀ): for a position task's 3×3 from the closed-form determinant, else Π L_ii from
+  // the Cholesky factor; a failed factorisation means w = 0.
   double w = 0.0;
-  if (llt.info() == Eigen::Success) {
-    w = llt.matrixLLT().diagonal().prod();
+  Eigen::LLT<Square> llt;
+  if constexpr (Rows <= 4) {
+    const double det = JJt.determinant();
+    w = det > 0.0 ? std::sqrt(det) : 0.0;
+  } else {
+    llt.compute(JJt);
+    if (llt.info() == Eigen::Success) {
+      w = llt.matrixLLT().diagonal().prod();
+    }
   }
   out.manipulability = w;
 
@@ -23,11 +32,21 @@ void damped_pseudo_inverse(const Eigen::Matrix<double, Rows, core::kDof>& J, con
     // Nakamura & Hanafusa (1986): λ = λ_max (1 − w / w₀), continuous at w = w₀.
     const double ratio = policy.manipulability_threshold > 0.0 ? w / policy.manipulability_threshold : 0.0;
     lambda = policy.max_damping * (1.0 - ratio);
-    llt.compute(JJt + (lambda * lambda) * Square::Identity());
   }
   out.damping = lambda;
-  // J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹  ⇔  J⁺ᵀ = (J Jᵀ + λ² I)⁻¹ J, the matrix being symmetric.
-  out.J_pinv = llt.solve(J).transpose();
+  const Square A = JJt + (lambda * lambda) * Square::Identity();
+  if constexpr (Rows <= 4) {
+    // Eigen's closed-form inverse of the small damped matrix: its Cholesky solves run the blocked
+    // triangular-solve kernels even at 3×3, most of this function's time on the 2 kHz tick.
+    out.A_inv = A.inverse();
+  } else {
+    if (lambda > 0.0) {
+      llt.compute(A);
+    }
+    out.A_inv = llt.solve(Square::Identity());
+  }
+  // J⁺ = Jᵀ (J Jᵀ + λ² I)⁻¹.
+  out.J_pinv = J.transpose() * out.A_inv;
 }
 
 template void damped_pseudo_inverse<3>(const Eigen::Matrix<double, 3, core::kDof>&, const DampingPolicy&,

@@ -130,6 +130,17 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     EXPECT_EQ(row.supervisor, expected.supervisor);
   }
   EXPECT_EQ(k, 2000);
+  // Skipping ahead reads only timestamps, and returns the first row at or after the time asked,
+  // whole; the end is the end.
+  StreamReader<JointRow> skipping(dir, kJoints);
+  ASSERT_TRUE(skipping.next_at_or_after(500000LL * 700 + 1, row));
+  EXPECT_EQ(row.t_ns, 500000LL * 701);
+  EXPECT_EQ(row.q, joint_row(701).q);
+  EXPECT_EQ(row.supervisor, joint_row(701).supervisor);
+  EXPECT_EQ(skipping.line(), 703u);  // the header, then rows 0…701
+  ASSERT_TRUE(skipping.next_at_or_after(500000LL * 701, row));  // not the same row again: the next one
+  EXPECT_EQ(row.t_ns, 500000LL * 702);
+  EXPECT_FALSE(skipping.next_at_or_after(500000LL * 5000, row));
   StreamReader<MeasurementRow> measurements(dir, kMeasurements);
   MeasurementRow mr;
   k = 0;
@@ -287,6 +298,16 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("line 12, column 1 (#timestamp [ns]): time goes backwards"), std::string::npos) << p;
+  // ... found too where the rows are skipped, not parsed.
+  try {
+    StreamReader<JointRow> skipping(dir, kJoints);
+    JointRow skipped;
+    skipping.next_at_or_after(std::int64_t{1} << 60, skipped);
+    ADD_FAILURE() << "a skipped row whose time goes backwards was let through";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 12, column 1 (#timestamp [ns]): time goes backwards"), std::string::npos)
+        << e.what();
+  }
   // The same tick twice.
   dir = spoiled("twice", [](const std::string& d) {
     std::string row = std::to_string(500000LL * 9);

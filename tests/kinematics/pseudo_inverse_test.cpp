@@ -39,6 +39,15 @@ TEST(PseudoInverse, AwayFromSingularitiesEqualsTheMoorePenroseInverse) {
     const Eigen::MatrixXd reference = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse();
     EXPECT_LT((out.J_pinv - reference).norm(), 1e-8 * (1.0 + reference.norm()));
     EXPECT_LT((J * out.J_pinv - core::Matrix6::Identity()).norm(), 1e-8);
+    // The position task's 3 rows take their own (closed-form) path.
+    const core::Matrix37 Jv = J.topRows<3>();
+    PseudoInverse<3> out3;
+    damped_pseudo_inverse<3>(Jv, policy, out3);
+    if (out3.damping == 0.0) {
+      const Eigen::MatrixXd reference3 = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Jv).pseudoInverse();
+      EXPECT_LT((out3.J_pinv - reference3).norm(), 1e-8 * (1.0 + reference3.norm()));
+      EXPECT_LT((out3.A_inv * (Jv * Jv.transpose()) - core::Matrix3::Identity()).norm(), 1e-8);
+    }
   }
   EXPECT_GT(checked, 50);  // the comparison above must actually have run
 }
@@ -50,11 +59,12 @@ TEST(PseudoInverse, ManipulabilityIsTheSquareRootOfDetJJt) {
     const Matrix67 J = jacobian_at(model, rnd.configuration(model));
     PseudoInverse<6> out6;
     damped_pseudo_inverse<6>(J, {}, out6);
-    EXPECT_NEAR(out6.manipulability, std::sqrt((J * J.transpose()).determinant()), 1e-12);
+    // √det(J Jᵀ) is the product of J's singular values (an independent computation: SVD).
+    EXPECT_NEAR(out6.manipulability, Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().prod(), 1e-12);
     const core::Matrix37 Jv = J.topRows<3>();
     PseudoInverse<3> out3;
     damped_pseudo_inverse<3>(Jv, {}, out3);
-    EXPECT_NEAR(out3.manipulability, std::sqrt((Jv * Jv.transpose()).determinant()), 1e-12);
+    EXPECT_NEAR(out3.manipulability, Eigen::JacobiSVD<Eigen::MatrixXd>(Jv).singularValues().prod(), 1e-12);
   }
 }
 
@@ -72,6 +82,9 @@ TEST(PseudoInverse, StaysBoundedAtAndNearSingularities) {
     EXPECT_GT(out.damping, 0.0);
     // ‖Jᵀ (J Jᵀ + λ² I)⁻¹‖ = max σ / (σ² + λ²) ≤ 1 / (2λ).
     EXPECT_LE(spectral_norm(out.J_pinv), 1.0 / (2.0 * out.damping) + 1e-9) << "elbow " << elbow;
+    // The damped inverse itself, against a pivoting LU's.
+    const core::Matrix3 A = Jv * Jv.transpose() + out.damping * out.damping * core::Matrix3::Identity();
+    EXPECT_LT((out.A_inv - A.fullPivLu().inverse()).norm(), 1e-9 * A.fullPivLu().inverse().norm()) << "elbow " << elbow;
   }
   // A Jacobian with a zero row (rank 5) is handled too.
   Matrix67 J = jacobian_at(model, Vector7::Constant(0.5));

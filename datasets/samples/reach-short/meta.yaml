@@ -1,7 +1,7 @@
 # exoservo dataset (datasets/README.md)
 format: exoservo.dataset/1
 exoservo_version: 0.1.0
-created_utc: 2026-12-16T12:49:33Z
+created_utc: 2026-12-16T12:57:20Z
 producer: sim
 seed: 1
 camera: ""

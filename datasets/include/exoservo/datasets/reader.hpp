@@ -22,6 +22,10 @@ class StreamReader {
   ~StreamReader();
   StreamReader(StreamReader&&) noexcept;
   bool next(Row& row);
+  /// The first row at or after t_ns, the rows before it skipped with only their timestamps read
+  /// (which must still not decrease); false at the end. For a stream read at a few instants only
+  /// (a replay scores against truth/ at the camera's capture times).
+  bool next_at_or_after(std::int64_t t_ns, Row& row);
   bool truncated_tail() const noexcept;
   std::size_t line() const noexcept;
 

@@ -19,7 +19,8 @@ struct DampingPolicy {
 
 template <int Rows>
 struct PseudoInverse {
-  Eigen::Matrix<double, core::kDof, Rows> J_pinv;
+  Eigen::Matrix<double, core::kDof, Rows> J_pinv;  ///< Jᵀ (J Jᵀ + λ² I)⁻¹
+  Eigen::Matrix<double, Rows, Rows> A_inv;         ///< (J Jᵀ + λ² I)⁻¹, for J̇⁺ (seed 001 eq. 16)
   double manipulability = 0.0;  ///< √det(J Jᵀ), undamped
   double damping = 0.0;         ///< λ used
 };
