@@ -378,6 +378,13 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   EXPECT_EQ(check.exit_code, 0) << check.err;
   EXPECT_NE(check.out.find("complete: false"), std::string::npos) << check.out;
   EXPECT_FALSE(std::filesystem::exists(base + "/out/metrics.json"));  // nothing half-written there
+  // Summarised and exported as it is.
+  const CliRun info = run("dataset info " + base + "/data");
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("INCOMPLETE"), std::string::npos) << info.out;
+  EXPECT_EQ(run("dataset export " + base + "/data --tum " + base + "/measured.tum").exit_code, 0);
+  EXPECT_EQ(run("dataset export " + base + "/data --tum " + base + "/true.tum --truth").exit_code, 0);
+  EXPECT_GT(slurp(base + "/true.tum").size(), 1000u);
   // And it replays, up to its last whole tick.
   const CliRun replay = run("replay " + base + "/data --quiet --out " + base + "/replay");
   EXPECT_EQ(replay.exit_code, 0) << replay.err;
