@@ -11,13 +11,15 @@ namespace exoservo::apps {
 
 Command add_replay_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
-      "replay", "Run a recorded dataset back through the tracker, the estimators and the law (open loop)");
+      "replay",
+      "Run a recorded dataset back through the tracker, the estimators and the law (open loop); a camera-only "
+      "dataset (dataset import) through the tracker alone");
   auto r = std::make_shared<ReplayRequest>();
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("DATASET", r->dataset, "The dataset folder (exoservo sim --record)")->required();
   sub->add_option("--out", r->out_dir, "Output folder, new or empty")->required();
-  sub->add_option("--tracker", r->tracker, "Detector settings file (default: the dataset's copy)");
-  sub->add_option("--intrinsics", r->intrinsics, "Camera intrinsics file (default: the dataset's copy)");
+  sub->add_option("--tracker", r->tracker, "Detector settings, name (config/vision/) or file (default: the dataset's copy)");
+  sub->add_option("--intrinsics", r->intrinsics, "Camera intrinsics, name (config/cameras/) or file (default: the dataset's copy)");
   sub->add_option("--bundle", r->bundle, "Tag bundle name or file (default: the dataset's copy)");
   sub->add_option("--controller", r->controller, "Controller name or file (default: the dataset's copy)");
   sub->add_option("--calibration", r->calibration, "Calibration file, T_base_cam: [16] (default: the dataset's copy)");

@@ -23,15 +23,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+struct Stamp {
+  std::int64_t t_ns = 0;
+  std::string file;  ///< the second column, if any: the image it is for
+  std::size_t line = 0;
+};
+
 // --timestamps: one capture time per frame, in frame order, nanoseconds in the first column (the
-// `#timestamp [ns]` convention: an EuRoC cam0/data.csv reads as it is); lines starting with '#'
-// are comments; strictly increasing.
-std::vector<std::int64_t> read_timestamps(const std::string& path) {
+// `#timestamp [ns]` convention: an EuRoC cam0/data.csv reads as it is), the image's file name in
+// an optional second; lines starting with '#' are comments; strictly increasing.
+std::vector<Stamp> read_timestamps(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
     throw InputError(path + ": cannot be read (--timestamps)");
   }
-  std::vector<std::int64_t> out;
+  std::vector<Stamp> out;
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') {
@@ -48,11 +54,15 @@ std::vector<std::int64_t> read_timestamps(const std::string& path) {
       throw InputError(path + " line " + std::to_string(n) + ", column 1: '" + std::string(field) +
                        "' is not a timestamp in integer nanoseconds");
     }
-    if (!out.empty() && t <= out.back()) {
+    if (!out.empty() && t <= out.back().t_ns) {
       throw InputError(path + " line " + std::to_string(n) + ", column 1: time does not increase (" +
-                       std::to_string(t) + " ns after " + std::to_string(out.back()) + " ns)");
+                       std::to_string(t) + " ns after " + std::to_string(out.back().t_ns) + " ns)");
     }
-    out.push_back(t);
+    std::string file;
+    if (comma != std::string::npos) {
+      file = line.substr(comma + 1, line.find(',', comma + 1) - comma - 1);
+    }
+    out.push_back({t, file, n});
   }
   if (out.empty()) {
     throw InputError(path + ": no timestamps (--timestamps)");
@@ -96,9 +106,9 @@ std::string run_import(const ImportRequest& request) {
     throw InputError(request.input + ": no such folder or video file");
   }
   const bool folder = fs::is_directory(request.input);
-  if (request.fps < 0.0 || (request.fps > 0.0 && !request.timestamps.empty())) {
-    throw InputError(request.fps < 0.0 ? "--fps: a frame rate is positive"
-                                       : "--fps and --timestamps: give one of them, not both");
+  if (!(request.fps >= 0.0 && request.fps < 1e6) || (request.fps > 0.0 && !request.timestamps.empty())) {
+    throw InputError(!(request.fps >= 0.0 && request.fps < 1e6) ? "--fps: a frame rate is positive and finite"
+                                                                 : "--fps and --timestamps: give one of them, not both");
   }
   if (folder && request.fps == 0.0 && request.timestamps.empty() &&
       !fs::exists(fs::path(request.input) / "timestamps.csv")) {
@@ -111,8 +121,7 @@ std::string run_import(const ImportRequest& request) {
   const std::string tracker_path = resolve_config_file("vision", request.tracker);
   (void)vision::load_bundle(bundle_path);  // validated now: a replay would refuse it later
   (void)vision::load_detector_config(tracker_path);
-  const std::vector<std::int64_t> stamps =
-      request.timestamps.empty() ? std::vector<std::int64_t>{} : read_timestamps(request.timestamps);
+  const std::vector<Stamp> stamps = request.timestamps.empty() ? std::vector<Stamp>{} : read_timestamps(request.timestamps);
   std::unique_ptr<vision::FrameSource> source =
       vision::open_frame_source(request.input, request.fps > 0.0 ? request.fps : camera.rate_hz);
 
@@ -148,7 +157,13 @@ std::string run_import(const ImportRequest& request) {
         throw InputError(fmt::format("{}: {} has only {} timestamps, and there are more frames", which,
                                      request.timestamps, stamps.size()));
       }
-      t_ns = stamps[frames];
+      const Stamp& stamp = stamps[frames];
+      // A CSV that names its images must name this one: a folder's images are matched by name.
+      if (!stamp.file.empty() && !frame->file.empty() && stamp.file != frame->file) {
+        throw InputError(fmt::format("{} line {}, column 2: '{}', but the folder's image {} (in name order) is {}",
+                                     request.timestamps, stamp.line, stamp.file, frames + 1, frame->file));
+      }
+      t_ns = stamp.t_ns;
     } else if (request.fps > 0.0) {
       t_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(frames) * 1e9 / request.fps));
     } else {
@@ -163,7 +178,9 @@ std::string run_import(const ImportRequest& request) {
                                    "--timestamps", which, t_ns, last_ns));
     }
     last_ns = t_ns;
-    writer.frame(t_ns, frames, frame->image);
+    if (!writer.frame(t_ns, frames, frame->image)) {  // only when memory ran out (it waits for room)
+      throw Error(which + ": could not be copied for writing (out of memory)");
+    }
     ++frames;
     if (progress && frames % 100 == 0) {
       fmt::print(stderr, "\rimport: {} frames", frames);

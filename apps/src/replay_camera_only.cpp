@@ -16,7 +16,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/report/svg_plot.hpp"
-#include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/core/measurement_mailbox.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
@@ -48,22 +48,8 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
   if (!datasets::has_stream(request.dataset, datasets::kCamera)) {
     throw DatasetError(request.dataset + "/cam0/data.csv: missing (a camera-only dataset is its images)");
   }
-  vision::TagTracker tracker(
-      vision::load_camera(request.intrinsics.empty() ? files.path("intrinsics") : request.intrinsics),
-      vision::load_bundle(request.bundle.empty() ? files.path("bundle") : resolve_config_file("bundles", request.bundle)),
-      vision::load_detector_config(request.tracker.empty() ? files.path("tracker") : request.tracker));
-  std::uint64_t frames_total = 0;
-  {
-    datasets::StreamReader<datasets::CameraRow> r(request.dataset, datasets::kCamera);
-    datasets::CameraRow row;
-    while (r.next(row)) {
-      if (!fs::exists(request.dataset + "/" + datasets::kCamera + "/data/" + row.filename)) {
-        throw DatasetError(request.dataset + "/cam0/data.csv line " + std::to_string(r.line()) + ": " + row.filename +
-                           " is missing");
-      }
-      ++frames_total;
-    }
-  }
+  const std::unique_ptr<vision::TagTracker> tracker = make_tracker(request, files);
+  const std::uint64_t frames_total = check_images_present(request.dataset);
   if (frames_total == 0) {
     throw DatasetError(request.dataset + "/cam0/data.csv: no images to track");
   }
@@ -92,9 +78,9 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
       frame.image = std::move(*image);
       frame.t_capture = from_ns(row.t_ns);
       frame.sequence = row.sequence;
-      const bool fresh = last_pose && frame.t_capture - last_pose->t_capture <= sim::CameraRig::kMaxPriorAge;
+      const bool fresh = last_pose && frame.t_capture - last_pose->t_capture <= core::PosePrior::kMaxAge;
       const core::PoseMeasurement m =
-          tracker.track(frame, fresh ? std::optional<core::Isometry3>(last_pose->T_cam_tag) : std::nullopt);
+          tracker->track(frame, fresh ? std::optional<core::Isometry3>(last_pose->T_cam_tag) : std::nullopt);
       if (m.valid() || m.status == core::MeasurementStatus::kAmbiguous) {
         last_pose = m;
       }
@@ -106,9 +92,13 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
       ++statuses[datasets::status_word(m.status)];
       const core::Quaternion q(m.T_cam_tag.linear());
       const core::Vector3 p = m.T_cam_tag.translation();
-      csv += fmt::format("{:.9f},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{},{}\n", frame.t_capture,
-                         frame.sequence, datasets::status_word(m.status), p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(),
-                         m.reprojection_error_px, m.tag_count, m.used_roi ? "roi" : "full");
+      // The pose only where it is one: an invalid frame's fields stay empty.
+      const std::string pose = m.valid() ? fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", p.x(), p.y(),
+                                                       p.z(), q.x(), q.y(), q.z(), q.w())
+                                         : std::string(",,,,,,");
+      csv += fmt::format("{:.9f},{},{},{},{:.6g},{},{}\n", frame.t_capture, frame.sequence,
+                         datasets::status_word(m.status), pose, m.reprojection_error_px, m.tag_count,
+                         m.used_roi ? "roi" : "full");
       if (m.valid()) {
         t.push_back(frame.t_capture);
         x_mm.push_back(p.x() * 1000.0);
@@ -122,12 +112,7 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
   bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const double duration = last_t - first_t;
-  double median_px = 0.0;
-  if (!reprojection.empty()) {
-    std::nth_element(reprojection.begin(), reprojection.begin() + static_cast<std::ptrdiff_t>(reprojection.size() / 2),
-                     reprojection.end());
-    median_px = reprojection[reprojection.size() / 2];
-  }
+  const double median_px = median(reprojection);
   nlohmann::ordered_json replay;
   replay["mode"] = "tracker on a camera-only dataset";
   replay["camera_only"] = true;
@@ -144,16 +129,11 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
   j["replay"] = replay;
   j["timing"] = {{"wall_s", wall}};
 
-  std::string html =
-      "<!doctype html><html><head><meta charset=\"utf-8\"><title>exoservo replay</title><style>body{font-family:"
-      "sans-serif;margin:2em;max-width:1100px}td,th{padding:2px 8px;text-align:left}</style></head><body>\n";
-  html += "<h1>Replay of " + report::html_escape(request.dataset) + "</h1>\n";
-  html += "<p><b>Camera only</b>: an imported video or image folder; the tracker ran on every image. There is no "
-          "robot, no loop and no truth here: the figures are the tracker's.</p>\n<table>";
-  for (const auto& [key, value] : replay.items()) {
-    html += "<tr><th>" + report::html_escape(key) + "</th><td>" + report::html_escape(value.dump()) + "</td></tr>";
-  }
-  html += "</table>\n";
+  std::string html = replay_html_head(request.dataset,
+                                      "<b>Camera only</b>: an imported video or image folder; the tracker ran on every "
+                                      "image. There is no robot, no loop and no truth here: the figures are the "
+                                      "tracker's.",
+                                      replay);
   html += report::line_plot({{"x", t, x_mm, "#1f77b4", false}, {"y", t, y_mm, "#ff7f0e", false},
                              {"z", t, z_mm, "#2ca02c", false}},
                             {"The bundle's position in the camera frame (valid poses)", "capture time (s)", "mm"});

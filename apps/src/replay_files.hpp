@@ -1,15 +1,26 @@
-// A dataset's copies of the files its session read (meta.yaml `files`), written out for the
-// loaders, which read files, and removed again when the replay ends; the calibration file.
+// What both replays (a session's, a camera-only dataset's) read and share: the dataset's copies of
+// the files its session read (meta.yaml `files`), written out for the loaders, which read files,
+// and removed again when the replay ends; the calibration file; the tracker; the images' check;
+// the report's head.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 #include "exoservo/core/types.hpp"
 #include "exoservo/datasets/meta.hpp"
 
+namespace exoservo::vision {
+class TagTracker;
+}
+
 namespace exoservo::apps {
+
+struct ReplayRequest;
 
 class ExtractedFiles {
  public:
@@ -30,6 +41,20 @@ class ExtractedFiles {
   std::filesystem::path dir_;
   std::vector<std::string> roles_;
 };
+
+/// The tracker the request asks for: each of --intrinsics, --bundle and --tracker (a name or a
+/// file) or else the dataset's copy.
+std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files);
+
+/// Every image cam0/data.csv names exists (decoding them is the replay's); their number. Throws
+/// DatasetError naming the line of the first that is missing.
+std::uint64_t check_images_present(const std::string& dataset);
+
+/// report.html's head, title and a table of the replay section's figures.
+std::string replay_html_head(const std::string& dataset, const std::string& what, const nlohmann::ordered_json& replay);
+
+/// The median (0 for none).
+double median(std::vector<double> values);
 
 /// A calibration file, `T_base_cam: [16 numbers]` (row-major 4×4). Throws ConfigError naming the
 /// field when it is not a rigid transform.

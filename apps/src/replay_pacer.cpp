@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "exoservo/core/error.hpp"
-#include "exoservo/sim/camera_rig.hpp"
+#include "exoservo/core/measurement_mailbox.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
 
 namespace exoservo::apps {
@@ -198,7 +198,7 @@ void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_
     frame.sequence = recorded.measurement.sequence;
     // As the live rig does: the loop's newest prediction, unless the loop stopped publishing.
     const std::optional<core::PosePrior> prior = mailbox_.prior();
-    const bool fresh = prior && replayed.t_capture - prior->t <= sim::CameraRig::kMaxPriorAge;
+    const bool fresh = prior && replayed.t_capture - prior->t <= core::PosePrior::kMaxAge;
     replayed = tracker_->track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
     ++figures_.frames_tracked;
     figures_.tracked_valid += replayed.valid() ? 1 : 0;

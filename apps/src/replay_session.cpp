@@ -33,16 +33,10 @@ using datasets::from_ns;
 using datasets::to_ns;
 
 std::string replay_html(const std::string& dataset, const ReplayFigures& f, const nlohmann::ordered_json& replay) {
-  std::string html =
-      "<!doctype html><html><head><meta charset=\"utf-8\"><title>exoservo replay</title><style>body{font-family:"
-      "sans-serif;margin:2em;max-width:1100px}td,th{padding:2px 8px;text-align:left}</style></head><body>\n";
-  html += "<h1>Replay of " + report::html_escape(dataset) + "</h1>\n";
-  html += "<p><b>Open loop</b>: the recorded motion drove the replay; the figures say what the estimators and the law "
-          "would have done on it, not how the arm would have moved.</p>\n<table>";
-  for (const auto& [key, value] : replay.items()) {
-    html += "<tr><th>" + report::html_escape(key) + "</th><td>" + report::html_escape(value.dump()) + "</td></tr>";
-  }
-  html += "</table>\n";
+  std::string html = replay_html_head(dataset,
+                                      "<b>Open loop</b>: the recorded motion drove the replay; the figures say what the "
+                                      "estimators and the law would have done on it, not how the arm would have moved.",
+                                      replay);
   const char* names[] = {"d_e", "d_w", "tool x", "tool y", "tool z"};
   std::vector<report::Series> gamma;
   for (int i = 0; i < 2; ++i) {
@@ -66,14 +60,6 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
   return html + "</body></html>\n";
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) {
-    return 0.0;
-  }
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 // What can be checked before the replay runs (headers, measurements, images), and the number of
 // ticks to replay: the joints that have their estimates (a recording killed mid-write may hold a
 // few joint rows whose estimates it never wrote).
@@ -95,14 +81,7 @@ std::uint64_t validate_streams(const std::string& dataset, bool images) {
     }
   }
   if (images) {
-    datasets::StreamReader<datasets::CameraRow> r(dataset, datasets::kCamera);
-    datasets::CameraRow row;
-    while (r.next(row)) {
-      if (!fs::exists(dataset + "/" + datasets::kCamera + "/data/" + row.filename)) {
-        throw DatasetError(dataset + "/cam0/data.csv line " + std::to_string(r.line()) + ": " + row.filename +
-                           " is missing");
-      }
-    }
+    check_images_present(dataset);
   }
   const std::uint64_t ticks = std::min(joints, estimates);
   if (ticks == 0) {
@@ -157,13 +136,7 @@ std::string run_replay(const ReplayRequest& request) {
       control::load_controller(controller_path, nominal, task, robot, config.dt);
   const core::Isometry3 T_base_cam =
       load_calibration(request.calibration.empty() ? files.path("calibration") : request.calibration);
-  std::unique_ptr<vision::TagTracker> tracker;
-  if (has_images) {
-    tracker = std::make_unique<vision::TagTracker>(
-        vision::load_camera(request.intrinsics.empty() ? files.path("intrinsics") : request.intrinsics),
-        vision::load_bundle(request.bundle.empty() ? files.path("bundle") : resolve_config_file("bundles", request.bundle)),
-        vision::load_detector_config(request.tracker.empty() ? files.path("tracker") : request.tracker));
-  }
+  const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files) : nullptr;
   const std::uint64_t ticks = validate_streams(request.dataset, has_images);
 
   control::SessionTickConfig tick_config;
@@ -213,11 +186,14 @@ std::string run_replay(const ReplayRequest& request) {
     nlohmann::ordered_json truth;
     truth["what"] = "valid measurements against the true hand pose in the true camera frame; final γ̂ minus the true parameters";
     truth["measurements_replayed"] = t.replayed;
-    truth["position_error_rms_m"] = t.replayed > 0 ? std::sqrt(t.replayed_sq / static_cast<double>(t.replayed)) : 0.0;
-    truth["position_error_max_m"] = t.replayed_max_m;
-    truth["rotation_error_max_deg"] = t.replayed_rotation_max_deg;
+    // null, not 0, where no measurement met a truth row (a figure of nothing is not a zero error).
+    const nlohmann::ordered_json none;
+    truth["position_error_rms_m"] =
+        t.replayed > 0 ? nlohmann::ordered_json(std::sqrt(t.replayed_sq / static_cast<double>(t.replayed))) : none;
+    truth["position_error_max_m"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_max_m) : none;
+    truth["rotation_error_max_deg"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_rotation_max_deg) : none;
     truth["recorded_position_error_rms_m"] =
-        t.recorded > 0 ? std::sqrt(t.recorded_sq / static_cast<double>(t.recorded)) : 0.0;
+        t.recorded > 0 ? nlohmann::ordered_json(std::sqrt(t.recorded_sq / static_cast<double>(t.recorded))) : none;
     std::vector<double> replayed_error, recorded_error;
     for (std::size_t i = 0; i < 5; ++i) {
       replayed_error.push_back(figures.gamma_last[i] - t.gamma_true[i]);
@@ -265,7 +241,7 @@ std::string run_replay(const ReplayRequest& request) {
       100.0 * replay["detection_rate"].get<double>(), figures.compared, figures.max_position_difference_m * 1000.0,
       figures.max_rotation_difference_deg, figures.status_differences, figures.gamma_max_difference_m * 1000.0,
       replay["torque_rms_difference_nm"].get<double>(),
-      figures.truth.any
+      figures.truth.any && figures.truth.replayed > 0 && figures.truth.recorded > 0
           ? fmt::format("  against the truth: measured position RMS {:.3g} mm (recorded {:.3g} mm), final γ̂ − true d_e "
                         "{:+.2f} mm, d_w {:+.2f} mm\n",
                         replay["against_truth"]["position_error_rms_m"].get<double>() * 1000.0,

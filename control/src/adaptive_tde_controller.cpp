@@ -102,6 +102,9 @@ JointReference joint_reference(const TaskJacobian<M>& task, const TaskErrors<M>&
   kinematics::damped_pseudo_inverse<M>(J, damping, pinv);
   const Matrix7M<M>& J_pinv = pinv.J_pinv;
   const MatrixM& A_inv = pinv.A_inv;
+  // Ȧ with λ held: the full derivative adds 2λλ̇·I, which is zero away from singularities (λ = 0)
+  // and left out inside the damped region, where λ follows the manipulability w and J̇⁺ is then
+  // approximate (seed 001 eq. 16 has no damping; the damping is Nakamura & Hanafusa's).
   const MatrixM A_dot = J_dot * J.transpose() + J * J_dot.transpose();
   const Matrix7M<M> J_pinv_dot = J_dot.transpose() * A_inv - J_pinv * A_dot * A_inv;
   // Null space: pull the redundant degrees toward the posture.

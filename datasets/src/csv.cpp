@@ -9,30 +9,6 @@
 
 #include "exoservo/core/error.hpp"
 
-namespace exoservo::datasets {
-
-const char* status_word(core::MeasurementStatus s) noexcept {
-  switch (s) {
-    case core::MeasurementStatus::kValid:
-      return "valid";
-    case core::MeasurementStatus::kNoTags:
-      return "no_tags";
-    case core::MeasurementStatus::kAmbiguous:
-      return "ambiguous";
-    case core::MeasurementStatus::kRotationJump:
-      return "rotation_jump";
-    case core::MeasurementStatus::kHighReprojection:
-      return "high_reprojection";
-    case core::MeasurementStatus::kBadFrame:
-      return "bad_frame";
-    case core::MeasurementStatus::kDropped:
-      return "dropped";
-  }
-  return "unknown";
-}
-
-}  // namespace exoservo::datasets
-
 namespace exoservo::datasets::csv {
 namespace {
 

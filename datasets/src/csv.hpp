@@ -19,8 +19,6 @@ void append(std::string& out, const EventRow& r);
 void append(std::string& out, const TruthRow& r);
 void append(std::string& out, const EstimateRow& r);
 
-/// The format's word for a tracker status (snake_case, no spaces), and back.
-
 class Reader {
  public:
   /// Opens `path` (shown in messages as `name`) and checks its header. Throws DatasetError when

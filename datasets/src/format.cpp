@@ -69,4 +69,24 @@ std::string estimates_header() { return "#timestamp [ns],gamma_d_e_m,gamma_d_w_m
 
 std::string camera_header() { return "#timestamp [ns],filename,sequence"; }
 
+const char* status_word(core::MeasurementStatus s) noexcept {
+  switch (s) {
+    case core::MeasurementStatus::kValid:
+      return "valid";
+    case core::MeasurementStatus::kNoTags:
+      return "no_tags";
+    case core::MeasurementStatus::kAmbiguous:
+      return "ambiguous";
+    case core::MeasurementStatus::kRotationJump:
+      return "rotation_jump";
+    case core::MeasurementStatus::kHighReprojection:
+      return "high_reprojection";
+    case core::MeasurementStatus::kBadFrame:
+      return "bad_frame";
+    case core::MeasurementStatus::kDropped:
+      return "dropped";
+  }
+  return "unknown";
+}
+
 }  // namespace exoservo::datasets

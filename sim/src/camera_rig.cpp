@@ -61,7 +61,7 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
     // The loop's newest prediction, unless the loop has stopped publishing: a stale prior would
     // steer the tracker's region of interest to where the hand was.
     const std::optional<core::PosePrior> prior = mailbox.prior();
-    const bool fresh = prior && t - prior->t <= kMaxPriorAge;
+    const bool fresh = prior && t - prior->t <= core::PosePrior::kMaxAge;
     m = tracker_->track(*frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
   } else {
     m.t_capture = t;

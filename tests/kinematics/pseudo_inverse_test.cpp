@@ -28,6 +28,7 @@ TEST(PseudoInverse, AwayFromSingularitiesEqualsTheMoorePenroseInverse) {
   RandomState rnd(21);
   const DampingPolicy policy{1e-6, 0.02};
   int checked = 0;
+  int checked3 = 0;
   for (int trial = 0; trial < 100; ++trial) {
     const Matrix67 J = jacobian_at(model, rnd.configuration(model));
     PseudoInverse<6> out;
@@ -44,12 +45,14 @@ TEST(PseudoInverse, AwayFromSingularitiesEqualsTheMoorePenroseInverse) {
     PseudoInverse<3> out3;
     damped_pseudo_inverse<3>(Jv, policy, out3);
     if (out3.damping == 0.0) {
+      ++checked3;
       const Eigen::MatrixXd reference3 = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Jv).pseudoInverse();
       EXPECT_LT((out3.J_pinv - reference3).norm(), 1e-8 * (1.0 + reference3.norm()));
       EXPECT_LT((out3.A_inv * (Jv * Jv.transpose()) - core::Matrix3::Identity()).norm(), 1e-8);
     }
   }
-  EXPECT_GT(checked, 50);  // the comparison above must actually have run
+  EXPECT_GT(checked, 50);  // the comparisons above must actually have run
+  EXPECT_GT(checked3, 50);
 }
 
 TEST(PseudoInverse, ManipulabilityIsTheSquareRootOfDetJJt) {

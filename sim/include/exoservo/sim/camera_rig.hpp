@@ -39,9 +39,6 @@ core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& targ
 
 class CameraRig {
  public:
-  /// A prior older than this (loop time of the prediction to the capture) is not used, s.
-  static constexpr double kMaxPriorAge = 0.1;
-
   CameraRig(CameraRigConfig config, std::uint64_t seed);
 
   /// Call every tick with the true tool (end-effector) pose in the base frame; exposes a frame
