@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -78,8 +79,10 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_EQ(lines(slurp(base + "/measured.tum")), recorded_positions(kSample).size() + 2);
   EXPECT_EQ(lines(slurp(base + "/true.tum")), lines(slurp(kSample + "/truth/data.csv")) - 1 + 2);
 
-  // Replayed with its own files it reproduces itself to the bit. If this fails after a change to
-  // the loop made on purpose, record the sample again (datasets/samples/README.md).
+  // Replayed with its own files it reproduces itself to the bit. The sample was recorded by an
+  // earlier build, so this also detects any change to the loop's arithmetic (that replay is exact
+  // as such is tested on a fresh recording: Cli.ReplayReproducesARecordingExactly...). After a
+  // change made on purpose, record the sample again (datasets/samples/README.md).
   const CliRun replay = run("replay " + kSample + " --quiet --out " + base + "/replay");
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   const nlohmann::json r = nlohmann::json::parse(slurp(base + "/replay/metrics.json"))["replay"];
@@ -168,6 +171,8 @@ TEST(Cli, ImportMakesACameraOnlyDatasetThatReplaysVisionOnly) {
   EXPECT_TRUE(r["camera_only"].get<bool>());
   const std::size_t images = lines(slurp(kSample + "/cam0/data.csv")) - 1;
   EXPECT_EQ(r["frames_tracked"].get<std::size_t>(), images);
+  // The sample's camera is noise-free on a plain background (to keep it small): detection is easy
+  // here; what this checks is that the camera-only replay tracks at all without the loop's priors.
   EXPECT_GT(r["detection_rate"].get<double>(), 0.9);
   EXPECT_NE(slurp(base + "/replay/report.html").find("Camera only"), std::string::npos);
   // Against the loop's measurements of the same images. Where the region searched and the
@@ -250,12 +255,16 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
   std::ofstream(base + "/backwards.csv") << "#timestamp [ns]\n0\n100\n50\n150\n";
   std::ofstream(base + "/short.csv") << "0\n33000000\n";
   std::ofstream(base + "/words.csv") << "0\nsoon\n";
+  std::ofstream(base + "/named.csv") << "#timestamp [ns],filename\n0,frame0.png\n1000,frame1.png\n2000,frame3.png\n3000,frame2.png\n";
   for (const Case& c : {Case{"", "no capture times: give --fps HZ or --timestamps CSV"},
                         Case{" --fps 30 --timestamps " + base + "/short.csv", "give one of them, not both"},
                         Case{" --timestamps " + base + "/backwards.csv", "backwards.csv line 4, column 1: time does not increase"},
                         Case{" --timestamps " + base + "/words.csv", "words.csv line 2, column 1: 'soon' is not a timestamp"},
                         Case{" --timestamps " + base + "/short.csv", "short.csv has only 2 timestamps"},
                         Case{" --fps -3", "a frame rate is positive"},
+                        Case{" --fps nan", "a frame rate is positive and finite"},
+                        Case{" --timestamps " + base + "/named.csv",
+                             "named.csv line 4, column 2: 'frame3.png', but the folder's image 3 (in name order) is frame2.png"},
                         Case{" --fps 30 --bundle nonexistent", "nonexistent"}}) {
     const CliRun r = run(import + c.extra);
     EXPECT_EQ(r.exit_code, 2) << c.extra;
@@ -283,6 +292,69 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
   EXPECT_EQ(controller.exit_code, 2);
   EXPECT_NE(controller.err.find("camera-only"), std::string::npos) << controller.err;
   EXPECT_FALSE(fs::exists(base + "/r"));
+  fs::remove_all(base);
+}
+
+// Each bad input to `replay`: one message naming file and line (or key), exit 2, and nothing in --out.
+TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
+  const std::string base = fresh_dir("cli_replay_spoilt");
+  fs::create_directories(base);
+  struct Case {
+    std::string name;
+    std::function<void(const std::string&)> spoil;
+    std::string message;
+  };
+  const auto first_image = [](const std::string& d) {
+    std::istringstream rows(slurp(d + "/cam0/data.csv"));
+    std::string line;
+    std::getline(rows, line);
+    std::getline(rows, line);
+    return d + "/cam0/data/" + line.substr(line.find(',') + 1, line.rfind(',') - line.find(',') - 1);
+  };
+  const auto replace_in = [](const std::string& file, const std::string& from, const std::string& to) {
+    std::string text = slurp(file);
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(file, std::ios::trunc) << text;
+  };
+  const std::vector<Case> cases = {
+      {"corrupt-image", [&](const std::string& d) { std::ofstream(first_image(d), std::ios::trunc) << "not a png"; },
+       ".png"},
+      {"missing-image", [&](const std::string& d) { fs::remove(first_image(d)); }, "cam0/data.csv line 2"},
+      {"unknown-key", [&](const std::string& d) { replace_in(d + "/meta.yaml", "seed:", "colour: red\nseed:"); },
+       "colour"},
+      {"version",
+       [&](const std::string& d) { replace_in(d + "/meta.yaml", "exoservo.dataset/1", "exoservo.dataset/2"); },
+       "exoservo.dataset/1 only"},
+      {"backwards",
+       [&](const std::string& d) {
+         // The 20th measurement (line 21) arrives at 1 ns, before the 19th.
+         std::string text = slurp(d + "/measurements/data.csv");
+         std::size_t at = 0;
+         for (int line = 1; line <= 20; ++line) {
+           at = text.find('\n', at) + 1;
+         }
+         text.replace(at, text.find(',', at) - at, "1");
+         std::ofstream(d + "/measurements/data.csv", std::ios::trunc) << text;
+       },
+       "measurements/data.csv line 21, column 1 (#timestamp [ns]): time goes backwards"},
+      {"truncated-estimates",
+       [&](const std::string& d) {
+         const std::string text = slurp(d + "/estimates/data.csv");
+         std::ofstream(d + "/estimates/data.csv", std::ios::trunc) << text.substr(0, text.size() / 2) << "\n1,2\n";
+       },
+       "estimates/data.csv line"},
+  };
+  for (const Case& c : cases) {
+    const std::string data = base + "/" + c.name;
+    fs::copy(kSample, data, fs::copy_options::recursive);
+    c.spoil(data);
+    const CliRun r = run("replay " + data + " --quiet --out " + base + "/out-" + c.name);
+    EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(base + "/out-" + c.name)) << c.name;
+  }
   fs::remove_all(base);
 }
 
