@@ -1,6 +1,8 @@
 #include "replay_pacer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/measurement_mailbox.hpp"
@@ -173,13 +175,21 @@ void ReplayPacer::capture(std::int64_t now_ns) {
   while (!measurements_done_ && (ahead_.empty() || ahead_.back().t_arrival_ns <= now_ns + 1000000000LL)) {
     if (measurements_.next(m)) {
       ahead_.push_back(m);
+      next_capture_ns_ = std::min(next_capture_ns_, to_ns(m.measurement.t_capture));
     } else {
       measurements_done_ = true;
     }
   }
+  // The second read ahead holds some 30 measurements: scanned only when one is due (at 30 Hz,
+  // not on each of the 2000 ticks a second).
+  if (now_ns < next_capture_ns_) {
+    return;
+  }
+  next_capture_ns_ = std::numeric_limits<std::int64_t>::max();
   for (auto it = ahead_.begin(); it != ahead_.end();) {
     const std::int64_t capture_ns = to_ns(it->measurement.t_capture);
     if (capture_ns > now_ns) {
+      next_capture_ns_ = std::min(next_capture_ns_, capture_ns);
       ++it;
       continue;
     }

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -152,6 +153,7 @@ class ReplayPacer final : public control::TickPacer {
   std::optional<datasets::StreamReader<datasets::TruthRow>> truth_;  ///< scoring only
   datasets::TruthRow truth_row_;
   std::deque<datasets::MeasurementRow> ahead_;
+  std::int64_t next_capture_ns_ = std::numeric_limits<std::int64_t>::max();  ///< the earliest in ahead_
   std::deque<std::pair<std::int64_t, core::PoseMeasurement>> scheduled_;
 };
 
