@@ -90,6 +90,101 @@ std::uint64_t validate_streams(const std::string& dataset, bool images) {
   return ticks;
 }
 
+// The `replay` section of metrics.json (report/README.md).
+nlohmann::ordered_json replay_section(const ReplayFigures& figures, const control::LoopStats& stats, double dt,
+                                      bool tracked, bool complete) {
+  const double duration = static_cast<double>(figures.ticks) * dt;
+  nlohmann::ordered_json replay;
+  replay["mode"] = tracked ? "tracker on the recorded images" : "estimators on the recorded measurements";
+  replay["open_loop"] = true;
+  replay["recording_complete"] = complete;
+  replay["ticks"] = figures.ticks;
+  replay["measurements"] = figures.measurements;
+  replay["frames_tracked"] = figures.frames_tracked;
+  // Of the frames tracked again (a blocked view's recorded "no tags" is replayed, not counted).
+  replay["detection_rate"] =
+      tracked ? (figures.frames_tracked > 0 ? static_cast<double>(figures.tracked_valid) / figures.frames_tracked : 0.0)
+              : (figures.measurements > 0 ? static_cast<double>(figures.valid) / figures.measurements : 0.0);
+  replay["measurements_compared"] = figures.compared;
+  replay["status_differences"] = figures.status_differences;
+  replay["max_position_difference_m"] = figures.max_position_difference_m;
+  replay["max_rotation_difference_deg"] = figures.max_rotation_difference_deg;
+  replay["gamma_hat_max_difference_m"] = figures.gamma_max_difference_m;
+  replay["torque_rms_difference_nm"] =
+      figures.ticks > 0 ? std::sqrt(figures.torque_sq / static_cast<double>(figures.ticks)) : 0.0;
+  replay["real_time_factor"] = stats.wall_seconds > 0 ? duration / stats.wall_seconds : 0.0;
+  // The tick body's own wall time bounds the factor at dt / tick: the rest is the pacer's.
+  replay["tick_us_median"] = median(stats.tick_us);
+  return replay;
+}
+
+// `replay.against_truth`: null, not 0, where no measurement met a truth row (a figure of nothing
+// is not a zero error).
+nlohmann::ordered_json against_truth(const ReplayFigures& figures) {
+  const ReplayFigures::AgainstTruth& t = figures.truth;
+  const nlohmann::ordered_json none;
+  const auto rms = [&](double sq, std::uint64_t n) {
+    return n > 0 ? nlohmann::ordered_json(std::sqrt(sq / static_cast<double>(n))) : none;
+  };
+  nlohmann::ordered_json truth;
+  truth["what"] = "valid measurements against the true hand pose in the true camera frame; final γ̂ minus the true parameters";
+  truth["measurements_replayed"] = t.replayed;
+  truth["position_error_rms_m"] = rms(t.replayed_sq, t.replayed);
+  truth["position_error_max_m"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_max_m) : none;
+  truth["rotation_error_max_deg"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_rotation_max_deg) : none;
+  truth["recorded_position_error_rms_m"] = rms(t.recorded_sq, t.recorded);
+  std::vector<double> replayed_error, recorded_error;
+  for (std::size_t i = 0; i < 5; ++i) {
+    replayed_error.push_back(figures.gamma_last[i] - t.gamma_true[i]);
+    recorded_error.push_back(figures.gamma_last[i + 5] - t.gamma_true[i]);
+  }
+  truth["gamma_hat_final_error_m"] = replayed_error;
+  truth["recorded_gamma_hat_final_error_m"] = recorded_error;
+  return truth;
+}
+
+// log.csv: γ̂ replayed and recorded, and the sent torque's difference, at the session's log rate.
+std::string replay_log(const ReplayFigures& figures) {
+  std::string csv =
+      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
+      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
+  for (std::size_t k = 0; k < figures.t.size(); ++k) {
+    csv += fmt::format("{:.6f}", figures.t[k]);
+    for (double g : figures.gamma[k]) {
+      csv += fmt::format(",{:.17g}", g);
+    }
+    csv += fmt::format(",{:.9g}\n", figures.torque_diff[k]);
+  }
+  return csv;
+}
+
+// What is printed at the end.
+std::string replay_summary(const ReplayRequest& request, const nlohmann::ordered_json& replay,
+                           const ReplayFigures& figures, bool complete, double duration, double wall_s) {
+  std::string truth;
+  if (replay.contains("against_truth") && !replay["against_truth"]["position_error_rms_m"].is_null() &&
+      !replay["against_truth"]["recorded_position_error_rms_m"].is_null()) {
+    const nlohmann::ordered_json& t = replay["against_truth"];
+    truth = fmt::format("  against the truth: measured position RMS {:.3g} mm (recorded {:.3g} mm), final γ̂ − true d_e "
+                        "{:+.2f} mm, d_w {:+.2f} mm\n",
+                        t["position_error_rms_m"].get<double>() * 1000.0,
+                        t["recorded_position_error_rms_m"].get<double>() * 1000.0,
+                        t["gamma_hat_final_error_m"][0].get<double>() * 1000.0,
+                        t["gamma_hat_final_error_m"][1].get<double>() * 1000.0);
+  }
+  return fmt::format(
+      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
+      "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
+      "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
+      "{:.4g} N·m\n{}  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
+      request.dataset, replay["mode"].get<std::string>(), request.out_dir,
+      complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
+      figures.measurements, figures.frames_tracked, 100.0 * replay["detection_rate"].get<double>(), figures.compared,
+      figures.max_position_difference_m * 1000.0, figures.max_rotation_difference_deg, figures.status_differences,
+      figures.gamma_max_difference_m * 1000.0, replay["torque_rms_difference_nm"].get<double>(), truth, duration,
+      wall_s, replay["real_time_factor"].get<double>());
+}
+
 }  // namespace
 
 std::string run_replay(const ReplayRequest& request) {
@@ -160,48 +255,9 @@ std::string run_replay(const ReplayRequest& request) {
   bar.finish();
 
   const double duration = static_cast<double>(figures.ticks) * config.dt;
-  nlohmann::ordered_json replay;
-  replay["mode"] = has_images ? "tracker on the recorded images" : "estimators on the recorded measurements";
-  replay["open_loop"] = true;
-  replay["recording_complete"] = meta.complete;
-  replay["ticks"] = figures.ticks;
-  replay["measurements"] = figures.measurements;
-  replay["frames_tracked"] = figures.frames_tracked;
-  // Of the frames tracked again (a blocked view's recorded "no tags" is replayed, not counted).
-  replay["detection_rate"] =
-      has_images ? (figures.frames_tracked > 0 ? static_cast<double>(figures.tracked_valid) / figures.frames_tracked : 0.0)
-                 : (figures.measurements > 0 ? static_cast<double>(figures.valid) / figures.measurements : 0.0);
-  replay["measurements_compared"] = figures.compared;
-  replay["status_differences"] = figures.status_differences;
-  replay["max_position_difference_m"] = figures.max_position_difference_m;
-  replay["max_rotation_difference_deg"] = figures.max_rotation_difference_deg;
-  replay["gamma_hat_max_difference_m"] = figures.gamma_max_difference_m;
-  replay["torque_rms_difference_nm"] =
-      figures.ticks > 0 ? std::sqrt(figures.torque_sq / static_cast<double>(figures.ticks)) : 0.0;
-  replay["real_time_factor"] = stats.wall_seconds > 0 ? duration / stats.wall_seconds : 0.0;
-  // The tick body's own wall time bounds the factor at dt / tick: the rest is the pacer's.
-  replay["tick_us_median"] = median(stats.tick_us);
+  nlohmann::ordered_json replay = replay_section(figures, stats, config.dt, has_images, meta.complete);
   if (figures.truth.any) {
-    const ReplayFigures::AgainstTruth& t = figures.truth;
-    nlohmann::ordered_json truth;
-    truth["what"] = "valid measurements against the true hand pose in the true camera frame; final γ̂ minus the true parameters";
-    truth["measurements_replayed"] = t.replayed;
-    // null, not 0, where no measurement met a truth row (a figure of nothing is not a zero error).
-    const nlohmann::ordered_json none;
-    truth["position_error_rms_m"] =
-        t.replayed > 0 ? nlohmann::ordered_json(std::sqrt(t.replayed_sq / static_cast<double>(t.replayed))) : none;
-    truth["position_error_max_m"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_max_m) : none;
-    truth["rotation_error_max_deg"] = t.replayed > 0 ? nlohmann::ordered_json(t.replayed_rotation_max_deg) : none;
-    truth["recorded_position_error_rms_m"] =
-        t.recorded > 0 ? nlohmann::ordered_json(std::sqrt(t.recorded_sq / static_cast<double>(t.recorded))) : none;
-    std::vector<double> replayed_error, recorded_error;
-    for (std::size_t i = 0; i < 5; ++i) {
-      replayed_error.push_back(figures.gamma_last[i] - t.gamma_true[i]);
-      recorded_error.push_back(figures.gamma_last[i + 5] - t.gamma_true[i]);
-    }
-    truth["gamma_hat_final_error_m"] = replayed_error;
-    truth["recorded_gamma_hat_final_error_m"] = recorded_error;
-    replay["against_truth"] = truth;
+    replay["against_truth"] = against_truth(figures);
   }
   nlohmann::ordered_json j;
   j["schema"] = "exoservo.metrics/1";
@@ -215,42 +271,11 @@ std::string run_replay(const ReplayRequest& request) {
   }
   j["timing"] = {{"wall_s", stats.wall_seconds}};
 
-  std::string csv =
-      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
-      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
   report::prepare_output_dir(request.out_dir);  // only now: a replay that failed left nothing there
-  for (std::size_t k = 0; k < figures.t.size(); ++k) {
-    csv += fmt::format("{:.6f}", figures.t[k]);
-    for (double g : figures.gamma[k]) {
-      csv += fmt::format(",{:.17g}", g);
-    }
-    csv += fmt::format(",{:.9g}\n", figures.torque_diff[k]);
-  }
-  report::write_file_atomically(request.out_dir + "/log.csv", csv);
+  report::write_file_atomically(request.out_dir + "/log.csv", replay_log(figures));
   report::write_file_atomically(request.out_dir + "/report.html", replay_html(request.dataset, figures, replay));
   report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
-
-  return fmt::format(
-      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
-      "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
-      "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
-      "{:.4g} N·m\n{}  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
-      request.dataset, replay["mode"].get<std::string>(), request.out_dir,
-      meta.complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
-      figures.measurements, figures.frames_tracked,
-      100.0 * replay["detection_rate"].get<double>(), figures.compared, figures.max_position_difference_m * 1000.0,
-      figures.max_rotation_difference_deg, figures.status_differences, figures.gamma_max_difference_m * 1000.0,
-      replay["torque_rms_difference_nm"].get<double>(),
-      figures.truth.any && figures.truth.replayed > 0 && figures.truth.recorded > 0
-          ? fmt::format("  against the truth: measured position RMS {:.3g} mm (recorded {:.3g} mm), final γ̂ − true d_e "
-                        "{:+.2f} mm, d_w {:+.2f} mm\n",
-                        replay["against_truth"]["position_error_rms_m"].get<double>() * 1000.0,
-                        replay["against_truth"]["recorded_position_error_rms_m"].get<double>() * 1000.0,
-                        replay["against_truth"]["gamma_hat_final_error_m"][0].get<double>() * 1000.0,
-                        replay["against_truth"]["gamma_hat_final_error_m"][1].get<double>() * 1000.0)
-          : std::string(),
-      duration, stats.wall_seconds,
-      replay["real_time_factor"].get<double>());
+  return replay_summary(request, replay, figures, meta.complete, duration, stats.wall_seconds);
 }
 
 }  // namespace exoservo::apps
