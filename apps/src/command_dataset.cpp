@@ -70,7 +70,7 @@ Command add_dataset_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   CLI::App* imp = sub->add_subcommand("import", "A camera-only dataset from a folder of images or a video file");
   imp->add_option("INPUT", import->input, "A folder of images (name order) or a video file")->required();
-  imp->add_option("--intrinsics", import->intrinsics, "The camera's intrinsics (OpenCV YAML/XML or ROS camera_info)")
+  imp->add_option("--intrinsics", import->intrinsics, "The camera's intrinsics, name (config/cameras/) or file (OpenCV YAML/XML or ROS camera_info)")
       ->required();
   imp->add_option("--out", import->out_dir, "The new dataset folder, new or empty")->required();
   imp->add_option("--fps", import->fps, "Frame rate: frame i captured at i / fps");

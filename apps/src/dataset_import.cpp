@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 struct Stamp {
   std::int64_t t_ns = 0;
-  std::string file;  ///< the second column, if any: the image it is for
+  std::string file;  ///< the second column, if any: the image it is for (in a folder)
   std::size_t line = 0;
 };
 
@@ -69,6 +70,37 @@ std::vector<Stamp> read_timestamps(const std::string& path) {
   }
   return out;
 }
+
+// A folder's images as a CSV that names them lists them (the EuRoC convention: data.csv is the
+// index): in its order, at its times; images it does not name are not read (a killed recording's
+// half-written `.tmp.png`, say).
+class IndexedImages final : public vision::FrameSource {
+ public:
+  IndexedImages(std::string folder, const std::vector<Stamp>& stamps, std::string csv)
+      : folder_(std::move(folder)), stamps_(stamps), csv_(std::move(csv)) {}
+  std::optional<vision::Frame> next() override {
+    if (index_ >= stamps_.size()) {
+      return std::nullopt;
+    }
+    const Stamp& s = stamps_[index_];
+    const fs::path file = fs::path(folder_) / s.file;
+    if (!fs::exists(file)) {
+      throw InputError(fmt::format("{} line {}, column 2: '{}' is not in {}", csv_, s.line, s.file, folder_));
+    }
+    vision::Frame f;
+    f.image = vision::load_image(file.string());
+    f.t_capture = datasets::from_ns(s.t_ns);
+    f.sequence = index_++;
+    return f;
+  }
+  std::string describe() const override { return folder_ + " (as " + csv_ + " lists it)"; }
+
+ private:
+  std::string folder_;
+  std::vector<Stamp> stamps_;
+  std::string csv_;
+  std::size_t index_ = 0;
+};
 
 // Removes what an import wrote but could not finish: bad input leaves nothing behind (a folder
 // that existed, empty, stays, empty).
@@ -116,20 +148,24 @@ std::string run_import(const ImportRequest& request) {
                      "(or put a timestamps.csv of file,t_s beside the images)");
   }
   report::check_new_or_empty(request.out_dir, "--out");
-  const vision::CameraModel camera = vision::load_camera(request.intrinsics);
+  const std::string intrinsics_path = resolve_config_file("cameras", request.intrinsics);
+  const vision::CameraModel camera = vision::load_camera(intrinsics_path);
   const std::string bundle_path = resolve_config_file("bundles", request.bundle);
   const std::string tracker_path = resolve_config_file("vision", request.tracker);
   (void)vision::load_bundle(bundle_path);  // validated now: a replay would refuse it later
   (void)vision::load_detector_config(tracker_path);
   const std::vector<Stamp> stamps = request.timestamps.empty() ? std::vector<Stamp>{} : read_timestamps(request.timestamps);
+  const bool indexed = folder && !stamps.empty() &&
+                       std::all_of(stamps.begin(), stamps.end(), [](const Stamp& s) { return !s.file.empty(); });
   std::unique_ptr<vision::FrameSource> source =
-      vision::open_frame_source(request.input, request.fps > 0.0 ? request.fps : camera.rate_hz);
+      indexed ? std::make_unique<IndexedImages>(request.input, stamps, request.timestamps)
+              : vision::open_frame_source(request.input, request.fps > 0.0 ? request.fps : camera.rate_hz);
 
   datasets::DatasetMeta meta;
   meta.exoservo_version = core::version();
   meta.created_utc = datasets::utc_now();
   meta.producer = "import";
-  meta.files = {{"intrinsics", datasets::file_copy(request.intrinsics)},
+  meta.files = {{"intrinsics", datasets::file_copy(intrinsics_path)},
                 {"bundle", datasets::file_copy(bundle_path)},
                 {"tracker", datasets::file_copy(tracker_path)}};
   datasets::WriterConfig config;
@@ -157,13 +193,7 @@ std::string run_import(const ImportRequest& request) {
         throw InputError(fmt::format("{}: {} has only {} timestamps, and there are more frames", which,
                                      request.timestamps, stamps.size()));
       }
-      const Stamp& stamp = stamps[frames];
-      // A CSV that names its images must name this one: a folder's images are matched by name.
-      if (!stamp.file.empty() && !frame->file.empty() && stamp.file != frame->file) {
-        throw InputError(fmt::format("{} line {}, column 2: '{}', but the folder's image {} (in name order) is {}",
-                                     request.timestamps, stamp.line, stamp.file, frames + 1, frame->file));
-      }
-      t_ns = stamp.t_ns;
+      t_ns = stamps[frames].t_ns;
     } else if (request.fps > 0.0) {
       t_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(frames) * 1e9 / request.fps));
     } else {

@@ -255,7 +255,7 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
   std::ofstream(base + "/backwards.csv") << "#timestamp [ns]\n0\n100\n50\n150\n";
   std::ofstream(base + "/short.csv") << "0\n33000000\n";
   std::ofstream(base + "/words.csv") << "0\nsoon\n";
-  std::ofstream(base + "/named.csv") << "#timestamp [ns],filename\n0,frame0.png\n1000,frame1.png\n2000,frame3.png\n3000,frame2.png\n";
+  std::ofstream(base + "/named.csv") << "#timestamp [ns],filename\n0,frame0.png\n1000,frame9.png\n";
   for (const Case& c : {Case{"", "no capture times: give --fps HZ or --timestamps CSV"},
                         Case{" --fps 30 --timestamps " + base + "/short.csv", "give one of them, not both"},
                         Case{" --timestamps " + base + "/backwards.csv", "backwards.csv line 4, column 1: time does not increase"},
@@ -263,8 +263,7 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
                         Case{" --timestamps " + base + "/short.csv", "short.csv has only 2 timestamps"},
                         Case{" --fps -3", "a frame rate is positive"},
                         Case{" --fps nan", "a frame rate is positive and finite"},
-                        Case{" --timestamps " + base + "/named.csv",
-                             "named.csv line 4, column 2: 'frame3.png', but the folder's image 3 (in name order) is frame2.png"},
+                        Case{" --timestamps " + base + "/named.csv", "named.csv line 3, column 2: 'frame9.png' is not in"},
                         Case{" --fps 30 --bundle nonexistent", "nonexistent"}}) {
     const CliRun r = run(import + c.extra);
     EXPECT_EQ(r.exit_code, 2) << c.extra;

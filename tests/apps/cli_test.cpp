@@ -385,6 +385,12 @@ TEST(Cli, ARecordingKilledMidSessionStillChecks) {
   EXPECT_EQ(run("dataset export " + base + "/data --tum " + base + "/measured.tum").exit_code, 0);
   EXPECT_EQ(run("dataset export " + base + "/data --tum " + base + "/true.tum --truth").exit_code, 0);
   EXPECT_GT(slurp(base + "/true.tum").size(), 1000u);
+  // Its images import as a camera-only dataset, as cam0/data.csv lists them (a half-written
+  // <ts>.tmp.png beside them is not read).
+  const CliRun imported = run("dataset import " + base + "/data/cam0/data --timestamps " + base +
+                              "/data/cam0/data.csv --intrinsics kinect-v1 --quiet --out " + base + "/imported");
+  EXPECT_EQ(imported.exit_code, 0) << imported.err;
+  EXPECT_EQ(run("dataset check " + base + "/imported").exit_code, 0);
   // And it replays, up to its last whole tick.
   const CliRun replay = run("replay " + base + "/data --quiet --out " + base + "/replay");
   EXPECT_EQ(replay.exit_code, 0) << replay.err;

@@ -99,7 +99,6 @@ class FolderSource final : public FrameSource {
     Frame f;
     f.image = load_image(file.string());
     f.sequence = index_;
-    f.file = file.filename().string();
     const auto stamp = timestamps_.find(file.filename().string());
     if (!timestamps_.empty() && stamp == timestamps_.end()) {
       throw InputError((fs::path(dir_) / "timestamps.csv").string() + ": no timestamp for " + file.filename().string());

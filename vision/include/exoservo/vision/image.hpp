@@ -33,7 +33,6 @@ struct Frame {
   DepthImage depth;            ///< empty unless the source has depth
   double t_capture = 0.0;      ///< s on the source's clock
   std::uint64_t sequence = 0;  ///< 0, 1, 2, ... in the order produced
-  std::string file;            ///< the image file's name, for a folder of images; else empty
 };
 
 /// Reads an image file (anything OpenCV decodes). Throws InputError naming the file when it is
