@@ -126,6 +126,11 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
     EXPECT_LT(rms, 2.0 * 0.005 * 0.74);
   }
   EXPECT_EQ(truth["gamma_hat_final_error_m"], truth["recorded_gamma_hat_final_error_m"]);
+  // The tracker's settings by name (config/vision/default.yaml, which the sample was recorded
+  // with) are its copy's: the same replay.
+  const CliRun named = run("replay " + kSample + " --tracker default --quiet --out " + base + "/named");
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(base + "/named/metrics.json"))["replay"]["gamma_hat_max_difference_m"], 0.0);
   // The estimators alone, on the recorded measurements: no tracker, and the same γ̂ and torques.
   const CliRun estimators = run("replay " + kSample + " --recorded-measurements --quiet --out " + base + "/estimators");
   ASSERT_EQ(estimators.exit_code, 0) << estimators.err;
@@ -291,6 +296,29 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
   EXPECT_EQ(controller.exit_code, 2);
   EXPECT_NE(controller.err.find("camera-only"), std::string::npos) << controller.err;
   EXPECT_FALSE(fs::exists(base + "/r"));
+  fs::remove_all(base);
+}
+
+// A truth/ with no row at any capture time (one row, after the session): the figures it cannot
+// give are null, not a zero error.
+TEST(Cli, ReplayScoresNothingAgainstATruthThatMissesEveryCapture) {
+  const std::string base = fresh_dir("cli_replay_truthless");
+  fs::create_directories(base);
+  const std::string data = base + "/data";
+  fs::copy(kSample, data, fs::copy_options::recursive);
+  std::istringstream truth(slurp(data + "/truth/data.csv"));
+  std::string header, first;
+  std::getline(truth, header);
+  std::getline(truth, first);
+  std::ofstream(data + "/truth/data.csv", std::ios::trunc)
+      << header << "\n" << "60000000000" << first.substr(first.find(',')) << "\n";
+  const CliRun r = run("replay " + data + " --recorded-measurements --quiet --out " + base + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json t = nlohmann::json::parse(slurp(base + "/out/metrics.json"))["replay"]["against_truth"];
+  EXPECT_EQ(t["measurements_replayed"], 0);
+  EXPECT_TRUE(t["position_error_rms_m"].is_null());
+  EXPECT_TRUE(t["recorded_position_error_rms_m"].is_null());
+  EXPECT_EQ(r.out.find("against the truth"), std::string::npos) << r.out;
   fs::remove_all(base);
 }
 

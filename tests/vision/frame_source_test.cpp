@@ -41,6 +41,23 @@ TEST(FrameSource, AFolderGivesImagesInNameOrderAtAFixedRate) {
   EXPECT_FALSE(source->next());
 }
 
+TEST(FrameSource, AFolderIsReadInNaturalNameOrder) {
+  // As a person reads them (and a dataset's <ns>.png in time order): runs of digits by value.
+  const std::string dir = fresh_dir("natural");
+  const std::vector<std::string> expected = {"0.png",      "33500000.png", "100000000.png", "1000000000.png",
+                                             "frame2.png", "frame10.png",  "frame010b.png", "frame11.png"};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    save_image(dir + "/" + expected[i], gray_image(4, 4, static_cast<std::uint8_t>(i)));
+  }
+  auto source = open_frame_source(dir, 10.0);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto frame = source->next();
+    ASSERT_TRUE(frame);
+    EXPECT_EQ(frame->image.data[0], i) << "expected " << expected[i] << " in place " << i;
+  }
+  EXPECT_FALSE(source->next());
+}
+
 TEST(FrameSource, AFolderTakesTimestampsFromItsCsv) {
   const std::string dir = fresh_dir("stamped");
   save_image(dir + "/0001.png", gray_image(8, 8, 1));
