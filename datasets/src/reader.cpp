@@ -117,6 +117,14 @@ struct StreamReader<Row>::Impl {
   csv::Reader reader;
   std::int64_t last_ns = 0;
   bool first = true;
+  // The row's time: never before the last one's.
+  void advance(std::int64_t t) {
+    if (!first && t < last_ns) {
+      reader.fail(0, "time goes backwards (" + std::to_string(t) + " ns after " + std::to_string(last_ns) + " ns)");
+    }
+    first = false;
+    last_ns = t;
+  }
   Impl(const std::string& dir, const char* stream)
       : reader(dir + "/" + stream + "/data.csv", fs::path(dir).filename().string() + "/" + stream + "/data.csv",
                header_of(stream)) {}
@@ -137,12 +145,7 @@ bool StreamReader<Row>::next(Row& row) {
     return false;
   }
   row = parse<Row>(d.reader);
-  const std::int64_t t = time_of(row);
-  if (!d.first && t < d.last_ns) {
-    d.reader.fail(0, "time goes backwards (" + std::to_string(t) + " ns after " + std::to_string(d.last_ns) + " ns)");
-  }
-  d.first = false;
-  d.last_ns = t;
+  d.advance(time_of(row));
   return true;
 }
 
@@ -154,11 +157,7 @@ bool StreamReader<Row>::next_at_or_after(std::int64_t t_ns, Row& row) {
       return false;
     }
     const std::int64_t t = d.reader.integer(0);
-    if (!d.first && t < d.last_ns) {
-      d.reader.fail(0, "time goes backwards (" + std::to_string(t) + " ns after " + std::to_string(d.last_ns) + " ns)");
-    }
-    d.first = false;
-    d.last_ns = t;
+    d.advance(t);
     if (t >= t_ns) {
       d.reader.split();
       row = parse<Row>(d.reader);

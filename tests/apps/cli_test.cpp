@@ -490,6 +490,10 @@ TEST(Cli, ReplayRefusesWhatItCannotDoBeforeWritingAnything) {
   EXPECT_EQ(cut.exit_code, 2);
   EXPECT_NE(cut.err.find("estimates"), std::string::npos) << cut.err;
   EXPECT_FALSE(std::filesystem::exists(base + "/c"));
+  const CliRun checked = run("dataset check " + base + "/data");
+  EXPECT_EQ(checked.exit_code, 2);
+  EXPECT_NE(checked.err.find("estimates/data.csv: missing (a dataset produced by `sim` has it)"), std::string::npos)
+      << checked.err;
   std::filesystem::remove_all(base);
 }
 
