@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "config_paths.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/session_loop.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/core/number_text.hpp"
 #include "exoservo/datasets/reader.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
@@ -149,11 +151,12 @@ std::string replay_log(const ReplayFigures& figures) {
       "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
       "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
   for (std::size_t k = 0; k < figures.t.size(); ++k) {
-    csv += fmt::format("{:.6f}", figures.t[k]);
-    for (double g : figures.gamma[k]) {
-      csv += fmt::format(",{:.17g}", g);
+    fmt::format_to(std::back_inserter(csv), "{:.6f}", figures.t[k]);
+    for (double g : figures.gamma[k]) {  // exact: the replayed and recorded traces compared to the bit
+      csv += ',';
+      core::append_number(csv, g);
     }
-    csv += fmt::format(",{:.9g}\n", figures.torque_diff[k]);
+    fmt::format_to(std::back_inserter(csv), ",{:.9g}\n", figures.torque_diff[k]);
   }
   return csv;
 }

@@ -8,14 +8,15 @@
 #include <cstring>
 
 #include "exoservo/core/error.hpp"
+#include "exoservo/core/number_text.hpp"
 
 namespace exoservo::datasets::csv {
 namespace {
 
+// The writer formats 70 numbers a tick at 2 kHz: the shortest exact text, not snprintf's %.17g.
 void put(std::string& out, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, ",%.17g", v);
-  out += buf;
+  out += ',';
+  core::append_number(out, v);
 }
 
 void put(std::string& out, std::int64_t v) {
@@ -186,7 +187,7 @@ void Reader::fail(std::size_t column, const std::string& what) const {
 
 std::string_view Reader::text(std::size_t column) const { return fields_[column]; }
 
-// std::from_chars: no locale, no copy, exact round trip of %.17g (a replay parses 60 numbers a tick).
+// std::from_chars: no locale, no copy, exact round trip of what put() writes (a replay parses 60 numbers a tick).
 double Reader::number(std::size_t column) const {
   const std::string_view field = fields_[column];
   double v = 0.0;

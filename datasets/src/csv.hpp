@@ -12,7 +12,7 @@
 
 namespace exoservo::datasets::csv {
 
-/// Appends one row and its newline (full precision: %.17g).
+/// Appends one row and its newline (full precision: the shortest text that reads back exactly).
 void append(std::string& out, const JointRow& r);
 void append(std::string& out, const MeasurementRow& r);
 void append(std::string& out, const EventRow& r);

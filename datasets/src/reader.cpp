@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <type_traits>
@@ -188,7 +189,14 @@ std::uint64_t count_rows(const std::string& dir, const char* stream) {
   std::uint64_t lines = 0;
   while (in) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    lines += static_cast<std::uint64_t>(std::count(buffer.data(), buffer.data() + in.gcount(), '\n'));
+    // memchr from row to row (the C library's vector search): std::count here is a byte loop,
+    // a sixth of the speed on rows of hundreds of characters.
+    const char* p = buffer.data();
+    const char* const end = p + in.gcount();
+    while ((p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)))) != nullptr) {
+      ++lines;
+      ++p;
+    }
   }
   return lines > 0 ? lines - 1 : 0;
 }

@@ -86,9 +86,10 @@ WriterConfig full_config() {
 
 TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
   const std::string dir = fresh_dir("roundtrip");
+  constexpr int kRows = 3000;  // over 1 MiB of joint rows
   {
     DatasetWriter w(dir, meta(), full_config());
-    for (int k = 0; k < 2000; ++k) {
+    for (int k = 0; k < kRows; ++k) {
       ASSERT_TRUE(w.joints(joint_row(k)));
     }
     for (int k = 0; k < 30; ++k) {
@@ -108,7 +109,7 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     w.estimate(est);
     w.close();
     const WriterStats s = w.stats();
-    EXPECT_EQ(s.joints, 2000u);
+    EXPECT_EQ(s.joints, static_cast<std::uint64_t>(kRows));
     EXPECT_EQ(s.images, 30u);
     EXPECT_EQ(s.joints_dropped + s.images_dropped + s.measurements_dropped, 0u);
   }
@@ -129,7 +130,11 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     EXPECT_EQ(row.tau_sent, expected.tau_sent);
     EXPECT_EQ(row.supervisor, expected.supervisor);
   }
-  EXPECT_EQ(k, 2000);
+  EXPECT_EQ(k, kRows);
+  // Counted without parsing, across the counter's 1 MiB reads.
+  ASSERT_GT(std::filesystem::file_size(dir + "/joints/data.csv"), std::uintmax_t{1} << 20);
+  EXPECT_EQ(count_rows(dir, kJoints), static_cast<std::uint64_t>(kRows));
+  EXPECT_EQ(count_rows(dir, kMeasurements), 30u);
   // Skipping ahead reads only timestamps, and returns the first row at or after the time asked,
   // whole; the end is the end.
   StreamReader<JointRow> skipping(dir, kJoints);
