@@ -60,6 +60,14 @@ exoservo_add_test(realtime_test
   SOURCES kinematics/realtime_test.cpp control/realtime_test.cpp datasets/realtime_test.cpp ${alloc_counter}
   LIBS exoservo::sim exoservo::datasets exoservo_test_support)
 
+find_package(Ceres 2 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
+exoservo_add_test(calibration_test
+  SOURCES calibration/intrinsics_test.cpp
+  LIBS exoservo::calibration exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
+target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/calibration/src)
+target_include_directories(calibration_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 exoservo_add_test(datasets_test
   SOURCES datasets/dataset_test.cpp
   LIBS exoservo::datasets)

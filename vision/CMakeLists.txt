@@ -9,6 +9,7 @@ exoservo_add_module(vision
   SOURCES
     src/camera_file.cpp
     src/camera_model.cpp
+    src/chessboard.cpp
     src/corner_refinement.cpp
     src/frame_source.cpp
     src/image.cpp

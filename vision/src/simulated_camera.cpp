@@ -24,13 +24,18 @@ using core::Isometry3;
 using core::Vector2;
 using core::Vector3;
 
-struct TagTexture {
-  int total_width = 0;              // cells across the image, white ring included
-  int width_at_border = 0;          // cells across the black border square (= the tag's size)
-  std::vector<std::uint8_t> cells;  // total_width², 0 black, 255 white
+// A printed plane: a grid of black and white cells centred on its frame's origin (a tag with its
+// white ring, or a chessboard with its margin).
+struct PlanarTexture {
+  int cols = 0;
+  int rows = 0;
+  double cell = 0.0;                // m
+  std::vector<std::uint8_t> cells;  // cols × rows, row by row, 0 black, 255 white
+  Isometry3 T_ee_plane = Isometry3::Identity();
 };
 
-TagTexture texture_for(const std::string& family, int id) {
+PlanarTexture texture_for(const std::string& family, const BundleTag& tag) {
+  const int id = tag.id;
   apriltag_family_t* fam = family == "25h9"         ? tag25h9_create()
                            : family == "16h5"       ? tag16h5_create()
                            : family == "circle21h7" ? tagCircle21h7_create()
@@ -45,9 +50,10 @@ TagTexture texture_for(const std::string& family, int id) {
                      ")");
   }
   image_u8_t* im = apriltag_to_image(fam, id);
-  TagTexture t;
-  t.total_width = fam->total_width;
-  t.width_at_border = fam->width_at_border;
+  PlanarTexture t;
+  t.cols = t.rows = fam->total_width;          // cells across the image, white ring included
+  t.cell = tag.size / fam->width_at_border;    // the size is the black border square's side
+  t.T_ee_plane = tag.T_ee_tag;
   t.cells.resize(static_cast<std::size_t>(im->width * im->height));
   for (int y = 0; y < im->height; ++y) {
     for (int x = 0; x < im->width; ++x) {
@@ -65,10 +71,24 @@ TagTexture texture_for(const std::string& family, int id) {
   return t;
 }
 
+PlanarTexture texture_for(const Chessboard& board) {
+  PlanarTexture t;
+  t.cols = board.squares_x() + 2;  // one white square of margin each side
+  t.rows = board.squares_y() + 2;
+  t.cell = board.square;
+  t.cells.resize(static_cast<std::size_t>(t.cols * t.rows), 255);
+  for (int y = 1; y + 1 < t.rows; ++y) {
+    for (int x = 1; x + 1 < t.cols; ++x) {
+      t.cells[static_cast<std::size_t>(y * t.cols + x)] = ((x + y) % 2 == 0) ? 0 : 255;
+    }
+  }
+  return t;
+}
+
 }  // namespace
 
 struct SimulatedCamera::Impl {
-  std::vector<TagTexture> textures;  // per bundle tag
+  std::vector<PlanarTexture> planes;  // per bundle tag, or the one board
   cv::Mat background;                // CV_32F
   cv::Mat rays;                      // CV_64FC2: undistorted normalized (x, y) of each pixel centre
   cv::Mat noise;                     // CV_32F, twice the frame each way: a frame's noise is a window of it
@@ -102,15 +122,29 @@ SimulatedCameraConfig parse_simulated_camera_config(const core::ConfigNode& n) {
 
 SimulatedCamera::SimulatedCamera(CameraModel camera, TagBundle bundle, SimulatedCameraConfig config, std::uint64_t seed)
     : camera_(std::move(camera)), bundle_(std::move(bundle)), config_(config), impl_(std::make_unique<Impl>()) {
-  camera_.validate("simulated camera");
   if (bundle_.tags.empty()) {
     throw InputError("simulated camera: the bundle has no tags");
   }
+  for (const BundleTag& tag : bundle_.tags) {
+    impl_->planes.push_back(texture_for(bundle_.family, tag));
+  }
+  init(seed);
+}
+
+SimulatedCamera::SimulatedCamera(CameraModel camera, const Chessboard& board, SimulatedCameraConfig config,
+                                 std::uint64_t seed)
+    : camera_(std::move(camera)), config_(config), impl_(std::make_unique<Impl>()) {
+  if (const std::string why = board.problem(); !why.empty()) {
+    throw InputError("simulated camera: chessboard: " + why);
+  }
+  impl_->planes.push_back(texture_for(board));
+  init(seed);
+}
+
+void SimulatedCamera::init(std::uint64_t seed) {
+  camera_.validate("simulated camera");
   if (!config_.distortion) {
     camera_.k1 = camera_.k2 = camera_.p1 = camera_.p2 = camera_.k3 = 0.0;
-  }
-  for (const BundleTag& tag : bundle_.tags) {
-    impl_->textures.push_back(texture_for(bundle_.family, tag.id));
   }
   impl_->rng.seed(seed);
   // A smooth random background: coarse noise blown up, so it has structure but no tag-like edges.
@@ -163,27 +197,27 @@ std::optional<Frame> SimulatedCamera::render(const Isometry3& T_cam_ee, double t
     return Vector3(x, y, 1.0);
   };
   std::vector<cv::Rect> footprints;
-  // Painter's order, farthest tag first, so a nearer tag covers one behind it (exact for the
+  // Painter's order, farthest plane first, so a nearer tag covers one behind it (exact for the
   // convex layouts of a cuff; there is no per-sample depth buffer).
-  std::vector<std::size_t> order(bundle_.tags.size());
+  std::vector<std::size_t> order(s.planes.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     order[i] = i;
   }
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return (T_cam_ee * bundle_.tags[a].T_ee_tag).translation().norm() >
-           (T_cam_ee * bundle_.tags[b].T_ee_tag).translation().norm();
+    return (T_cam_ee * s.planes[a].T_ee_plane).translation().norm() >
+           (T_cam_ee * s.planes[b].T_ee_plane).translation().norm();
   });
   for (const std::size_t i : order) {
-    const BundleTag& tag = bundle_.tags[i];
-    const TagTexture& tex = s.textures[i];
-    const Isometry3 T_cam_tag = T_cam_ee * tag.T_ee_tag;
+    const PlanarTexture& tex = s.planes[i];
+    const Isometry3 T_cam_tag = T_cam_ee * tex.T_ee_plane;
     const Isometry3 T_tag_cam = T_cam_tag.inverse();
     const Vector3 normal = T_cam_tag.linear().col(2);
     const Vector3 origin = T_cam_tag.translation();
-    const double cell = tag.size / tex.width_at_border;
-    const double half = 0.5 * tex.total_width * cell;  // the white ring's outer edge
+    const double cell = tex.cell;
+    const double half_x = 0.5 * tex.cols * cell;  // the outer edge (a tag's white ring, a board's margin)
+    const double half_y = 0.5 * tex.rows * cell;
     if (normal.dot(origin) <= 0.0) {
-      continue;  // seen from behind: the tag's back is not printed
+      continue;  // seen from behind: the back is not printed
     }
     // Footprint: the outer square's corners, projected (edges bow under distortion: pad it).
     double u0 = 1e9;
@@ -192,7 +226,7 @@ std::optional<Frame> SimulatedCamera::render(const Isometry3& T_cam_ee, double t
     double v1 = -1e9;
     bool in_front = true;
     for (int k = 0; k < 4; ++k) {
-      const Vector3 p = T_cam_tag * Vector3((k & 1) ? half : -half, (k & 2) ? half : -half, 0.0);
+      const Vector3 p = T_cam_tag * Vector3((k & 1) ? half_x : -half_x, (k & 2) ? half_y : -half_y, 0.0);
       in_front = in_front && p.z() > 0.01;
       const Vector2 px = camera_.project(p);
       u0 = std::min(u0, px.x());
@@ -222,12 +256,12 @@ std::optional<Frame> SimulatedCamera::render(const Isometry3& T_cam_ee, double t
             return -1;
           }
           const Vector3 p = T_tag_cam * (lambda * ray);
-          const int cx = static_cast<int>(std::floor(p.x() / cell + 0.5 * tex.total_width));
-          const int cy = static_cast<int>(std::floor(p.y() / cell + 0.5 * tex.total_width));
-          if (cx < 0 || cy < 0 || cx >= tex.total_width || cy >= tex.total_width) {
+          const int cx = static_cast<int>(std::floor(p.x() / cell + 0.5 * tex.cols));
+          const int cy = static_cast<int>(std::floor(p.y() / cell + 0.5 * tex.rows));
+          if (cx < 0 || cy < 0 || cx >= tex.cols || cy >= tex.rows) {
             return -1;
           }
-          return cy * tex.total_width + cx;
+          return cy * tex.cols + cx;
         };
         const auto level = [&](int c) {
           return tex.cells[static_cast<std::size_t>(c)] ? config_.white_level : config_.black_level;

@@ -1,4 +1,4 @@
-// A simulated camera that renders the bundle's tags at a true pose, and its `ideal` mode (the true
+// A simulated camera that renders the bundle's tags (or a chessboard) at a true pose, and its `ideal` mode (the true
 // pose plus noise, no image) for fast tests. Deterministic per seed.
 //
 // Rendering is done here rather than with cv::warpPerspective because the image must be formed
@@ -15,6 +15,7 @@
 
 #include "exoservo/core/pose_measurement.hpp"
 #include "exoservo/vision/camera_model.hpp"
+#include "exoservo/vision/chessboard.hpp"
 #include "exoservo/vision/image.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 
@@ -49,6 +50,9 @@ SimulatedCameraConfig parse_simulated_camera_config(const core::ConfigNode& node
 class SimulatedCamera {
  public:
   SimulatedCamera(CameraModel camera, TagBundle bundle, SimulatedCameraConfig config, std::uint64_t seed);
+  /// A camera that sees a chessboard instead of the cuff's tags (the intrinsics calibration's
+  /// views); render()'s pose is then the board's, T_cam_board. ideal() is for a bundle only.
+  SimulatedCamera(CameraModel camera, const Chessboard& board, SimulatedCameraConfig config, std::uint64_t seed);
   ~SimulatedCamera();
   SimulatedCamera(const SimulatedCamera&) = delete;
   SimulatedCamera& operator=(const SimulatedCamera&) = delete;
@@ -64,6 +68,7 @@ class SimulatedCamera {
   const SimulatedCameraConfig& config() const noexcept { return config_; }
 
  private:
+  void init(std::uint64_t seed);
   struct Impl;
   CameraModel camera_;
   TagBundle bundle_;

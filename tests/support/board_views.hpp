@@ -1,0 +1,55 @@
+// Rendered views of a chessboard for the intrinsics tests and benchmark: poses spread over the
+// image, 0.45–0.85 m away, tilted 15–40° about a random in-plane axis, the whole board in view.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "exoservo/vision/simulated_camera.hpp"
+
+namespace exoservo::testing {
+
+struct BoardView {
+  core::Isometry3 T_cam_board;
+  vision::Image image;
+};
+
+inline std::vector<BoardView> render_board_views(const vision::CameraModel& camera, const vision::Chessboard& board,
+                                                 int count, std::uint64_t seed,
+                                                 vision::SimulatedCameraConfig config = {}) {
+  config.drop_probability = 0.0;
+  config.occlusion_probability = 0.0;
+  vision::SimulatedCamera sim(camera, board, config, seed);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double margin_x = 0.5 * (board.cols + 3) * board.square;  // the outer edge of the margin
+  const double margin_y = 0.5 * (board.rows + 3) * board.square;
+  std::vector<BoardView> views;
+  while (static_cast<int>(views.size()) < count) {
+    const double z = 0.45 + 0.4 * uniform(rng);
+    const core::Vector2 pixel(camera.width * (0.15 + 0.7 * uniform(rng)), camera.height * (0.15 + 0.7 * uniform(rng)));
+    const double tilt = core::deg_to_rad(15.0 + 25.0 * uniform(rng));
+    const double axis = 2.0 * core::kPi * uniform(rng);
+    const double roll = core::deg_to_rad(60.0 * uniform(rng) - 30.0);
+    core::Isometry3 T = core::Isometry3::Identity();
+    T.translation() = camera.unproject(pixel) * z;
+    T.linear() = (Eigen::AngleAxisd(tilt, core::Vector3(std::cos(axis), std::sin(axis), 0.0)) *
+                  Eigen::AngleAxisd(roll, core::Vector3::UnitZ()))
+                     .toRotationMatrix();
+    bool inside = true;
+    for (int k = 0; k < 4; ++k) {
+      const core::Vector3 p = T * core::Vector3((k & 1) ? margin_x : -margin_x, (k & 2) ? margin_y : -margin_y, 0.0);
+      const core::Vector2 px = camera.project(p);
+      inside = inside && p.z() > 0.1 && px.x() > 2 && px.y() > 2 && px.x() < camera.width - 3 &&
+               px.y() < camera.height - 3;
+    }
+    if (!inside) {
+      continue;
+    }
+    views.push_back({T, sim.render(T, 0.0)->image});
+  }
+  return views;
+}
+
+}  // namespace exoservo::testing
