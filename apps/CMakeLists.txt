@@ -6,6 +6,9 @@ find_package(yaml-cpp REQUIRED)
 # The command line. Subcommands live in one file each (command_<name>.cpp); everything but main()
 # is a library, so that the benchmarks time a replay or a session exactly as the command runs it.
 add_library(exoservo_cli STATIC
+  src/calibrate_intrinsics.cpp
+  src/calibrate_report.cpp
+  src/command_calibrate.cpp
   src/command_compare.cpp
   src/command_dataset.cpp
   src/command_detect.cpp
@@ -26,7 +29,7 @@ add_library(exoservo_cli STATIC
   src/run_session.cpp
   src/session_config.cpp)
 target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::report
+target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report
                                    PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(exoservo_cli PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

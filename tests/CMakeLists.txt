@@ -64,7 +64,7 @@ find_package(Ceres 2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(calibration_test
   SOURCES calibration/intrinsics_test.cpp
-  LIBS exoservo::calibration exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
+  LIBS exoservo::calibration exoservo::sim exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
 target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/calibration/src)
 target_include_directories(calibration_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
@@ -74,7 +74,7 @@ exoservo_add_test(datasets_test
 
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(cli_test
-  SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp
+  SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp apps/cli_calibrate_test.cpp
   LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands{
       add_sim_command(app),      add_compare_command(app), add_exercises_command(app), add_controllers_command(app),
       add_subjects_command(app), add_detect_command(app),  add_model_command(app),     add_fk_command(app),
-      add_dataset_command(app),  add_replay_command(app)};
+      add_dataset_command(app),  add_replay_command(app),
+      add_calibrate_command(app)};
 
   try {
     app.parse(argc, argv);

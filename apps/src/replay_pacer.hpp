@@ -17,6 +17,7 @@
 
 #include "exoservo/control/session_loop.hpp"
 #include "exoservo/datasets/reader.hpp"
+#include "exoservo/vision/image.hpp"
 #include "read_ahead.hpp"
 
 namespace exoservo::vision {

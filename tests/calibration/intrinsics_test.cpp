@@ -5,19 +5,19 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
-#include "board_views.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/sim/board_views.hpp"
 #include "radtan_projection.hpp"
 #include "vision_defaults.hpp"
 
 namespace exoservo::calibration {
 namespace {
 
-using testing::render_board_views;
+using sim::render_board_views;
 
 const vision::Chessboard kBoard{9, 6, 0.025};
 
-std::vector<ViewDetections> detect_all(const std::vector<testing::BoardView>& views) {
+std::vector<ViewDetections> detect_all(const std::vector<sim::BoardView>& views) {
   std::vector<ViewDetections> d;
   for (std::size_t i = 0; i < views.size(); ++i) {
     d.push_back(detect_chessboard(views[i].image, kBoard, "view" + std::to_string(i)));
@@ -54,7 +54,7 @@ TEST(Intrinsics, TheSolvedProjectionIsTheCameraModels) {
 // calibrateCamera on the same detections well inside one, and its σ agree with OpenCV's.
 TEST(Intrinsics, RenderedViewsGiveBackTheTrueCameraAndAgreeWithOpenCv) {
   const vision::CameraModel truth = testing::shipped_kinect();
-  const std::vector<testing::BoardView> views = render_board_views(truth, kBoard, 20, 11);
+  const std::vector<sim::BoardView> views = render_board_views(truth, kBoard, 20, 11);
   const std::vector<ViewDetections> detections = detect_all(views);
   IntrinsicsOptions options;
   options.model = DistortionModel::kPinholeRadtanK3;

@@ -59,7 +59,7 @@ TEST(CameraFile, ReadsOpenCvFileStorageYamlAndXml) {
 TEST(CameraFile, WritesOpenCvFormatThatReadsBack) {
   CameraModel cam = load_camera(testing::shipped_file("cameras", "kinect-v1"));
   const std::string path = temp("roundtrip.yaml");
-  save_camera_opencv(path, cam);
+  save_camera(path, cam, CameraFileFormat::kOpenCv);
   const CameraModel back = load_camera(path);
   EXPECT_EQ(back.fx, cam.fx);
   EXPECT_EQ(back.cy, cam.cy);
@@ -70,6 +70,25 @@ TEST(CameraFile, WritesOpenCvFormatThatReadsBack) {
   cv::Mat K;
   fs["camera_matrix"] >> K;
   EXPECT_EQ(K.at<double>(0, 0), cam.fx);
+}
+
+// The ROS form reads back bit for bit through the ROS reader (the shipped camera is one).
+TEST(CameraFile, WritesRosCameraInfoThatReadsBackExactly) {
+  CameraModel cam = load_camera(testing::shipped_file("cameras", "kinect-v1"));
+  cam.fx = 1.0 / 3.0 * 1590.0;
+  cam.k1 = -0.1234567890123457;
+  cam.rate_hz = 29.97;
+  const std::string path = temp("roundtrip.camera_info.yaml");
+  save_camera(path, cam, CameraFileFormat::kRos);
+  const CameraModel back = load_camera(path);
+  for (const auto& [a, b] : {std::pair{back.fx, cam.fx}, {back.fy, cam.fy}, {back.cx, cam.cx}, {back.cy, cam.cy},
+                             {back.k1, cam.k1}, {back.k2, cam.k2}, {back.p1, cam.p1}, {back.p2, cam.p2},
+                             {back.k3, cam.k3}, {back.rate_hz, cam.rate_hz}}) {
+    EXPECT_EQ(a, b);
+  }
+  EXPECT_EQ(back.width, cam.width);
+  EXPECT_EQ(back.height, cam.height);
+  EXPECT_EQ(back.name, cam.name);
 }
 
 TEST(CameraFile, RejectsMissingAndMalformedFieldsNamingThem) {

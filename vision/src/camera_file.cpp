@@ -1,11 +1,13 @@
 #include "exoservo/vision/camera_file.hpp"
 
 #include <fstream>
+#include <initializer_list>
 #include <opencv2/core.hpp>
 #include <sstream>
 
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/core/number_text.hpp"
 
 namespace exoservo::vision {
 namespace {
@@ -143,16 +145,61 @@ CameraModel load_camera(const std::string& path) {
   return c;
 }
 
-void save_camera_opencv(const std::string& path, const CameraModel& c) {
-  c.validate(path);
-  cv::FileStorage fs(path, cv::FileStorage::WRITE);
-  if (!fs.isOpened()) {
-    throw InputError(path + ": cannot write the file");
-  }
+namespace {
+
+std::string opencv_text(const CameraModel& c) {
+  cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << "image_width" << c.width << "image_height" << c.height;
   const cv::Mat K = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
   const cv::Mat D = (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
   fs << "camera_matrix" << K << "distortion_coefficients" << D << "frame_rate_hz" << c.rate_hz;
+  return fs.releaseAndGetString();
+}
+
+std::string ros_text(const CameraModel& c) {
+  const auto list = [](std::initializer_list<double> values) {
+    std::string s = "[";
+    for (const double v : values) {
+      if (s.size() > 1) {
+        s += ", ";
+      }
+      core::append_number(s, v);
+    }
+    return s + "]";
+  };
+  std::string name = c.name.empty() ? "camera" : c.name;
+  for (char& ch : name) {
+    if (ch == '"' || ch == '\\' || ch == '\n') {
+      ch = '_';  // kept out of the quoted YAML string
+    }
+  }
+  std::string s = "image_width: " + std::to_string(c.width) + "\nimage_height: " + std::to_string(c.height) + "\n";
+  s += "camera_name: \"" + name + "\"\n";
+  s += "camera_matrix:\n  rows: 3\n  cols: 3\n  data: " + list({c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1}) + "\n";
+  s += "distortion_model: plumb_bob\n";
+  s += "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: " + list({c.k1, c.k2, c.p1, c.p2, c.k3}) + "\n";
+  s += "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: " + list({1, 0, 0, 0, 1, 0, 0, 0, 1}) + "\n";
+  s += "projection_matrix:\n  rows: 3\n  cols: 4\n  data: " + list({c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0}) + "\n";
+  std::string rate;
+  core::append_number(rate, c.rate_hz);
+  return s + "frame_rate_hz: " + rate + "\n";
+}
+
+}  // namespace
+
+std::string camera_file_text(const CameraModel& camera, CameraFileFormat format) {
+  camera.validate("camera file");
+  return format == CameraFileFormat::kOpenCv ? opencv_text(camera) : ros_text(camera);
+}
+
+void save_camera(const std::string& path, const CameraModel& camera, CameraFileFormat format) {
+  const std::string text = camera_file_text(camera, format);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) {
+    throw InputError(path + ": cannot write the file");
+  }
 }
 
 }  // namespace exoservo::vision

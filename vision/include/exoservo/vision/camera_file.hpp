@@ -1,7 +1,7 @@
 // Intrinsics files. Read: OpenCV FileStorage YAML or XML as OpenCV's calibration sample writes it
 // (camera_matrix, distortion_coefficients, image_width, image_height), and ROS camera_info YAML
 // (image_width, image_height, camera_matrix.data, distortion_coefficients.data or D). Write: the
-// OpenCV FileStorage form. A missing or malformed field is an error naming it.
+// OpenCV FileStorage form and the ROS camera_info form. A missing or malformed field is an error naming it.
 #pragma once
 
 #include <string>
@@ -11,6 +11,12 @@
 namespace exoservo::vision {
 
 CameraModel load_camera(const std::string& path);
-void save_camera_opencv(const std::string& path, const CameraModel& camera);
+enum class CameraFileFormat { kOpenCv, kRos };
+
+/// The file's text in either format, every number exact (a calibration writes both, then moves
+/// them into place whole).
+std::string camera_file_text(const CameraModel& camera, CameraFileFormat format);
+/// Writes camera_file_text to `path` (not atomically: a test's or a tool's scratch file).
+void save_camera(const std::string& path, const CameraModel& camera, CameraFileFormat format);
 
 }  // namespace exoservo::vision

@@ -1,32 +1,26 @@
-// Rendered views of a chessboard for the intrinsics tests and benchmark: poses spread over the
-// image, 0.45–0.85 m away, tilted 15–40° about a random in-plane axis, the whole board in view.
-#pragma once
+#include "exoservo/sim/board_views.hpp"
 
 #include <cmath>
 #include <random>
-#include <vector>
 
-#include "exoservo/vision/simulated_camera.hpp"
+#include "exoservo/core/error.hpp"
 
-namespace exoservo::testing {
+namespace exoservo::sim {
 
-struct BoardView {
-  core::Isometry3 T_cam_board;
-  vision::Image image;
-};
-
-inline std::vector<BoardView> render_board_views(const vision::CameraModel& camera, const vision::Chessboard& board,
-                                                 int count, std::uint64_t seed,
-                                                 vision::SimulatedCameraConfig config = {}) {
-  config.drop_probability = 0.0;
+std::vector<BoardView> render_board_views(const vision::CameraModel& camera, const vision::Chessboard& board,
+                                          int count, std::uint64_t seed, vision::SimulatedCameraConfig config) {
+  config.drop_probability = 0.0;  // a calibration keeps the views it takes
   config.occlusion_probability = 0.0;
   vision::SimulatedCamera sim(camera, board, config, seed);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double margin_x = 0.5 * (board.cols + 3) * board.square;  // the outer edge of the margin
+  const double margin_x = 0.5 * (board.cols + 3) * board.square;  // the margin's outer edge
   const double margin_y = 0.5 * (board.rows + 3) * board.square;
   std::vector<BoardView> views;
-  while (static_cast<int>(views.size()) < count) {
+  for (int attempts = 0; static_cast<int>(views.size()) < count; ++attempts) {
+    if (attempts > 1000 * std::max(1, count)) {
+      throw InputError("rendered board views: the board does not fit in the image at 0.45–0.85 m");
+    }
     const double z = 0.45 + 0.4 * uniform(rng);
     const core::Vector2 pixel(camera.width * (0.15 + 0.7 * uniform(rng)), camera.height * (0.15 + 0.7 * uniform(rng)));
     const double tilt = core::deg_to_rad(15.0 + 25.0 * uniform(rng));
@@ -44,12 +38,11 @@ inline std::vector<BoardView> render_board_views(const vision::CameraModel& came
       inside = inside && p.z() > 0.1 && px.x() > 2 && px.y() > 2 && px.x() < camera.width - 3 &&
                px.y() < camera.height - 3;
     }
-    if (!inside) {
-      continue;
+    if (inside) {
+      views.push_back({T, sim.render(T, 0.0)->image});
     }
-    views.push_back({T, sim.render(T, 0.0)->image});
   }
   return views;
 }
 
-}  // namespace exoservo::testing
+}  // namespace exoservo::sim

@@ -1,0 +1,229 @@
+#include "calibrate_intrinsics.hpp"
+
+#include <fmt/core.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "calibrate_report.hpp"
+#include "exoservo/calibration/intrinsics.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "exoservo/vision/frame_source.hpp"
+#include "exoservo/report/output_files.hpp"
+#include "exoservo/sim/board_views.hpp"
+#include "config_paths.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "chessboard:9x6:0.025"
+vision::Chessboard parse_pattern(const std::string& spec) {
+  const std::string usage = "--pattern: expected chessboard:COLSxROWS:SQUARE_M (inner corners, as OpenCV counts them, "
+                            "and the square's side in metres), e.g. chessboard:9x6:0.025; got '" + spec + "'";
+  const std::string prefix = "chessboard:";
+  if (spec.rfind(prefix, 0) != 0) {
+    throw InputError(usage);
+  }
+  const std::string rest = spec.substr(prefix.size());
+  const std::size_t x = rest.find('x');
+  const std::size_t colon = rest.find(':');
+  if (x == std::string::npos || colon == std::string::npos || colon < x) {
+    throw InputError(usage);
+  }
+  vision::Chessboard board;
+  try {
+    std::size_t used = 0;
+    const std::string cols = rest.substr(0, x);
+    const std::string rows = rest.substr(x + 1, colon - x - 1);
+    const std::string square = rest.substr(colon + 1);
+    board.cols = std::stoi(cols, &used);
+    if (used != cols.size()) throw std::invalid_argument(cols);
+    board.rows = std::stoi(rows, &used);
+    if (used != rows.size()) throw std::invalid_argument(rows);
+    board.square = std::stod(square, &used);
+    if (used != square.size()) throw std::invalid_argument(square);
+  } catch (const std::logic_error&) {
+    throw InputError(usage);
+  }
+  if (const std::string why = board.problem(); !why.empty()) {
+    throw InputError("--pattern " + spec + ": " + why);
+  }
+  return board;
+}
+
+std::string frame_source_spec(const std::string& input) {
+  // A dataset: its camera stream's images, in their recorded order.
+  if (fs::exists(fs::path(input) / "meta.yaml")) {
+    const fs::path images = fs::path(input) / "cam0" / "data";
+    if (!fs::is_directory(images)) {
+      throw InputError(input + ": a dataset without images (cam0/data/): it was recorded with the ideal camera");
+    }
+    return images.string();
+  }
+  return input;
+}
+
+nlohmann::ordered_json metrics_json(const calibration::IntrinsicsResult& r, const IntrinsicsRequest& request,
+                                    int frames) {
+  nlohmann::ordered_json j;
+  j["schema"] = "exoservo.intrinsics/1";
+  j["input"] = request.input;
+  j["pattern"] = request.pattern;
+  j["model"] = calibration::to_string(r.model);
+  j["frames_read"] = frames;
+  j["views_used"] = r.used_views;
+  j["points_used"] = r.points;
+  j["rms_px"] = r.rms_px;
+  const std::array<double, 9> p = {r.camera.fx, r.camera.fy, r.camera.cx, r.camera.cy, r.camera.k1,
+                                   r.camera.k2, r.camera.p1, r.camera.p2, r.camera.k3};
+  nlohmann::ordered_json params;
+  for (std::size_t i = 0; i < 9; ++i) {
+    params[calibration::kIntrinsicNames[i]] = {{"value", p[i]}, {"sigma", r.sigma[i]}};
+  }
+  j["parameters"] = params;
+  j["coverage"] = {{"cols", r.coverage_cols}, {"rows", r.coverage_rows}, {"fraction", r.coverage_fraction},
+                   {"points", r.coverage}};
+  j["tilt_deg"] = {{"min", r.tilt_min_deg}, {"max", r.tilt_max_deg}};
+  nlohmann::ordered_json views = nlohmann::ordered_json::array();
+  for (const calibration::ViewFit& v : r.views) {
+    nlohmann::ordered_json view = {{"name", v.name}, {"used", v.used}};
+    if (v.used) {
+      view["rms_px"] = v.rms_px;
+      view["tilt_deg"] = v.tilt_deg;
+    } else {
+      view["rejected"] = v.rejected;
+    }
+    views.push_back(view);
+  }
+  j["views"] = views;
+  j["solver_iterations"] = r.solver_iterations;
+  return j;
+}
+
+}  // namespace
+
+std::string run_render_board(const RenderBoardRequest& request) {
+  const vision::Chessboard board = parse_pattern(request.pattern);
+  if (request.views < 1 || request.views > 1000) {
+    throw InputError("--views: expected 1 to 1000, got " + std::to_string(request.views));
+  }
+  const vision::CameraModel camera = vision::load_camera(resolve_config_file("cameras", request.intrinsics));
+  report::check_new_or_empty(request.out, "--out");
+  const std::vector<sim::BoardView> views = sim::render_board_views(camera, board, request.views, request.seed);
+  report::prepare_output_dir(request.out);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    vision::save_image(fmt::format("{}/view_{:03d}.png", request.out, i), views[i].image);
+  }
+  report::write_file_atomically(request.out + "/true_intrinsics.yaml",
+                                vision::camera_file_text(camera, vision::CameraFileFormat::kOpenCv));
+  return fmt::format("{} views of the {}×{} board ({} m squares) through {} → {}\n", views.size(), board.cols,
+                     board.rows, board.square, camera.name, request.out);
+}
+
+std::string companion_path(const std::string& out, const std::string& suffix) {
+  fs::path p(out);
+  p.replace_extension();
+  return p.string() + suffix;
+}
+
+std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
+  const vision::Chessboard board = parse_pattern(request.pattern);
+  const calibration::DistortionModel model = calibration::parse_distortion_model(request.model);
+  const std::string extension = fs::path(request.out).extension().string();
+  if (extension != ".yaml" && extension != ".yml") {
+    throw InputError("--out " + request.out + ": expected a .yaml file (OpenCV FileStorage); the ROS camera_info, "
+                     "report and figures are written beside it");
+  }
+  const std::vector<std::string> outputs = {request.out, companion_path(request.out, ".camera_info.yaml"),
+                                            companion_path(request.out, ".report.html"),
+                                            companion_path(request.out, ".json")};
+  for (const std::string& path : outputs) {
+    if (fs::exists(path)) {
+      throw InputError("--out: " + path + " exists; remove it or choose another name (nothing was overwritten)");
+    }
+  }
+  if (request.every < 1 || request.max_views < 3) {
+    throw InputError("--every must be at least 1 and --max-views at least 3");
+  }
+
+  const std::unique_ptr<vision::FrameSource> source = vision::open_frame_source(frame_source_spec(request.input));
+  std::vector<calibration::ViewDetections> views;
+  int width = 0;
+  int height = 0;
+  int frames = 0;
+  int found = 0;
+  const bool terminal = request.show_progress && ::isatty(::fileno(stderr)) == 1;
+  while (found < request.max_views) {
+    const std::optional<vision::Frame> frame = source->next();
+    if (!frame) {
+      break;
+    }
+    if (frames++ % request.every != 0) {
+      continue;
+    }
+    const std::string name = fmt::format("frame {}", frame->sequence);
+    if (width == 0) {
+      width = frame->image.width;
+      height = frame->image.height;
+    } else if (frame->image.width != width || frame->image.height != height) {
+      throw InputError(request.input + ": " + name + " is " + std::to_string(frame->image.width) + "×" +
+                       std::to_string(frame->image.height) + ", the first frame " + std::to_string(width) + "×" +
+                       std::to_string(height) + ": one camera, one size");
+    }
+    views.push_back(calibration::detect_chessboard(frame->image, board, name));
+    found += views.back().pixels.empty() ? 0 : 1;
+    if (terminal) {  // redrawn in place; a log gets the one line below
+      fmt::print(stderr, "\rcalibrate intrinsics: {} frames read, the board found in {}", frames, found);
+    }
+  }
+  if (request.show_progress) {
+    fmt::print(stderr, "{}calibrate intrinsics: {} frames read, the board found in {}\n", terminal ? "\r" : "", frames,
+               found);
+  }
+  if (frames == 0) {
+    throw InputError(request.input + ": no frames");
+  }
+  calibration::IntrinsicsOptions options;
+  options.model = model;
+  calibration::IntrinsicsResult result = calibration::calibrate_intrinsics(views, width, height, options);
+  result.camera.name = fs::path(request.out).stem().string();
+
+  const nlohmann::ordered_json metrics = metrics_json(result, request, frames);
+  report::write_file_atomically(outputs[0], vision::camera_file_text(result.camera, vision::CameraFileFormat::kOpenCv));
+  report::write_file_atomically(outputs[1], vision::camera_file_text(result.camera, vision::CameraFileFormat::kRos));
+  report::write_file_atomically(outputs[2], intrinsics_report_html(result, request.input, request.pattern));
+  report::write_file_atomically(outputs[3], metrics.dump(2) + "\n");
+
+  std::string text = fmt::format("intrinsics of {} ({} views used of {} frames, {} points) → {}\n", request.input,
+                                 result.used_views, frames, result.points, request.out);
+  text += fmt::format("  reprojection RMS {:.3f} px; corners covered {:.0f} % of the image ({}×{} grid); tilts {:.0f}–{:.0f}°\n",
+                      result.rms_px, 100.0 * result.coverage_fraction, result.coverage_cols, result.coverage_rows,
+                      result.tilt_min_deg, result.tilt_max_deg);
+  const std::array<double, 9> p = {result.camera.fx, result.camera.fy, result.camera.cx, result.camera.cy, result.camera.k1,
+                                   result.camera.k2, result.camera.p1, result.camera.p2, result.camera.k3};
+  text += " ";
+  for (std::size_t i = 0; i < 9; ++i) {
+    text += fmt::format(" {} {:.6g} ± {:.2g}", calibration::kIntrinsicNames[i], p[i], result.sigma[i]);
+    if (i == 3) {
+      text += "\n ";
+    }
+  }
+  text += "\n";
+  for (const calibration::ViewFit& v : result.views) {
+    if (!v.used && v.rejected != "target not found") {
+      text += "  not used: " + v.name + ": " + v.rejected + "\n";
+    }
+  }
+  text += "  also written: " + outputs[1] + ", " + outputs[2] + ", " + outputs[3] + "\n";
+  return text;
+}
+
+}  // namespace exoservo::apps

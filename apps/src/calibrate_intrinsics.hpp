@@ -1,0 +1,38 @@
+// exoservo calibrate intrinsics: views of a target → the camera's intrinsics, written as OpenCV
+// FileStorage and ROS camera_info, with a report (docs/calibration.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace exoservo::apps {
+
+struct IntrinsicsRequest {
+  std::string input;    ///< a folder of images, a video, a camera, or a dataset (its cam0/)
+  std::string pattern;  ///< chessboard:COLSxROWS:SQUARE_M
+  std::string model = "pinhole-radtan";
+  std::string out;      ///< the OpenCV FileStorage file (.yaml); companions beside it
+  int every = 1;        ///< use every n-th frame
+  int max_views = 60;   ///< stop after this many frames with the target found
+  bool show_progress = true;
+};
+
+/// Runs it; returns the summary to print. Throws InputError on bad input, writing nothing.
+std::string run_calibrate_intrinsics(const IntrinsicsRequest& request);
+
+struct RenderBoardRequest {
+  std::string pattern;
+  std::string intrinsics = "kinect-v1";  ///< the true camera: name (config/cameras/) or file
+  int views = 20;
+  std::uint64_t seed = 1;
+  std::string out;  ///< a new or empty folder
+};
+
+/// Simulation: views of the board through the camera, as PNGs (view_000.png, …) and the camera
+/// they were rendered with (true_intrinsics.yaml), to calibrate against. Returns the summary.
+std::string run_render_board(const RenderBoardRequest& request);
+
+/// The companion files of --out FILE: FILE without its extension, then the suffix.
+std::string companion_path(const std::string& out, const std::string& suffix);
+
+}  // namespace exoservo::apps
