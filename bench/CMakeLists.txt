@@ -47,3 +47,13 @@ exoservo_warnings(bench_replay)
 if(EXOSERVO_BUILD_TESTS)
   add_test(NAME bench.replay_runs COMMAND bench_replay --sample --benchmark_min_time=0.01)
 endif()
+
+find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+add_executable(bench_calibration calibration_bench.cpp)
+target_link_libraries(bench_calibration PRIVATE exoservo::calibration exoservo::sim exoservo_test_support
+                                                ${OpenCV_LIBS} benchmark::benchmark)
+target_include_directories(bench_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+exoservo_warnings(bench_calibration)
+if(EXOSERVO_BUILD_TESTS)
+  add_test(NAME bench.calibration_runs COMMAND bench_calibration --benchmark_min_time=0.01)
+endif()

@@ -1,0 +1,79 @@
+// Calibration speed (issue 12): the intrinsics solve against OpenCV's own calibrateCamera on the
+// same detections (goal: within 1.5×), 20 rendered views of a 9×6 board through the shipped
+// camera, pinhole-radtan-k3. Ours includes what calibrateCamera does not: the outlier check's
+// solves and the covariance.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/calib3d.hpp>
+
+#include "exoservo/calibration/intrinsics.hpp"
+#include "exoservo/sim/board_views.hpp"
+#include "vision_defaults.hpp"
+
+namespace {
+
+using namespace exoservo;
+
+const vision::Chessboard kBoard{9, 6, 0.025};
+
+const std::vector<calibration::ViewDetections>& detections() {
+  static const std::vector<calibration::ViewDetections> d = [] {
+    std::vector<calibration::ViewDetections> out;
+    int i = 0;
+    for (const sim::BoardView& v : sim::render_board_views(testing::shipped_kinect(), kBoard, 20, 11)) {
+      out.push_back(calibration::detect_chessboard(v.image, kBoard, "view" + std::to_string(i++)));
+    }
+    return out;
+  }();
+  return d;
+}
+
+void BM_Intrinsics_exoservo(benchmark::State& state) {
+  calibration::IntrinsicsOptions options;
+  options.model = calibration::DistortionModel::kPinholeRadtanK3;
+  const vision::CameraModel camera = testing::shipped_kinect();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(calibration::calibrate_intrinsics(detections(), camera.width, camera.height, options));
+  }
+}
+
+void BM_Intrinsics_OpenCV(benchmark::State& state) {
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> image;
+  for (const calibration::ViewDetections& d : detections()) {
+    if (d.pixels.empty()) {
+      continue;
+    }
+    object.emplace_back();
+    image.emplace_back();
+    for (std::size_t k = 0; k < d.pixels.size(); ++k) {
+      object.back().emplace_back(static_cast<float>(d.points[k].x()), static_cast<float>(d.points[k].y()), 0.0f);
+      image.back().emplace_back(static_cast<float>(d.pixels[k].x()), static_cast<float>(d.pixels[k].y()));
+    }
+  }
+  const vision::CameraModel camera = testing::shipped_kinect();
+  for (auto _ : state) {
+    cv::Mat K;
+    cv::Mat D;
+    std::vector<cv::Mat> rvecs;
+    std::vector<cv::Mat> tvecs;
+    benchmark::DoNotOptimize(
+        cv::calibrateCamera(object, image, cv::Size(camera.width, camera.height), K, D, rvecs, tvecs));
+  }
+}
+
+void BM_DetectChessboard(benchmark::State& state) {
+  static const std::vector<sim::BoardView> views = sim::render_board_views(testing::shipped_kinect(), kBoard, 4, 5);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(calibration::detect_chessboard(views[i++ % views.size()].image, kBoard, "view"));
+  }
+}
+
+BENCHMARK(BM_Intrinsics_exoservo)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Intrinsics_OpenCV)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DetectChessboard)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
