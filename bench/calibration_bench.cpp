@@ -1,4 +1,4 @@
-// Calibration speed (issue 12): the intrinsics solve against OpenCV's own calibrateCamera on the
+// Calibration speed (issue 12): the extrinsic and kinematic solve over 200 frames; the intrinsics solve against OpenCV's own calibrateCamera on the
 // same detections (goal: within 1.5×), 20 rendered views of a 9×6 board through the shipped
 // camera, pinhole-radtan-k3. Ours includes what calibrateCamera does not: the outlier check's
 // solves and the covariance.
@@ -8,6 +8,7 @@
 
 #include "exoservo/calibration/intrinsics.hpp"
 #include "exoservo/sim/board_views.hpp"
+#include "extrinsics_scene.hpp"
 #include "vision_defaults.hpp"
 
 namespace {
@@ -70,6 +71,20 @@ void BM_DetectChessboard(benchmark::State& state) {
   }
 }
 
+// Extrinsics and kinematics over 200 frames (goal: ≤ 1 s on one core): 67 dwells of 3 frames,
+// synthetic corners at 0.2 px noise (tests/support/extrinsics_scene.hpp).
+void BM_ExtrinsicsAndKinematics_200Frames(benchmark::State& state) {
+  const testing::ExtrinsicsScene scene;
+  std::vector<calibration::ExtrinsicsFrame> frames = scene.dwells(67, 0.2, 7);
+  frames.resize(200);
+  calibration::ExtrinsicsOptions options;
+  options.kinematics = true;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(calibration::calibrate_extrinsics(scene.nominal, scene.camera, scene.bundle, frames, options));
+  }
+}
+
+BENCHMARK(BM_ExtrinsicsAndKinematics_200Frames)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Intrinsics_exoservo)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Intrinsics_OpenCV)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DetectChessboard)->Unit(benchmark::kMillisecond);
