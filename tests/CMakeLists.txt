@@ -63,7 +63,7 @@ exoservo_add_test(realtime_test
 find_package(Ceres 2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(calibration_test
-  SOURCES calibration/extrinsics_test.cpp calibration/intrinsics_test.cpp
+  SOURCES calibration/calibration_file_test.cpp calibration/extrinsics_test.cpp calibration/intrinsics_test.cpp
   LIBS exoservo::calibration exoservo::sim exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
 target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/calibration/src)
 target_include_directories(calibration_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -22,7 +22,7 @@ Command add_replay_command(CLI::App& app) {
   sub->add_option("--intrinsics", r->intrinsics, "Camera intrinsics, name (config/cameras/) or file (default: the dataset's copy)");
   sub->add_option("--bundle", r->bundle, "Tag bundle name or file (default: the dataset's copy)");
   sub->add_option("--controller", r->controller, "Controller name or file (default: the dataset's copy)");
-  sub->add_option("--calibration", r->calibration, "Calibration file, T_base_cam: [16] (default: the dataset's copy)");
+  sub->add_option("--calibration", r->calibration, "Calibration file (exoservo calibrate extrinsics, or T_base_cam: [16] alone): the camera placement and the arm's corrections (default: the dataset's copy)");
   sub->add_flag("--recorded-measurements", r->recorded_measurements,
                 "Replay the recorded measurements instead of tracking the images again (estimators and law only)");
   sub->add_flag("--quiet", *quiet, "No progress bar");

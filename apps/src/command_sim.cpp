@@ -30,6 +30,9 @@ Command add_sim_command(CLI::App& app) {
   sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
   sub->add_option("--record", request->record_dir,
                   "Record the session as a dataset into this folder, new or empty (datasets/README.md)");
+  sub->add_option("--calibration", request->calibration,
+                  "Calibration file (exoservo calibrate extrinsics): the camera placement the loop believes, and "
+                  "the arm's corrections (default: the session's uncertainty draw)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [request, quiet]() {
             RunRequest r = *request;

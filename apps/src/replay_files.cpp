@@ -128,24 +128,4 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-core::Isometry3 load_calibration(const std::string& path) {
-  const core::ConfigNode root = core::ConfigNode::load_file(path);
-  root.allow_only({"T_base_cam"});
-  const core::ConfigNode node = root.at("T_base_cam");
-  const std::vector<double> v = node.as_doubles(16);
-  Eigen::Matrix4d M;
-  for (int i = 0; i < 16; ++i) {
-    M(i / 4, i % 4) = v[static_cast<std::size_t>(i)];
-  }
-  const core::Matrix3 R = M.topLeftCorner<3, 3>();
-  if ((R * R.transpose() - core::Matrix3::Identity()).norm() > 1e-6 || R.determinant() < 0.0 ||
-      (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-12) {
-    node.fail("not a rigid transform (an orthonormal rotation, last row 0 0 0 1)");
-  }
-  core::Isometry3 T = core::Isometry3::Identity();
-  T.linear() = R;
-  T.translation() = M.topRightCorner<3, 1>();
-  return T;
-}
-
 }  // namespace exoservo::apps

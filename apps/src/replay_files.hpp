@@ -56,8 +56,4 @@ std::string replay_html_head(const std::string& dataset, const std::string& what
 /// The median (0 for none).
 double median(std::vector<double> values);
 
-/// A calibration file, `T_base_cam: [16 numbers]` (row-major 4×4). Throws ConfigError naming the
-/// field when it is not a rigid transform.
-core::Isometry3 load_calibration(const std::string& path);
-
 }  // namespace exoservo::apps

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config_paths.hpp"
+#include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/session_loop.hpp"
 #include "exoservo/core/error.hpp"
@@ -222,7 +223,12 @@ std::string run_replay(const ReplayRequest& request) {
       throw DatasetError(request.dataset + "/meta.yaml: the session copy does not parse: " + e.what());
     }
   }();
-  const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  // The calibration: the dataset's copy, or --calibration (its kinematic corrections applied to the
+  // nominal model the law and the estimators use).
+  const calibration::CalibrationFile calibration =
+      calibration::load_calibration_file(request.calibration.empty() ? files.path("calibration") : request.calibration);
+  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  nominal.model = calibration::apply_corrections(nominal.model, calibration);
   const std::string exercise_path = files.path("exercise");
   const control::TherapyTask task =
       control::exercise_space(exercise_path) == "cartesian"
@@ -232,8 +238,7 @@ std::string run_replay(const ReplayRequest& request) {
       request.controller.empty() ? files.path("controller") : resolve_config_file("controllers", request.controller);
   std::unique_ptr<control::Controller> controller =
       control::load_controller(controller_path, nominal, task, robot, config.dt);
-  const core::Isometry3 T_base_cam =
-      load_calibration(request.calibration.empty() ? files.path("calibration") : request.calibration);
+  const core::Isometry3& T_base_cam = calibration.T_base_cam;
   const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files) : nullptr;
   const std::uint64_t ticks = validate_streams(request.dataset, has_images);
 

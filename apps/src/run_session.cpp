@@ -6,8 +6,10 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "config_paths.hpp"
+#include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/exercise.hpp"
@@ -157,9 +159,17 @@ RunOutcome run_session(const RunRequest& request) {
   if (!request.camera.empty()) {
     config.camera.mode = parse_camera_mode("--camera", request.camera);
   }
-  const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  std::optional<calibration::CalibrationFile> calibration;
+  if (!request.calibration.empty()) {
+    calibration = calibration::load_calibration_file(request.calibration);
+    nominal.model = calibration::apply_corrections(nominal.model, *calibration);
+  }
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
-  const sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
+  sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
+  if (calibration) {
+    setup.calibrated_T_base_cam = calibration->T_base_cam;
+  }
   const std::string controller_path = resolve_config_file("controllers", request.controller);
   std::unique_ptr<control::Controller> controller =
       control::load_controller(controller_path, nominal, setup.task, robot, config.dt);
@@ -184,7 +194,9 @@ RunOutcome run_session(const RunRequest& request) {
                     {"bundle", config.bundle_file},
                     {"tracker", config.detector_file},
                     {"simulated_camera", config.simulated_file}};
-    source.calibration_yaml = calibration_yaml(sim::nominal_calibration(setup));
+    // The calibration the loop used, whole: a replay applies the same corrections.
+    source.calibration_yaml = calibration ? calibration::calibration_yaml(*calibration)
+                                          : calibration_yaml(sim::nominal_calibration(setup));
     source.gamma_true = kinematics::kinematic_parameters(sim::true_model(setup));
     source.images = setup.camera.mode == sim::CameraMode::kRendered;
     source.seed = request.seed;

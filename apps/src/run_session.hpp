@@ -20,6 +20,9 @@ struct RunRequest {
   std::string out_dir;  ///< must not exist or be empty
   std::string camera;   ///< "", or sim/rendered, ideal, off: overrides the session file
   std::string record_dir;  ///< "": no recording; else a dataset of the session (new or empty folder)
+  /// "": the loop believes the truth off by the session's uncertainty draw; else a calibration
+  /// file (docs/calibration.md): its T_base_cam, and its corrections applied to the nominal model.
+  std::string calibration;
   bool show_progress = true;
 };
 

@@ -494,15 +494,4 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   return result;
 }
 
-kinematics::RobotModel corrected_model(const kinematics::RobotModel& nominal, const ExtrinsicsResult& r) {
-  kinematics::RobotModel m = nominal;
-  m.joints[kinematics::kUpperArmJoint - 1].dh.d += r.d_e_correction;
-  m.joints[kinematics::kForearmJoint - 1].dh.d += r.d_w_correction;
-  for (int j = 0; j < core::kDof; ++j) {
-    m.joints[static_cast<std::size_t>(j)].dh.theta_offset += r.joint_offsets[j];
-  }
-  m.T_link7_tool = nominal.T_link7_tool * r.T_tool_bundle;
-  return m;
-}
-
 }  // namespace exoservo::calibration

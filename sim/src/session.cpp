@@ -37,6 +37,9 @@ kinematics::RobotModel true_model(const SessionSetup& setup) {
 }
 
 core::Isometry3 nominal_calibration(const SessionSetup& setup) {
+  if (setup.calibrated_T_base_cam) {
+    return *setup.calibrated_T_base_cam;
+  }
   return miscalibrate(setup.camera.T_base_cam, setup.uncertainty, setup.seed);
 }
 

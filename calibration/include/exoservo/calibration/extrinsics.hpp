@@ -75,8 +75,4 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
                                       const vision::TagBundle& bundle, const std::vector<ExtrinsicsFrame>& frames,
                                       const ExtrinsicsOptions& options);
 
-/// The nominal model with the result's kinematic corrections applied (d_3, d_5, the offsets) and
-/// the bundle's mounting folded into the tool frame (T_link7_tool · T_tool_bundle).
-kinematics::RobotModel corrected_model(const kinematics::RobotModel& nominal, const ExtrinsicsResult& result);
-
 }  // namespace exoservo::calibration

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct SessionSetup {
   kinematics::RobotModel nominal_model;  ///< what the loop knows
   control::TherapyTask task;
   CameraRigConfig camera;  ///< intrinsics and placement as the files say (the truth is derived); kOff: none
+  /// The camera placement the loop believes when a calibration gives it (--calibration); unset:
+  /// the truth off by the uncertainty's draw.
+  std::optional<core::Isometry3> calibrated_T_base_cam;
   adaptive::FusionConfig fusion;
   control::SessionTickConfig tick;  ///< its dt is set from `dt`
   std::uint64_t seed = 1;
@@ -68,7 +72,8 @@ struct SessionTaps {
   std::function<void(const vision::Frame&)> frames;        ///< each rendered camera frame
 };
 
-/// The calibration the loop believes for a setup (the truth off by the uncertainty's draw).
+/// The calibration the loop believes for a setup: calibrated_T_base_cam, else the truth off by the
+/// uncertainty's draw.
 core::Isometry3 nominal_calibration(const SessionSetup& setup);
 
 /// Runs `controller` (which must follow the task's space) on the setup.
