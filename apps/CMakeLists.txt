@@ -6,7 +6,9 @@ find_package(yaml-cpp REQUIRED)
 # The command line. Subcommands live in one file each (command_<name>.cpp); everything but main()
 # is a library, so that the benchmarks time a replay or a session exactly as the command runs it.
 add_library(exoservo_cli STATIC
+  src/calibrate_extrinsics.cpp
   src/calibrate_intrinsics.cpp
+  src/calibrate_plan.cpp
   src/calibrate_report.cpp
   src/command_calibrate.cpp
   src/command_compare.cpp

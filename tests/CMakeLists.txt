@@ -6,12 +6,12 @@ include(GoogleTest)
 # and the module headers are parsed once per batch (the tests' build 116 s → 80 s on two cores),
 # so helpers shared by test files belong in tests/support, not copied into anonymous namespaces.
 function(exoservo_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   exoservo_warnings(${name})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${ARG_LABELS}")
 endfunction()
 
 exoservo_add_test(core_test
@@ -64,7 +64,8 @@ find_package(Ceres 2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(calibration_test
   SOURCES calibration/calibration_file_test.cpp calibration/extrinsics_test.cpp calibration/intrinsics_test.cpp
-  LIBS exoservo::calibration exoservo::sim exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
+          calibration/plan_test.cpp
+  LIBS exoservo::calibration exoservo::sim exoservo::control exoservo_test_support Ceres::ceres ${OpenCV_LIBS})
 target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/calibration/src)
 target_include_directories(calibration_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
@@ -79,6 +80,16 @@ exoservo_add_test(cli_test
 target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
 add_dependencies(cli_test exoservo)
+
+# Issue 12's calibration end to end through the binary: about 100 s of simulation, so labelled
+# `heavy` and left out of the sanitizer stage (CMakePresets.json), where calibration_test and
+# cli_test cover the same code.
+exoservo_add_test(calibration_end_to_end_test
+  SOURCES apps/calibration_end_to_end_test.cpp
+  LIBS exoservo::calibration exoservo::sim exoservo_test_support nlohmann_json::nlohmann_json
+  LABELS heavy)
+target_compile_definitions(calibration_end_to_end_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+add_dependencies(calibration_end_to_end_test exoservo)
 
 # find_package(exoservo) from an installed tree, by a project that is not this one.
 add_test(NAME install.consumer_project_links_kinematics

@@ -18,6 +18,7 @@
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/sim/board_views.hpp"
 #include "config_paths.hpp"
+#include "session_config.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -115,7 +116,13 @@ std::string run_render_board(const RenderBoardRequest& request) {
   if (request.views < 1 || request.views > 1000) {
     throw InputError("--views: expected 1 to 1000, got " + std::to_string(request.views));
   }
-  const vision::CameraModel camera = vision::load_camera(resolve_config_file("cameras", request.intrinsics));
+  const SessionConfig config =
+      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+  vision::CameraModel camera =
+      request.intrinsics.empty() ? config.camera.camera
+                                 : vision::load_camera(resolve_config_file("cameras", request.intrinsics));
+  camera.fx *= 1.0 + config.uncertainty.camera_scale;  // the true camera, as sim::run_session makes it
+  camera.fy *= 1.0 + config.uncertainty.camera_scale;
   report::check_new_or_empty(request.out, "--out");
   const std::vector<sim::BoardView> views = sim::render_board_views(camera, board, request.views, request.seed);
   report::prepare_output_dir(request.out);
@@ -124,8 +131,9 @@ std::string run_render_board(const RenderBoardRequest& request) {
   }
   report::write_file_atomically(request.out + "/true_intrinsics.yaml",
                                 vision::camera_file_text(camera, vision::CameraFileFormat::kOpenCv));
-  return fmt::format("{} views of the {}×{} board ({} m squares) through {} → {}\n", views.size(), board.cols,
-                     board.rows, board.square, camera.name, request.out);
+  return fmt::format("{} views of the {}×{} board ({} m squares) through the true {} (focal length × {}) → {}\n",
+                     views.size(), board.cols, board.rows, board.square, camera.name,
+                     1.0 + config.uncertainty.camera_scale, request.out);
 }
 
 std::string companion_path(const std::string& out, const std::string& suffix) {

@@ -22,14 +22,16 @@ std::string run_calibrate_intrinsics(const IntrinsicsRequest& request);
 
 struct RenderBoardRequest {
   std::string pattern;
-  std::string intrinsics = "kinect-v1";  ///< the true camera: name (config/cameras/) or file
+  std::string config;      ///< session file; "": sim/default.yaml
+  std::string intrinsics;  ///< name or file in place of the session's intrinsics file
   int views = 20;
   std::uint64_t seed = 1;
   std::string out;  ///< a new or empty folder
 };
 
-/// Simulation: views of the board through the camera, as PNGs (view_000.png, …) and the camera
-/// they were rendered with (true_intrinsics.yaml), to calibrate against. Returns the summary.
+/// Simulation: views of the board through the session's true camera (its intrinsics file with the
+/// uncertainty's focal-length scale, as `sim` renders), as PNGs (view_000.png, …) and that camera
+/// (true_intrinsics.yaml), to calibrate against. Returns the summary.
 std::string run_render_board(const RenderBoardRequest& request);
 
 /// The companion files of --out FILE: FILE without its extension, then the suffix.

@@ -1,10 +1,13 @@
-// exoservo calibrate: camera intrinsics from views of a target (docs/calibration.md).
+// exoservo calibrate: camera intrinsics from views of a target, the camera-to-robot extrinsics and
+// the arm's kinematics from a recorded calibration dataset (docs/calibration.md).
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <memory>
 
+#include "calibrate_extrinsics.hpp"
 #include "calibrate_intrinsics.hpp"
+#include "calibrate_plan.hpp"
 #include "commands.hpp"
 
 namespace exoservo::apps {
@@ -32,15 +35,51 @@ Command add_calibrate_command(CLI::App& app) {
   intrinsics->add_flag("--quiet", *quiet, "No progress");
 
   CLI::App* render = sub->add_subcommand(
-      "render-board", "Simulation: render views of a chessboard through a camera, to calibrate it from");
+      "render-board", "Simulation: render views of a chessboard through a session's true camera, to calibrate it from");
   auto b = std::make_shared<RenderBoardRequest>();
   render->add_option("--pattern", b->pattern, "chessboard:COLSxROWS:SQUARE_M")->required();
-  render->add_option("--intrinsics", b->intrinsics, "The true camera: name (config/cameras/) or file")
-      ->capture_default_str();
+  render->add_option("--config", b->config, "Session file whose true camera renders (default: sim/default.yaml)");
+  render->add_option("--intrinsics", b->intrinsics, "Intrinsics name or file in place of the session's");
   render->add_option("--views", b->views, "How many views")->capture_default_str();
   add_seed_option(*render, b->seed, "Seed of the poses and the pixel noise");
   render->add_option("--out", b->out, "Output folder, new or empty")->required();
-  return {sub, [r, quiet, intrinsics, b, render]() {
+  CLI::App* extrinsics = sub->add_subcommand(
+      "extrinsics", "Camera placement (T_cam_base), the cuff's mounting and, with --kinematics, the arm's corrections "
+                    "from a recorded calibration dataset (exoservo calibrate plan, then sim/run --record)");
+  auto e = std::make_shared<ExtrinsicsRequest>();
+  extrinsics->add_option("DATASET", e->dataset, "The recorded calibration dataset")->required();
+  extrinsics->add_flag("--kinematics", e->kinematics,
+                       "Also solve the upper-arm and forearm lengths and the joint offsets the dwells determine");
+  extrinsics->add_option("--intrinsics", e->intrinsics,
+                         "Camera intrinsics, name or file (default: the dataset's copy); use the calibrated ones");
+  extrinsics->add_option("--out", e->out, "The calibration file to write (.yaml); NAME.json beside it")->required();
+  extrinsics->add_flag("--quiet", *quiet, "No progress");
+
+  CLI::App* plan = sub->add_subcommand(
+      "plan", "A joint-space exercise whose dwells make the extrinsics and the kinematics observable, each pose "
+              "showing the cuff's tags to the camera (greedy on the information's log-determinant)");
+  auto p = std::make_shared<PlanRequest>();
+  plan->add_option("--poses", p->poses, "How many dwell poses")->capture_default_str();
+  plan->add_option("--config", p->config, "Session file: the camera's placement, intrinsics and bundle (default: the "
+                                          "shipped sim/default.yaml)");
+  plan->add_option("--robot", p->robot, "Robot name or file")->capture_default_str();
+  plan->add_option("--rest-deg", p->rest_deg, "The posture it starts and ends in, 7 angles in degrees")
+      ->capture_default_str();
+  plan->add_option("--dwell-s", p->dwell_s, "Still time at each pose")->capture_default_str();
+  plan->add_option("--max-velocity-deg-s", p->max_velocity_deg_s, "Peak joint speed between poses")
+      ->capture_default_str();
+  add_seed_option(*plan, p->seed, "Seed of the candidate postures");
+  plan->add_option("--out", p->out, "The exercise file to write (.yaml)")->required();
+
+  return {sub, [r, quiet, intrinsics, b, render, e, extrinsics, p, plan]() {
+            if (plan->parsed()) {
+              fmt::print("{}", run_calibrate_plan(*p));
+            }
+            if (extrinsics->parsed()) {
+              ExtrinsicsRequest request = *e;
+              request.show_progress = !*quiet;
+              fmt::print("{}", run_calibrate_extrinsics(request));
+            }
             if (render->parsed()) {
               fmt::print("{}", run_render_board(*b));
             }

@@ -33,6 +33,9 @@ Command add_sim_command(CLI::App& app) {
   sub->add_option("--calibration", request->calibration,
                   "Calibration file (exoservo calibrate extrinsics): the camera placement the loop believes, and "
                   "the arm's corrections (default: the session's uncertainty draw)");
+  sub->add_option("--intrinsics", request->intrinsics,
+                  "Intrinsics the loop's tracker uses, name or file (default: the session's; the true camera is "
+                  "the session's file with its camera_scale)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [request, quiet]() {
             RunRequest r = *request;

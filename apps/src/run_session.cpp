@@ -129,12 +129,19 @@ sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& 
   setup.robot = robot;
   setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
   const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
-  setup.task = cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
-                         : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  bool calibration_plan = false;
+  if (cartesian) {
+    setup.task = control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot));
+  } else {
+    const control::Exercise exercise = control::load_exercise(exercise_path, robot);
+    calibration_plan = exercise.calibration;
+    setup.task = control::TherapyTask::joint(exercise);
+  }
   setup.plant = config.plant;
   // The arm's and camera's uncertainty is what seed 001's adaptation handles: drawn for Cartesian
-  // exercises; joint-space therapy (seed 000) runs the arm and camera as the files give them.
-  setup.uncertainty = cartesian ? config.uncertainty : sim::KinematicUncertainty::none();
+  // exercises and for calibration plans (which must see the arm as it really is); joint-space
+  // therapy (seed 000) runs the arm and camera as the files give them.
+  setup.uncertainty = cartesian || calibration_plan ? config.uncertainty : sim::KinematicUncertainty::none();
   setup.supervisor = config.supervisor;
   setup.nominal_model = nominal.model;
   setup.camera = config.camera;
@@ -170,6 +177,17 @@ RunOutcome run_session(const RunRequest& request) {
   if (calibration) {
     setup.calibrated_T_base_cam = calibration->T_base_cam;
   }
+  const std::string intrinsics_file =
+      request.intrinsics.empty() ? config.intrinsics_file : resolve_config_file("cameras", request.intrinsics);
+  if (!request.intrinsics.empty()) {
+    setup.tracker_intrinsics = vision::load_camera(intrinsics_file);
+    if (setup.tracker_intrinsics->width != setup.camera.camera.width ||
+        setup.tracker_intrinsics->height != setup.camera.camera.height) {
+      throw InputError("--intrinsics " + request.intrinsics + ": a " + std::to_string(setup.tracker_intrinsics->width) +
+                       "×" + std::to_string(setup.tracker_intrinsics->height) + " camera, the session's is " +
+                       std::to_string(setup.camera.camera.width) + "×" + std::to_string(setup.camera.camera.height));
+    }
+  }
   const std::string controller_path = resolve_config_file("controllers", request.controller);
   std::unique_ptr<control::Controller> controller =
       control::load_controller(controller_path, nominal, setup.task, robot, config.dt);
@@ -190,7 +208,7 @@ RunOutcome run_session(const RunRequest& request) {
                     {"controller", controller_path},
                     {"subject", resolve_config_file("subjects", request.subject)},
                     {"session", config.source},
-                    {"intrinsics", config.intrinsics_file},
+                    {"intrinsics", intrinsics_file},  // the tracker's: a replay tracks with the same
                     {"bundle", config.bundle_file},
                     {"tracker", config.detector_file},
                     {"simulated_camera", config.simulated_file}};

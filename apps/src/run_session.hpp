@@ -23,6 +23,9 @@ struct RunRequest {
   /// "": the loop believes the truth off by the session's uncertainty draw; else a calibration
   /// file (docs/calibration.md): its T_base_cam, and its corrections applied to the nominal model.
   std::string calibration;
+  /// "": the tracker uses the session's intrinsics file; else these (a calibrated camera), while
+  /// the true camera stays the session's file with its camera_scale.
+  std::string intrinsics;
   bool show_progress = true;
 };
 

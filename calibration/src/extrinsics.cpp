@@ -1,7 +1,6 @@
 #include "exoservo/calibration/extrinsics.hpp"
 
 #include <ceres/ceres.h>
-#include <ceres/rotation.h>
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -12,92 +11,16 @@
 #include <set>
 
 #include "exoservo/core/error.hpp"
-#include "exoservo/kinematics/forward_kinematics.hpp"
-#include "exoservo/kinematics/regressor.hpp"
+#include "eye_to_hand.hpp"
 
 namespace exoservo::calibration {
 namespace {
-
-using core::Isometry3;
-using core::Vector3;
-
-// The solved vector: T_cam_base (angle-axis, translation), T_tool_bundle (the same), then the
-// kinematic corrections Δd_e, Δd_w and the seven joint offsets.
-constexpr int kParams = 21;
-constexpr int kCamera = 0;
-constexpr int kBundle = 6;
-constexpr int kDe = 12;
-constexpr int kDw = 13;
-constexpr int kOffset0 = 14;
-using Params = std::array<double, kParams>;
 
 std::string format_number(double v, int decimals) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
-
-Isometry3 pose_of(const double* p) {
-  double R[9];
-  ceres::AngleAxisToRotationMatrix(p, ceres::ColumnMajorAdapter3x3(R));
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Eigen::Map<const Eigen::Matrix3d>(R);
-  T.translation() = Vector3(p[3], p[4], p[5]);
-  return T;
-}
-
-void set_pose(const Isometry3& T, double* p) {
-  const Eigen::Matrix3d R = T.linear();
-  ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), p);
-  p[3] = T.translation().x();
-  p[4] = T.translation().y();
-  p[5] = T.translation().z();
-}
-
-// Everything one residual needs that does not change during the solve.
-struct Setup {
-  const kinematics::RobotModel* nominal = nullptr;
-  const vision::CameraModel* camera = nullptr;
-  kinematics::ChainLengths lengths;
-};
-
-Isometry3 base_tool(const Setup& s, const double* x, const core::Vector7& q) {
-  kinematics::ChainLengths lengths = s.lengths;
-  lengths.d[kinematics::kUpperArmJoint - 1] += x[kDe];
-  lengths.d[kinematics::kForearmJoint - 1] += x[kDw];
-  core::Vector7 q_offset = q;
-  for (int j = 0; j < core::kDof; ++j) {
-    q_offset[j] += x[kOffset0 + j];
-  }
-  kinematics::Frames frames;
-  kinematics::forward_kinematics(*s.nominal, lengths, q_offset, frames);
-  return frames.T_base_tool;
-}
-
-// One tag in one frame: its four corners' reprojection errors (detected − projected), px.
-// Differentiated numerically: the forward kinematics is not templated on Ceres's Jets, and one
-// pass costs half a microsecond.
-struct TagResidual {
-  const Setup* setup;
-  core::Vector7 q;
-  Isometry3 T_bundle_tag;
-  std::array<Vector3, 4> corners_tag;
-  std::array<core::Vector2, 4> detected;
-
-  bool operator()(const double* x, double* residual) const {
-    const Isometry3 T_cam_tag = pose_of(x + kCamera) * base_tool(*setup, x, q) * pose_of(x + kBundle) * T_bundle_tag;
-    for (int k = 0; k < 4; ++k) {
-      const Vector3 p = T_cam_tag * corners_tag[static_cast<std::size_t>(k)];
-      if (!(p.z() > 1e-3)) {
-        return false;
-      }
-      const core::Vector2 uv = setup->camera->project(p);
-      residual[2 * k] = detected[static_cast<std::size_t>(k)].x() - uv.x();
-      residual[2 * k + 1] = detected[static_cast<std::size_t>(k)].y() - uv.y();
-    }
-    return true;
-  }
-};
 
 struct Problem {
   std::vector<TagResidual> tags;

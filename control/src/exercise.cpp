@@ -54,10 +54,13 @@ Vector7 parse_posture_deg(const ConfigNode& node, const kinematics::RobotModel& 
 
 Exercise parse_exercise(const ConfigNode& root, const kinematics::RobotModel& model) {
   root.allow_only({"name", "description", "space", "profile", "max_velocity_deg_s", "repetitions", "dwell_s",
-                   "rest_deg", "waypoints"});
+                   "rest_deg", "waypoints", "calibration"});
   Exercise ex;
   ex.source = root.file();
   ex.name = root.at("name").as_string();
+  if (const auto c = root.find("calibration")) {
+    ex.calibration = c->as_bool();
+  }
   if (const auto d = root.find("description")) {
     ex.description = d->as_string();
   }

@@ -27,6 +27,9 @@ struct Exercise {
   double dwell = 0.0;              ///< s at each waypoint
   Vector7 rest = Vector7::Zero();  ///< start and end posture, rad
   std::vector<Vector7> waypoints;  ///< one repetition, rad
+  /// A calibration plan (exoservo calibrate plan): the simulation runs it on the arm and camera as
+  /// they really are (the session's uncertainty), as a therapy exercise is not.
+  bool calibration = false;
 };
 
 /// Reads and validates an exercise file against the robot's joint names and workspace. Every

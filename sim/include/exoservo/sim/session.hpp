@@ -37,6 +37,9 @@ struct SessionSetup {
   /// The camera placement the loop believes when a calibration gives it (--calibration); unset:
   /// the truth off by the uncertainty's draw.
   std::optional<core::Isometry3> calibrated_T_base_cam;
+  /// The intrinsics the loop's tracker uses when not the file's (a calibrated camera); the true
+  /// camera stays the file's with the uncertainty's focal-length scale.
+  std::optional<vision::CameraModel> tracker_intrinsics;
   adaptive::FusionConfig fusion;
   control::SessionTickConfig tick;  ///< its dt is set from `dt`
   std::uint64_t seed = 1;
