@@ -103,6 +103,7 @@ set_tests_properties(install.consumer_project_links_kinematics PROPERTIES TIMEOU
 
 exoservo_add_test(vision_test
   SOURCES vision/camera_file_test.cpp vision/camera_model_test.cpp vision/frame_source_test.cpp
-          vision/simulated_camera_test.cpp vision/tracker_accuracy_test.cpp vision/tracker_test.cpp
+          vision/simulated_camera_test.cpp vision/tag_grid_test.cpp vision/tracker_accuracy_test.cpp
+          vision/tracker_test.cpp
   LIBS exoservo::vision exoservo::report exoservo_test_support apriltag::apriltag ${OpenCV_LIBS})
 target_include_directories(vision_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

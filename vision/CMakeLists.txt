@@ -16,6 +16,8 @@ exoservo_add_module(vision
     src/kinect_source.cpp
     src/simulated_camera.cpp
     src/tag_bundle.cpp
+    src/tag_family.cpp
+    src/tag_grid.cpp
     src/tag_tracker.cpp
   PUBLIC_DEPS exoservo::core
   PRIVATE_DEPS ${OpenCV_LIBS} ${VISP_LIBRARIES} apriltag::apriltag)

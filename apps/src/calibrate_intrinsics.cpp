@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "calibrate_report.hpp"
 #include "exoservo/calibration/intrinsics.hpp"
@@ -25,10 +26,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// "chessboard:9x6:0.025"
-vision::Chessboard parse_pattern(const std::string& spec) {
+// --pattern: a chessboard, or a tag grid's file.
+struct Pattern {
+  std::optional<vision::Chessboard> board;
+  std::optional<vision::TagGrid> grid;
+
+  calibration::ViewDetections detect(const vision::Image& image, const std::string& name) const {
+    return board ? calibration::detect_chessboard(image, *board, name) : calibration::detect_tag_grid(image, *grid, name);
+  }
+};
+
+// "chessboard:9x6:0.025" or "apriltag-grid:FILE"
+Pattern parse_pattern(const std::string& spec) {
   const std::string usage = "--pattern: expected chessboard:COLSxROWS:SQUARE_M (inner corners, as OpenCV counts them, "
-                            "and the square's side in metres), e.g. chessboard:9x6:0.025; got '" + spec + "'";
+                            "and the square's side in metres, e.g. chessboard:9x6:0.025) or apriltag-grid:FILE (the "
+                            "grid file exoservo calibrate target writes); got '" + spec + "'";
+  Pattern pattern;
+  const std::string grid_prefix = "apriltag-grid:";
+  if (spec.rfind(grid_prefix, 0) == 0) {
+    pattern.grid = vision::load_tag_grid(spec.substr(grid_prefix.size()));
+    return pattern;
+  }
   const std::string prefix = "chessboard:";
   if (spec.rfind(prefix, 0) != 0) {
     throw InputError(usage);
@@ -57,7 +75,8 @@ vision::Chessboard parse_pattern(const std::string& spec) {
   if (const std::string why = board.problem(); !why.empty()) {
     throw InputError("--pattern " + spec + ": " + why);
   }
-  return board;
+  pattern.board = board;
+  return pattern;
 }
 
 std::string frame_source_spec(const std::string& input) {
@@ -112,7 +131,7 @@ nlohmann::ordered_json metrics_json(const calibration::IntrinsicsResult& r, cons
 }  // namespace
 
 std::string run_render_board(const RenderBoardRequest& request) {
-  const vision::Chessboard board = parse_pattern(request.pattern);
+  const Pattern pattern = parse_pattern(request.pattern);
   if (request.views < 1 || request.views > 1000) {
     throw InputError("--views: expected 1 to 1000, got " + std::to_string(request.views));
   }
@@ -124,16 +143,55 @@ std::string run_render_board(const RenderBoardRequest& request) {
   camera.fx *= 1.0 + config.uncertainty.camera_scale;  // the true camera, as sim::run_session makes it
   camera.fy *= 1.0 + config.uncertainty.camera_scale;
   report::check_new_or_empty(request.out, "--out");
-  const std::vector<sim::BoardView> views = sim::render_board_views(camera, board, request.views, request.seed);
+  const std::vector<sim::BoardView> views =
+      pattern.board ? sim::render_board_views(camera, *pattern.board, request.views, request.seed)
+                    : sim::render_grid_views(camera, *pattern.grid, request.views, request.seed);
   report::prepare_output_dir(request.out);
   for (std::size_t i = 0; i < views.size(); ++i) {
     vision::save_image(fmt::format("{}/view_{:03d}.png", request.out, i), views[i].image);
   }
   report::write_file_atomically(request.out + "/true_intrinsics.yaml",
                                 vision::camera_file_text(camera, vision::CameraFileFormat::kOpenCv));
-  return fmt::format("{} views of the {}×{} board ({} m squares) through the true {} (focal length × {}) → {}\n",
-                     views.size(), board.cols, board.rows, board.square, camera.name,
-                     1.0 + config.uncertainty.camera_scale, request.out);
+  return fmt::format("{} views of {} through the true {} (focal length × {}) → {}\n", views.size(), request.pattern,
+                     camera.name, 1.0 + config.uncertainty.camera_scale, request.out);
+}
+
+std::string run_calibrate_target(const TargetRequest& request) {
+  vision::TagGrid grid;
+  grid.family = request.family;
+  const std::size_t x = request.grid.find('x');
+  try {
+    std::size_t used = 0;
+    grid.cols = std::stoi(request.grid.substr(0, x), &used);
+    if (x == std::string::npos || used != x) throw std::invalid_argument(request.grid);
+    grid.rows = std::stoi(request.grid.substr(x + 1), &used);
+    if (used != request.grid.size() - x - 1) throw std::invalid_argument(request.grid);
+  } catch (const std::logic_error&) {
+    throw InputError("--grid: expected COLSxROWS, e.g. 6x4; got '" + request.grid + "'");
+  }
+  grid.tag_size = request.tag_size;
+  grid.spacing = request.spacing;
+  grid.first_id = request.first_id;
+  if (const std::string why = grid.problem(); !why.empty()) {
+    throw InputError("calibrate target: " + why);
+  }
+  if (fs::path(request.out).extension() != ".svg") {
+    throw InputError("--out " + request.out + ": expected a .svg file (the grid file is written beside it)");
+  }
+  const std::string grid_path = companion_path(request.out, ".yaml");
+  for (const std::string& path : {request.out, grid_path}) {
+    if (fs::exists(path)) {
+      throw InputError("--out: " + path + " exists; remove it or choose another name (nothing was overwritten)");
+    }
+  }
+  report::write_file_atomically(grid_path, vision::tag_grid_yaml(grid));
+  report::write_file_atomically(request.out, vision::tag_grid_svg(grid));
+  return fmt::format(
+      "tag grid {}×{} of {} from id {}, {:.1f} mm tags {:.1f} mm apart ({:.0f} × {:.0f} mm) → {}, grid file {}\n"
+      "  print at 100 % and measure a tag's black square: it must be {:.1f} mm (else change tag_size_m in the grid "
+      "file to what you measure); mount it flat; then calibrate intrinsics … --pattern apriltag-grid:{}\n",
+      grid.cols, grid.rows, grid.family, grid.first_id, grid.tag_size * 1000, grid.spacing * 1000,
+      grid.half_width() * 2000, grid.half_height() * 2000, request.out, grid_path, grid.tag_size * 1000, grid_path);
 }
 
 std::string companion_path(const std::string& out, const std::string& suffix) {
@@ -143,7 +201,7 @@ std::string companion_path(const std::string& out, const std::string& suffix) {
 }
 
 std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
-  const vision::Chessboard board = parse_pattern(request.pattern);
+  const Pattern pattern = parse_pattern(request.pattern);
   const calibration::DistortionModel model = calibration::parse_distortion_model(request.model);
   const std::string extension = fs::path(request.out).extension().string();
   if (extension != ".yaml" && extension != ".yml") {
@@ -186,7 +244,7 @@ std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
                        std::to_string(frame->image.height) + ", the first frame " + std::to_string(width) + "×" +
                        std::to_string(height) + ": one camera, one size");
     }
-    views.push_back(calibration::detect_chessboard(frame->image, board, name));
+    views.push_back(pattern.detect(frame->image, name));
     found += views.back().pixels.empty() ? 0 : 1;
     if (terminal) {  // redrawn in place; a log gets the one line below
       fmt::print(stderr, "\rcalibrate intrinsics: {} frames read, the board found in {}", frames, found);

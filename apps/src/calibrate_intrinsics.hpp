@@ -34,6 +34,18 @@ struct RenderBoardRequest {
 /// (true_intrinsics.yaml), to calibrate against. Returns the summary.
 std::string run_render_board(const RenderBoardRequest& request);
 
+struct TargetRequest {
+  std::string family = "36h11";
+  std::string grid = "6x4";  ///< COLSxROWS
+  double tag_size = 0.04;    ///< m
+  double spacing = 0.01;     ///< m
+  int first_id = 0;
+  std::string out;  ///< the SVG (.svg); the grid file NAME.yaml beside it
+};
+
+/// A printable SVG of a tag grid and its grid file (for --pattern apriltag-grid:FILE).
+std::string run_calibrate_target(const TargetRequest& request);
+
 /// The companion files of --out FILE: FILE without its extension, then the suffix.
 std::string companion_path(const std::string& out, const std::string& suffix);
 

@@ -16,12 +16,14 @@ Command add_calibrate_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("calibrate", "Calibrate the camera (docs/calibration.md)");
   sub->require_subcommand(1);
   CLI::App* intrinsics = sub->add_subcommand(
-      "intrinsics", "Camera intrinsics from views of a chessboard: OpenCV FileStorage and ROS camera_info, a report");
+      "intrinsics", "Camera intrinsics from views of a chessboard or a tag grid: OpenCV FileStorage and ROS "
+                    "camera_info, a report");
   auto r = std::make_shared<IntrinsicsRequest>();
   auto quiet = std::make_shared<bool>(false);
   intrinsics->add_option("INPUT", r->input, "A folder of images, a video, a camera (v4l2:/dev/video0), or a dataset")
       ->required();
-  intrinsics->add_option("--pattern", r->pattern, "chessboard:COLSxROWS:SQUARE_M (inner corners; the square in metres)")
+  intrinsics->add_option("--pattern", r->pattern,
+                         "chessboard:COLSxROWS:SQUARE_M (inner corners; the square in metres) or apriltag-grid:FILE")
       ->required();
   intrinsics->add_option("--model", r->model, "pinhole-radtan (k1 k2 p1 p2) or pinhole-radtan-k3")
       ->capture_default_str();
@@ -37,7 +39,7 @@ Command add_calibrate_command(CLI::App& app) {
   CLI::App* render = sub->add_subcommand(
       "render-board", "Simulation: render views of a chessboard through a session's true camera, to calibrate it from");
   auto b = std::make_shared<RenderBoardRequest>();
-  render->add_option("--pattern", b->pattern, "chessboard:COLSxROWS:SQUARE_M")->required();
+  render->add_option("--pattern", b->pattern, "chessboard:COLSxROWS:SQUARE_M or apriltag-grid:FILE")->required();
   render->add_option("--config", b->config, "Session file whose true camera renders (default: sim/default.yaml)");
   render->add_option("--intrinsics", b->intrinsics, "Intrinsics name or file in place of the session's");
   render->add_option("--views", b->views, "How many views")->capture_default_str();
@@ -55,6 +57,16 @@ Command add_calibrate_command(CLI::App& app) {
   extrinsics->add_option("--out", e->out, "The calibration file to write (.yaml); NAME.json beside it")->required();
   extrinsics->add_flag("--quiet", *quiet, "No progress");
 
+  CLI::App* target = sub->add_subcommand("target", "A printable SVG of an AprilTag grid, and its grid file");
+  auto t = std::make_shared<TargetRequest>();
+  target->add_option("--family", t->family, "Tag family")->capture_default_str();
+  target->add_option("--grid", t->grid, "COLSxROWS tags")->capture_default_str();
+  target->add_option("--tag-size", t->tag_size, "Each tag's black square, m")->capture_default_str();
+  target->add_option("--spacing", t->spacing, "White between two tags' black squares, m")->capture_default_str();
+  target->add_option("--first-id", t->first_id, "The first tag's id (the others follow row by row)")
+      ->capture_default_str();
+  target->add_option("--out", t->out, "The SVG to write (.svg); NAME.yaml beside it")->required();
+
   CLI::App* plan = sub->add_subcommand(
       "plan", "A joint-space exercise whose dwells make the extrinsics and the kinematics observable, each pose "
               "showing the cuff's tags to the camera (greedy on the information's log-determinant)");
@@ -71,7 +83,10 @@ Command add_calibrate_command(CLI::App& app) {
   add_seed_option(*plan, p->seed, "Seed of the candidate postures");
   plan->add_option("--out", p->out, "The exercise file to write (.yaml)")->required();
 
-  return {sub, [r, quiet, intrinsics, b, render, e, extrinsics, p, plan]() {
+  return {sub, [r, quiet, intrinsics, b, render, e, extrinsics, p, plan, t, target]() {
+            if (target->parsed()) {
+              fmt::print("{}", run_calibrate_target(*t));
+            }
             if (plan->parsed()) {
               fmt::print("{}", run_calibrate_plan(*p));
             }

@@ -7,15 +7,13 @@
 
 namespace exoservo::sim {
 
-std::vector<BoardView> render_board_views(const vision::CameraModel& camera, const vision::Chessboard& board,
-                                          int count, std::uint64_t seed, vision::SimulatedCameraConfig config) {
-  config.drop_probability = 0.0;  // a calibration keeps the views it takes
-  config.occlusion_probability = 0.0;
-  vision::SimulatedCamera sim(camera, board, config, seed);
+namespace {
+
+// Poses of a target whose outer edge is ±margin_x, ±margin_y in its frame, each rendered.
+std::vector<BoardView> render_views(vision::SimulatedCamera& sim, const vision::CameraModel& camera, double margin_x,
+                                    double margin_y, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const double margin_x = 0.5 * (board.cols + 3) * board.square;  // the margin's outer edge
-  const double margin_y = 0.5 * (board.rows + 3) * board.square;
   std::vector<BoardView> views;
   for (int attempts = 0; static_cast<int>(views.size()) < count; ++attempts) {
     if (attempts > 1000 * std::max(1, count)) {
@@ -43,6 +41,31 @@ std::vector<BoardView> render_board_views(const vision::CameraModel& camera, con
     }
   }
   return views;
+}
+
+vision::SimulatedCameraConfig for_calibration(vision::SimulatedCameraConfig config) {
+  config.drop_probability = 0.0;  // a calibration keeps the views it takes
+  config.occlusion_probability = 0.0;
+  return config;
+}
+
+}  // namespace
+
+std::vector<BoardView> render_board_views(const vision::CameraModel& camera, const vision::Chessboard& board,
+                                          int count, std::uint64_t seed, vision::SimulatedCameraConfig config) {
+  vision::SimulatedCamera sim(camera, board, for_calibration(config), seed);
+  // The margin's outer edge: one square beyond the outer squares.
+  return render_views(sim, camera, 0.5 * (board.cols + 3) * board.square, 0.5 * (board.rows + 3) * board.square, count,
+                      seed);
+}
+
+std::vector<BoardView> render_grid_views(const vision::CameraModel& camera, const vision::TagGrid& grid, int count,
+                                         std::uint64_t seed, vision::SimulatedCameraConfig config) {
+  if (const std::string why = grid.problem(); !why.empty()) {
+    throw InputError("tag grid: " + why);
+  }
+  vision::SimulatedCamera sim(camera, grid.bundle(), for_calibration(config), seed);
+  return render_views(sim, camera, grid.half_width(), grid.half_height(), count, seed);
 }
 
 }  // namespace exoservo::sim

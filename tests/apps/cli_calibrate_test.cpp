@@ -98,5 +98,50 @@ TEST(CliCalibrate, BadInputIsRefusedAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(dir + "/o.yaml"));
 }
 
+// The target, the plan and the extrinsics refuse what they cannot use, writing nothing; sim and
+// replay refuse a bad calibration file naming its key.
+TEST(CliCalibrate, TargetPlanExtrinsicsAndCalibrationFilesRefuseBadInput) {
+  const std::string dir = fresh_dir("calib_more");
+  fs::create_directories(dir);
+  const testing::CliRun target = run("calibrate target --grid 4x3 --tag-size 0.03 --spacing 0.008 --out " + dir + "/grid.svg");
+  ASSERT_EQ(target.exit_code, 0) << target.err;
+  EXPECT_TRUE(fs::exists(dir + "/grid.yaml"));
+  EXPECT_NE(slurp(dir + "/grid.svg").find("<svg"), std::string::npos);
+  const std::string sample = std::string(EXOSERVO_SOURCE_DIR) + "/datasets/samples/reach-short";
+  std::ofstream(dir + "/bad-calibration.yaml") << "T_base_cam: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\ncolour: red\n";
+  const struct {
+    std::string args;
+    std::string message;
+    std::string not_written;
+  } cases[] = {
+      {"calibrate target --out " + dir + "/grid.svg", "exists", ""},
+      {"calibrate target --grid 4by3 --out " + dir + "/g2.svg", "COLSxROWS", dir + "/g2.yaml"},
+      {"calibrate target --spacing 0.001 --out " + dir + "/g3.svg", "white ring", dir + "/g3.yaml"},
+      {"calibrate target --out " + dir + "/g4.png", ".svg", dir + "/g4.yaml"},
+      {"calibrate plan --poses 3 --out " + dir + "/plan.yaml", "at least 6 poses", dir + "/plan.yaml"},
+      {"calibrate plan --dwell-s 0 --out " + dir + "/plan.yaml", "--dwell-s", dir + "/plan.yaml"},
+      {"calibrate plan --rest-deg 1,2,3 --out " + dir + "/plan.yaml", "7 joint angles", dir + "/plan.yaml"},
+      // A therapy recording, not a plan: the arm never dwells long enough at enough poses.
+      {"calibrate extrinsics " + sample + " --out " + dir + "/c.yaml", "dwells", dir + "/c.yaml"},
+      {"calibrate extrinsics " + dir + "/nowhere --out " + dir + "/c.yaml", "nowhere", dir + "/c.yaml"},
+      {"calibrate extrinsics " + sample + " --out " + dir + "/c.txt", ".yaml", dir + "/c.txt"},
+      {"sim --exercise reaching --calibration " + dir + "/bad-calibration.yaml --out " + dir + "/run", "colour", dir + "/run"},
+      {"replay " + sample + " --calibration " + dir + "/bad-calibration.yaml --out " + dir + "/rep", "colour", dir + "/rep"},
+      {"calibrate render-board --pattern apriltag-grid:" + dir + "/nogrid.yaml --out " + dir + "/v", "nogrid", dir + "/v"},
+  };
+  for (const auto& c : cases) {
+    const testing::CliRun r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    if (!c.not_written.empty()) {
+      EXPECT_FALSE(fs::exists(c.not_written)) << c.args;
+    }
+  }
+  // A plan that works is an exercise sim accepts (the loader is run on it before it is written).
+  const testing::CliRun plan = run("calibrate plan --poses 8 --out " + dir + "/plan.yaml");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_NE(slurp(dir + "/plan.yaml").find("calibration: true"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace exoservo

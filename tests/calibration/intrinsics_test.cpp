@@ -200,3 +200,39 @@ TEST(Intrinsics, BadInputNamesWhatCannotBeDetermined) {
 
 }  // namespace
 }  // namespace exoservo::calibration
+
+namespace exoservo::calibration {
+namespace {
+
+// The same through a printed tag grid (its corners from the tag detector): the true camera within
+// 4σ for the focal lengths, the principal point and k1. Over seeds 1–6 those stay within 2.3σ,
+// the detected corners' mean error is 0.003 px, but cy sits 1.4–2.3σ and p1 2.1–3.2σ low: the
+// four corners of a tag share their refinement's error, which the covariance (independent
+// corners) does not count, so its σ for these two is optimistic by about half. p1 is not checked.
+TEST(Intrinsics, RenderedTagGridViewsGiveBackTheTrueCamera) {
+  const vision::CameraModel truth = testing::shipped_kinect();
+  vision::TagGrid grid;
+  grid.cols = 6;
+  grid.rows = 4;
+  grid.tag_size = 0.04;
+  grid.spacing = 0.01;
+  std::vector<ViewDetections> detections;
+  int i = 0;
+  for (const sim::BoardView& v : sim::render_grid_views(truth, grid, 16, 4)) {
+    detections.push_back(detect_tag_grid(v.image, grid, "view" + std::to_string(i++)));
+    EXPECT_GE(detections.back().pixels.size(), 4u * 4u) << i;  // at least four of the 24 tags in every view
+  }
+  IntrinsicsOptions options;
+  options.model = DistortionModel::kPinholeRadtanK3;
+  const IntrinsicsResult r = calibrate_intrinsics(detections, truth.width, truth.height, options);
+  EXPECT_EQ(r.used_views, 16);
+  EXPECT_LT(r.rms_px, 0.3);
+  const std::array<double, 9> solved = params(r.camera);
+  const std::array<double, 9> true_params = params(truth);
+  for (std::size_t j = 0; j < 5; ++j) {
+    EXPECT_NEAR(solved[j], true_params[j], 4.0 * r.sigma[j]) << kIntrinsicNames[j];
+  }
+}
+
+}  // namespace
+}  // namespace exoservo::calibration

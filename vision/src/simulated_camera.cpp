@@ -1,11 +1,5 @@
 #include "exoservo/vision/simulated_camera.hpp"
 
-#include <apriltag/apriltag.h>
-#include <apriltag/tag16h5.h>
-#include <apriltag/tag25h9.h>
-#include <apriltag/tag36h11.h>
-#include <apriltag/tagCircle21h7.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +10,7 @@
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
 #include "opencv_conversions.hpp"
+#include "tag_family.hpp"
 
 namespace exoservo::vision {
 namespace {
@@ -35,39 +30,12 @@ struct PlanarTexture {
 };
 
 PlanarTexture texture_for(const std::string& family, const BundleTag& tag) {
-  const int id = tag.id;
-  apriltag_family_t* fam = family == "25h9"         ? tag25h9_create()
-                           : family == "16h5"       ? tag16h5_create()
-                           : family == "circle21h7" ? tagCircle21h7_create()
-                                                    : tag36h11_create();
-  if (id < 0 || static_cast<std::uint32_t>(id) >= fam->ncodes) {
-    const std::uint32_t n = fam->ncodes;
-    family == "25h9"         ? tag25h9_destroy(fam)
-    : family == "16h5"       ? tag16h5_destroy(fam)
-    : family == "circle21h7" ? tagCircle21h7_destroy(fam)
-                             : tag36h11_destroy(fam);
-    throw InputError("tag id " + std::to_string(id) + " is not in family " + family + " (0.." + std::to_string(n - 1) +
-                     ")");
-  }
-  image_u8_t* im = apriltag_to_image(fam, id);
+  const TagPattern pattern = tag_pattern(family, tag.id);
   PlanarTexture t;
-  t.cols = t.rows = fam->total_width;          // cells across the image, white ring included
-  t.cell = tag.size / fam->width_at_border;    // the size is the black border square's side
+  t.cols = t.rows = pattern.total_width;              // cells across the image, white ring included
+  t.cell = tag.size / pattern.width_at_border;        // the size is the black border square's side
   t.T_ee_plane = tag.T_ee_tag;
-  t.cells.resize(static_cast<std::size_t>(im->width * im->height));
-  for (int y = 0; y < im->height; ++y) {
-    for (int x = 0; x < im->width; ++x) {
-      t.cells[static_cast<std::size_t>(y * im->width + x)] = im->buf[y * im->stride + x] > 127 ? 255 : 0;
-    }
-  }
-  // image_u8_destroy is not exported by Debian's libapriltag 3.3; it frees exactly these two
-  // calloc'd blocks (apriltag common/image_u8.c).
-  std::free(im->buf);
-  std::free(im);
-  family == "25h9"         ? tag25h9_destroy(fam)
-  : family == "16h5"       ? tag16h5_destroy(fam)
-  : family == "circle21h7" ? tagCircle21h7_destroy(fam)
-                           : tag36h11_destroy(fam);
+  t.cells = pattern.cells;
   return t;
 }
 

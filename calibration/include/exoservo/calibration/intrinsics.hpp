@@ -11,6 +11,7 @@
 #include "exoservo/vision/camera_model.hpp"
 #include "exoservo/vision/chessboard.hpp"
 #include "exoservo/vision/image.hpp"
+#include "exoservo/vision/tag_grid.hpp"
 
 namespace exoservo::calibration {
 
@@ -31,6 +32,10 @@ struct ViewDetections {
 /// The board's inner corners in a gray or colour image, refined to subpixel
 /// (cv::findChessboardCorners, cv::cornerSubPix); pixels empty when the board is not found whole.
 ViewDetections detect_chessboard(const vision::Image& image, const vision::Chessboard& board, const std::string& name);
+
+/// Every grid tag found in the image, its four corners as the detector refines them (apriltag
+/// through the tag tracker); pixels empty when none is found.
+ViewDetections detect_tag_grid(const vision::Image& image, const vision::TagGrid& grid, const std::string& name);
 
 struct IntrinsicsOptions {
   DistortionModel model = DistortionModel::kPinholeRadtan;
