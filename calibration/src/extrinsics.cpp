@@ -52,9 +52,8 @@ struct Fit {
   int residuals = 0;
 };
 
-// Solves x over the problem's tags with the held parameters fixed; optionally the covariance.
-Fit solve(const Problem& prob, const std::vector<int>& held, double huber_px, Params& x, std::array<double, kParams>* sigma,
-          Eigen::MatrixXd* jacobian) {
+// Solves x over the problem's tags with the held parameters fixed; optionally the Jacobian there.
+Fit solve(const Problem& prob, const std::vector<int>& held, double huber_px, Params& x, Eigen::MatrixXd* jacobian) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -104,22 +103,6 @@ Fit solve(const Problem& prob, const std::vector<int>& held, double huber_px, Pa
         const int column = crs.num_cols == kParams ? c : free_columns[static_cast<std::size_t>(c)];
         (*jacobian)(r, column) = crs.values[static_cast<std::size_t>(k)];
       }
-    }
-  }
-  if (sigma != nullptr) {
-    ceres::Covariance::Options covariance_options;
-    covariance_options.algorithm_type = ceres::DENSE_SVD;
-    ceres::Covariance covariance(covariance_options);
-    const std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-    if (!covariance.Compute(blocks, &problem)) {
-      throw InputError("extrinsics: the information matrix is singular after holding the undetermined parameters");
-    }
-    std::vector<double> C(kParams * kParams);
-    covariance.GetCovarianceBlock(x.data(), x.data(), C.data());
-    const int free_parameters = kParams - static_cast<int>(held.size());
-    const double variance = fit.sum_sq / std::max(1, fit.residuals - free_parameters);
-    for (int j = 0; j < kParams; ++j) {
-      (*sigma)[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, C[static_cast<std::size_t>(j * kParams + j)] * variance));
     }
   }
   return fit;
@@ -205,6 +188,50 @@ const char* parameter_name(int i) {
 
 bool is_length(int i) { return (i >= 3 && i < 6) || (i >= 9 && i < 12) || i == kDe || i == kDw; }
 
+// Standard deviations that count dwells, not frames, as the independent samples: the frames of a
+// dwell share its encoder reading (quantised to 0.04° on the shoulder) and the intrinsics' error
+// at that pose, so their corners' errors are not independent, and (JᵀJ)⁻¹σ² would be several
+// times too small. The cluster-robust ("sandwich") covariance H⁻¹ (Σ_d g_d g_dᵀ) H⁻¹ · G/(G−1),
+// with H = JᵀJ over the free parameters and g_d = J_dᵀ r_d the gradient of dwell d's residuals.
+std::array<double, kParams> dwell_robust_sigma(const Problem& prob, const std::vector<int>& dwell_of_block,
+                                               const std::vector<int>& held, const Params& x, const Eigen::MatrixXd& J) {
+  std::vector<int> free;
+  for (int c = 0; c < kParams; ++c) {
+    if (std::find(held.begin(), held.end(), c) == held.end()) {
+      free.push_back(c);
+    }
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd A(J.rows(), n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    A.col(k) = J.col(free[static_cast<std::size_t>(k)]);
+  }
+  std::map<int, Eigen::VectorXd> gradient;  // per dwell
+  Eigen::Index row = 0;
+  for (std::size_t b = 0; b < prob.tags.size(); ++b) {
+    double r[8];
+    if (!prob.tags[b](x.data(), r)) {
+      row += 8;
+      continue;
+    }
+    Eigen::VectorXd& g = gradient.try_emplace(dwell_of_block[b], Eigen::VectorXd::Zero(n)).first->second;
+    g += A.middleRows(row, 8).transpose() * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(r);
+    row += 8;
+  }
+  const Eigen::MatrixXd H_inv = (A.transpose() * A).ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& [dwell, g] : gradient) {
+    meat += g * g.transpose();
+  }
+  const double groups = static_cast<double>(gradient.size());
+  const Eigen::MatrixXd C = H_inv * meat * H_inv * (groups / std::max(1.0, groups - 1.0));
+  std::array<double, kParams> sigma{};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    sigma[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])] = std::sqrt(std::max(0.0, C(k, k)));
+  }
+  return sigma;
+}
+
 }  // namespace
 
 ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, const vision::CameraModel& camera,
@@ -274,7 +301,7 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   std::vector<bool> all(frames.size(), true);
   const Problem everything = build(setup, bundle, frames, all);
   ExtrinsicsResult result;
-  solve(everything, held, options.huber_px, x, nullptr, nullptr);
+  solve(everything, held, options.huber_px, x, nullptr);
   if (options.kinematics) {
     held.clear();
   }
@@ -282,7 +309,7 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   // kinematic parameter (else the extrinsic one) that dominates it, which is then held.
   Eigen::MatrixXd J;
   for (;;) {
-    solve(everything, held, options.huber_px, x, nullptr, &J);
+    solve(everything, held, options.huber_px, x, &J);
     std::vector<int> free;
     for (int c = 0; c < kParams; ++c) {
       if (std::find(held.begin(), held.end(), c) == held.end()) {
@@ -349,7 +376,7 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
       fit_frames[f] = !test_frames[f];
     }
     Params x_fit = x;
-    solve(build(setup, bundle, frames, fit_frames), held, options.huber_px, x_fit, nullptr, nullptr);
+    solve(build(setup, bundle, frames, fit_frames), held, options.huber_px, x_fit, nullptr);
     const Problem test = build(setup, bundle, frames, test_frames);
     double sq = 0.0;
     int n = 0;
@@ -366,8 +393,13 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
     result.holdout_dwells = static_cast<int>(held_out.size());
   }
 
-  std::array<double, kParams> sigma{};
-  solve(everything, held, options.huber_px, x, &sigma, nullptr);
+  Eigen::MatrixXd J_final;
+  solve(everything, held, options.huber_px, x, &J_final);
+  std::vector<int> dwell_of_block;
+  for (std::size_t f : everything.frame_of) {
+    dwell_of_block.push_back(frames[f].dwell);
+  }
+  const std::array<double, kParams> sigma = dwell_robust_sigma(everything, dwell_of_block, held, x, J_final);
   result.T_cam_base = pose_of(x.data() + kCamera);
   result.T_tool_bundle = pose_of(x.data() + kBundle);
   result.d_e_correction = x[kDe];
