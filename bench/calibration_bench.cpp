@@ -9,6 +9,7 @@
 #include "exoservo/calibration/intrinsics.hpp"
 #include "exoservo/sim/board_views.hpp"
 #include "extrinsics_scene.hpp"
+#include "opencv_views.hpp"
 #include "vision_defaults.hpp"
 
 namespace {
@@ -30,6 +31,7 @@ const std::vector<calibration::ViewDetections>& detections() {
 }
 
 void BM_Intrinsics_exoservo(benchmark::State& state) {
+  detections();  // rendered and detected once, before the timing
   calibration::IntrinsicsOptions options;
   options.model = calibration::DistortionModel::kPinholeRadtanK3;
   const vision::CameraModel camera = testing::shipped_kinect();
@@ -39,19 +41,7 @@ void BM_Intrinsics_exoservo(benchmark::State& state) {
 }
 
 void BM_Intrinsics_OpenCV(benchmark::State& state) {
-  std::vector<std::vector<cv::Point3f>> object;
-  std::vector<std::vector<cv::Point2f>> image;
-  for (const calibration::ViewDetections& d : detections()) {
-    if (d.pixels.empty()) {
-      continue;
-    }
-    object.emplace_back();
-    image.emplace_back();
-    for (std::size_t k = 0; k < d.pixels.size(); ++k) {
-      object.back().emplace_back(static_cast<float>(d.points[k].x()), static_cast<float>(d.points[k].y()), 0.0f);
-      image.back().emplace_back(static_cast<float>(d.pixels[k].x()), static_cast<float>(d.pixels[k].y()));
-    }
-  }
+  const testing::OpenCvViews views = testing::opencv_views(detections());
   const vision::CameraModel camera = testing::shipped_kinect();
   for (auto _ : state) {
     cv::Mat K;
@@ -59,7 +49,7 @@ void BM_Intrinsics_OpenCV(benchmark::State& state) {
     std::vector<cv::Mat> rvecs;
     std::vector<cv::Mat> tvecs;
     benchmark::DoNotOptimize(
-        cv::calibrateCamera(object, image, cv::Size(camera.width, camera.height), K, D, rvecs, tvecs));
+        cv::calibrateCamera(views.object, views.image, cv::Size(camera.width, camera.height), K, D, rvecs, tvecs));
   }
 }
 

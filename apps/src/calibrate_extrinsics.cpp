@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <ctime>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +10,7 @@
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/calibration/extrinsics.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/datasets/meta.hpp"
 #include "exoservo/datasets/reader.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/output_files.hpp"
@@ -23,15 +23,6 @@ namespace exoservo::apps {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return stamp;
-}
 
 // The frames of the dwells: each image captured while every joint was still, with the encoders'
 // angles at its capture and the bundle's tags' corners. Still frames within half a degree of the
@@ -124,7 +115,8 @@ std::string run_calibrate_extrinsics(const ExtrinsicsRequest& request) {
   const calibration::ExtrinsicsResult r = calibration::calibrate_extrinsics(nominal.model, camera, bundle, frames, options);
 
   const calibration::CalibrationFile file = calibration::calibration_from(
-      r, request.intrinsics.empty() ? "the dataset's intrinsics" : intrinsics_path, request.dataset, utc_now());
+      r, camera, request.intrinsics.empty() ? std::string("the dataset's intrinsics") : intrinsics_path,
+      request.dataset, datasets::utc_now());
   nlohmann::ordered_json j;
   j["schema"] = "exoservo.extrinsics/1";
   j["dataset"] = request.dataset;
@@ -147,8 +139,7 @@ std::string run_calibrate_extrinsics(const ExtrinsicsRequest& request) {
     per_frame.push_back({{"name", frames[f].name}, {"dwell", frames[f].dwell}, {"rms_px", r.frame_rms_px[f]}});
   }
   j["frames"] = per_frame;
-  report::write_file_atomically(request.out, calibration::calibration_yaml(file));
-  report::write_file_atomically(json_path, j.dump(2) + "\n");
+  report::write_files_together({{request.out, calibration::calibration_yaml(file)}, {json_path, j.dump(2) + "\n"}});
 
   std::string text = fmt::format(
       "extrinsics{} of {}: {} still frames with tags in {} dwells (of {} images), {} corners → {}\n"

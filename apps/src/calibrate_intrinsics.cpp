@@ -125,6 +125,7 @@ nlohmann::ordered_json metrics_json(const calibration::IntrinsicsResult& r, cons
   }
   j["views"] = views;
   j["solver_iterations"] = r.solver_iterations;
+  j["warnings"] = r.warnings;
   return j;
 }
 
@@ -184,8 +185,7 @@ std::string run_calibrate_target(const TargetRequest& request) {
       throw InputError("--out: " + path + " exists; remove it or choose another name (nothing was overwritten)");
     }
   }
-  report::write_file_atomically(grid_path, vision::tag_grid_yaml(grid));
-  report::write_file_atomically(request.out, vision::tag_grid_svg(grid));
+  report::write_files_together({{grid_path, vision::tag_grid_yaml(grid)}, {request.out, vision::tag_grid_svg(grid)}});
   return fmt::format(
       "tag grid {}×{} of {} from id {}, {:.1f} mm tags {:.1f} mm apart ({:.0f} × {:.0f} mm) → {}, grid file {}\n"
       "  print at 100 % and measure a tag's black square: it must be {:.1f} mm (else change tag_size_m in the grid "
@@ -263,10 +263,11 @@ std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
   result.camera.name = fs::path(request.out).stem().string();
 
   const nlohmann::ordered_json metrics = metrics_json(result, request, frames);
-  report::write_file_atomically(outputs[0], vision::camera_file_text(result.camera, vision::CameraFileFormat::kOpenCv));
-  report::write_file_atomically(outputs[1], vision::camera_file_text(result.camera, vision::CameraFileFormat::kRos));
-  report::write_file_atomically(outputs[2], intrinsics_report_html(result, request.input, request.pattern));
-  report::write_file_atomically(outputs[3], metrics.dump(2) + "\n");
+  report::write_files_together(
+      {{outputs[0], vision::camera_file_text(result.camera, vision::CameraFileFormat::kOpenCv)},
+       {outputs[1], vision::camera_file_text(result.camera, vision::CameraFileFormat::kRos)},
+       {outputs[2], intrinsics_report_html(result, request.input, request.pattern)},
+       {outputs[3], metrics.dump(2) + "\n"}});
 
   std::string text = fmt::format("intrinsics of {} ({} views used of {} frames, {} points) → {}\n", request.input,
                                  result.used_views, frames, result.points, request.out);
@@ -287,6 +288,9 @@ std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
     if (!v.used && v.rejected != "target not found") {
       text += "  not used: " + v.name + ": " + v.rejected + "\n";
     }
+  }
+  for (const std::string& w : result.warnings) {
+    text += "  warning: " + w + "\n";
   }
   text += "  also written: " + outputs[1] + ", " + outputs[2] + ", " + outputs[3] + "\n";
   return text;

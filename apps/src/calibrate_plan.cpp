@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -53,7 +55,8 @@ std::string run_calibrate_plan(const PlanRequest& request) {
       calibration::plan_exercise_yaml(plan, robot, rest, name, request.dwell_s, request.max_velocity_deg_s);
   // Checked by the exercise loader before it is written: a plan that sim or run would refuse is
   // never left behind.
-  const std::string check = (fs::temp_directory_path() / ("exoservo-plan-check-" + name + ".yaml")).string();
+  const std::string check =
+      (fs::temp_directory_path() / ("exoservo-plan-check-" + std::to_string(::getpid()) + ".yaml")).string();
   report::write_file_atomically(check, yaml);
   try {
     control::load_exercise(check, robot);

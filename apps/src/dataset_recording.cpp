@@ -84,6 +84,9 @@ Recording::Recording(const std::string& dir, const RecordingSource& source) : ga
   for (const auto& [role, path] : source.files) {
     meta.files.emplace_back(role, datasets::file_copy(path));
   }
+  for (const auto& [role, text] : source.texts) {
+    meta.files.emplace_back(role, text);
+  }
   meta.files.emplace_back("calibration", source.calibration_yaml);
   datasets::WriterConfig config;
   config.truth = source.truth;

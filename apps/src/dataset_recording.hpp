@@ -18,6 +18,7 @@ struct RecordingSource {
   std::uint64_t seed = 0;
   std::string camera;  ///< the camera mode the command line chose ("" the session file's)
   std::vector<std::pair<std::string, std::string>> files;  ///< role → path, copied into meta.yaml
+  std::vector<std::pair<std::string, std::string>> texts;  ///< role → content, for what is no file
   std::string calibration_yaml;                           ///< the calibration the loop used
   kinematics::Vector5 gamma_true = kinematics::Vector5::Zero();
   bool truth = true;

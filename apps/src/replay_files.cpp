@@ -86,11 +86,14 @@ std::string ExtractedFiles::path(const std::string& role) const {
   return (dir_ / (role + ".yaml")).string();
 }
 
-std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files) {
+std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files,
+                                                 const vision::CameraModel* lens) {
   const auto chosen = [&](const std::string& option, const char* category, const char* role) {
     return option.empty() ? files.path(role) : resolve_config_file(category, option);
   };
-  return std::make_unique<vision::TagTracker>(vision::load_camera(chosen(request.intrinsics, "cameras", "intrinsics")),
+  return std::make_unique<vision::TagTracker>(request.intrinsics.empty() && lens != nullptr
+                                                  ? *lens
+                                                  : vision::load_camera(chosen(request.intrinsics, "cameras", "intrinsics")),
                                               vision::load_bundle(chosen(request.bundle, "bundles", "bundle")),
                                               vision::load_detector_config(chosen(request.tracker, "vision", "tracker")));
 }

@@ -16,6 +16,7 @@
 
 namespace exoservo::vision {
 class TagTracker;
+struct CameraModel;
 }
 
 namespace exoservo::apps {
@@ -43,8 +44,9 @@ class ExtractedFiles {
 };
 
 /// The tracker the request asks for: each of --intrinsics, --bundle and --tracker (a name or a
-/// file) or else the dataset's copy.
-std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files);
+/// file) or else the dataset's copy; without --intrinsics, `lens` when given (a --calibration's).
+std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files,
+                                                 const vision::CameraModel* lens = nullptr);
 
 /// Every image cam0/data.csv names exists (decoding them is the replay's); their number. Throws
 /// DatasetError naming the line of the first that is missing.

@@ -239,7 +239,11 @@ std::string run_replay(const ReplayRequest& request) {
   std::unique_ptr<control::Controller> controller =
       control::load_controller(controller_path, nominal, task, robot, config.dt);
   const core::Isometry3& T_base_cam = calibration.T_base_cam;
-  const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files) : nullptr;
+  // A --calibration's lens tracks the images unless --intrinsics says otherwise (the dataset's own
+  // calibration copy has its lens in the dataset's intrinsics copy already).
+  const vision::CameraModel* lens =
+      !request.calibration.empty() && calibration.camera ? &*calibration.camera : nullptr;
+  const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files, lens) : nullptr;
   const std::uint64_t ticks = validate_streams(request.dataset, has_images);
 
   control::SessionTickConfig tick_config;

@@ -179,11 +179,17 @@ RunOutcome run_session(const RunRequest& request) {
   }
   const std::string intrinsics_file =
       request.intrinsics.empty() ? config.intrinsics_file : resolve_config_file("cameras", request.intrinsics);
-  if (!request.intrinsics.empty()) {
+  if (request.intrinsics.empty() && calibration && calibration->camera) {
+    setup.tracker_intrinsics = calibration->camera;  // the lens the calibration's placement is right for
+  } else if (!request.intrinsics.empty()) {
     setup.tracker_intrinsics = vision::load_camera(intrinsics_file);
+  }
+  if (setup.tracker_intrinsics) {
     if (setup.tracker_intrinsics->width != setup.camera.camera.width ||
         setup.tracker_intrinsics->height != setup.camera.camera.height) {
-      throw InputError("--intrinsics " + request.intrinsics + ": a " + std::to_string(setup.tracker_intrinsics->width) +
+      const std::string lens = request.intrinsics.empty() ? "--calibration " + request.calibration + " (its camera)"
+                                                          : "--intrinsics " + request.intrinsics;
+      throw InputError(lens + ": a " + std::to_string(setup.tracker_intrinsics->width) +
                        "×" + std::to_string(setup.tracker_intrinsics->height) + " camera, the session's is " +
                        std::to_string(setup.camera.camera.width) + "×" + std::to_string(setup.camera.camera.height));
     }
@@ -208,10 +214,16 @@ RunOutcome run_session(const RunRequest& request) {
                     {"controller", controller_path},
                     {"subject", resolve_config_file("subjects", request.subject)},
                     {"session", config.source},
-                    {"intrinsics", intrinsics_file},  // the tracker's: a replay tracks with the same
                     {"bundle", config.bundle_file},
                     {"tracker", config.detector_file},
                     {"simulated_camera", config.simulated_file}};
+    // The tracker's intrinsics: a replay tracks with the same (the file, or the calibration's lens).
+    if (setup.tracker_intrinsics && request.intrinsics.empty()) {
+      source.texts.emplace_back("intrinsics",
+                                vision::camera_file_text(*setup.tracker_intrinsics, vision::CameraFileFormat::kOpenCv));
+    } else {
+      source.files.emplace_back("intrinsics", intrinsics_file);
+    }
     // The calibration the loop used, whole: a replay applies the same corrections.
     source.calibration_yaml = calibration ? calibration::calibration_yaml(*calibration)
                                           : calibration_yaml(sim::nominal_calibration(setup));

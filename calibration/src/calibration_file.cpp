@@ -68,9 +68,10 @@ core::Isometry3 read_rigid(const core::ConfigNode& node) {
 
 }  // namespace
 
-CalibrationFile calibration_from(const ExtrinsicsResult& r, const std::string& intrinsics, const std::string& dataset,
-                                 const std::string& created) {
+CalibrationFile calibration_from(const ExtrinsicsResult& r, const vision::CameraModel& camera,
+                                 const std::string& intrinsics, const std::string& dataset, const std::string& created) {
   CalibrationFile c;
+  c.camera = camera;
   c.T_base_cam = r.T_cam_base.inverse();
   c.T_tool_bundle = r.T_tool_bundle;
   c.kinematics = r.parameters.size() > 12;
@@ -98,6 +99,14 @@ std::string calibration_yaml(const CalibrationFile& c) {
   s += "created: " + quoted(c.created) + "\n";
   s += "dataset: " + quoted(c.dataset) + "\n";
   s += "intrinsics: " + quoted(c.intrinsics) + "\n";
+  if (c.camera) {
+    const vision::CameraModel& k = *c.camera;
+    s += "# the lens the placement was solved with (pinhole, k1 k2 p1 p2 k3)\n";
+    s += "camera: {width: " + std::to_string(k.width) + ", height: " + std::to_string(k.height) + ", fx: " + number(k.fx) +
+         ", fy: " + number(k.fy) + ", cx: " + number(k.cx) + ", cy: " + number(k.cy) + ", k1: " + number(k.k1) +
+         ", k2: " + number(k.k2) + ", p1: " + number(k.p1) + ", p2: " + number(k.p2) + ", k3: " + number(k.k3) +
+         ", rate_hz: " + number(k.rate_hz) + "}\n";
+  }
   s += "# the camera in the base frame, as the loop uses it\n";
   s += "T_base_cam: " + matrix_text(c.T_base_cam) + "\n";
   s += "# the cuff's tag bundle in the tool frame\n";
@@ -128,7 +137,8 @@ CalibrationFile load_calibration_file(const std::string& path) {
     c.T_base_cam = read_rigid(root.at("T_base_cam"));
     return c;
   }
-  root.allow_only({"schema", "created", "dataset", "intrinsics", "T_base_cam", "T_tool_bundle", "kinematics", "residuals"});
+  root.allow_only(
+      {"schema", "created", "dataset", "intrinsics", "camera", "T_base_cam", "T_tool_bundle", "kinematics", "residuals"});
   const core::ConfigNode schema = root.at("schema");
   if (schema.as_string() != kSchema) {
     schema.fail(std::string("unknown calibration schema (this version reads ") + kSchema + ")");
@@ -136,6 +146,27 @@ CalibrationFile load_calibration_file(const std::string& path) {
   c.created = root.at("created").as_string();
   c.dataset = root.at("dataset").as_string();
   c.intrinsics = root.at("intrinsics").as_string();
+  if (const auto camera = root.find("camera")) {
+    camera->allow_only({"width", "height", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "rate_hz"});
+    vision::CameraModel k;
+    k.width = camera->at("width").as_int_in(1, 20000);
+    k.height = camera->at("height").as_int_in(1, 20000);
+    k.fx = camera->at("fx").as_double();
+    k.fy = camera->at("fy").as_double();
+    k.cx = camera->at("cx").as_double();
+    k.cy = camera->at("cy").as_double();
+    k.k1 = camera->at("k1").as_double();
+    k.k2 = camera->at("k2").as_double();
+    k.p1 = camera->at("p1").as_double();
+    k.p2 = camera->at("p2").as_double();
+    k.k3 = camera->at("k3").as_double();
+    k.rate_hz = camera->at("rate_hz").as_double_in(0.1, 1000.0);
+    k.name = path + " (camera)";
+    if (const vision::CameraModel::Problem p = k.problem(); !p.message.empty()) {
+      camera->fail(p.field + ": " + p.message);
+    }
+    c.camera = k;
+  }
   c.T_base_cam = read_rigid(root.at("T_base_cam"));
   c.T_tool_bundle = read_rigid(root.at("T_tool_bundle"));
   const core::ConfigNode k = root.at("kinematics");

@@ -16,12 +16,6 @@
 namespace exoservo::calibration {
 namespace {
 
-std::string format_number(double v, int decimals) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 struct Problem {
   std::vector<TagResidual> tags;
   std::vector<std::size_t> frame_of;  // per tag residual
@@ -47,13 +41,21 @@ Problem build(const Setup& setup, const vision::TagBundle& bundle, const std::ve
   return p;
 }
 
-struct Fit {
-  double sum_sq = 0.0;
-  int residuals = 0;
-};
+// The parameters not held, in order.
+std::vector<int> free_columns(const std::vector<int>& held) {
+  std::vector<int> free;
+  for (int c = 0; c < kParams; ++c) {
+    if (std::find(held.begin(), held.end(), c) == held.end()) {
+      free.push_back(c);
+    }
+  }
+  return free;
+}
 
 // Solves x over the problem's tags with the held parameters fixed; optionally the Jacobian there.
-Fit solve(const Problem& prob, const std::vector<int>& held, double huber_px, Params& x, Eigen::MatrixXd* jacobian) {
+// The Huber loss applies to each tag's 8 residuals together (one block per tag and frame: one
+// forward-kinematics pass serves its four corners).
+void solve(const Problem& prob, const std::vector<int>& held, double huber_px, Params& x, Eigen::MatrixXd* jacobian) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -77,35 +79,23 @@ Fit solve(const Problem& prob, const std::vector<int>& held, double huber_px, Pa
   if (!summary.IsSolutionUsable()) {
     throw InputError("extrinsics: the solver failed: " + summary.message);
   }
-  Fit fit;
-  std::vector<double> residuals;
-  ceres::Problem::EvaluateOptions plain;  // without the loss: the residuals themselves
-  plain.apply_loss_function = false;
-  ceres::CRSMatrix crs;
-  problem.Evaluate(plain, nullptr, &residuals, nullptr, jacobian != nullptr ? &crs : nullptr);
-  for (double r : residuals) {
-    fit.sum_sq += r * r;
-  }
-  fit.residuals = static_cast<int>(residuals.size());
   if (jacobian != nullptr) {
+    ceres::Problem::EvaluateOptions plain;  // without the loss
+    plain.apply_loss_function = false;
+    ceres::CRSMatrix crs;
+    problem.Evaluate(plain, nullptr, nullptr, nullptr, &crs);
     // The Jacobian in the full 21 coordinates (Evaluate gives it in the manifold's tangent space
     // when parameters are held: those columns are then absent; put them back as zeros).
     jacobian->setZero(crs.num_rows, kParams);
-    std::vector<int> free_columns;
-    for (int c = 0; c < kParams; ++c) {
-      if (std::find(held.begin(), held.end(), c) == held.end()) {
-        free_columns.push_back(c);
-      }
-    }
+    const std::vector<int> free = free_columns(held);
     for (int r = 0; r < crs.num_rows; ++r) {
       for (int k = crs.rows[static_cast<std::size_t>(r)]; k < crs.rows[static_cast<std::size_t>(r) + 1]; ++k) {
         const int c = crs.cols[static_cast<std::size_t>(k)];
-        const int column = crs.num_cols == kParams ? c : free_columns[static_cast<std::size_t>(c)];
+        const int column = crs.num_cols == kParams ? c : free[static_cast<std::size_t>(c)];
         (*jacobian)(r, column) = crs.values[static_cast<std::size_t>(k)];
       }
     }
   }
-  return fit;
 }
 
 // One pose per dwell: PnP on every corner of the dwell's first frame that sees the bundle.
@@ -190,33 +180,28 @@ bool is_length(int i) { return (i >= 3 && i < 6) || (i >= 9 && i < 12) || i == k
 
 // Standard deviations that count dwells, not frames, as the independent samples: the frames of a
 // dwell share its encoder reading (quantised to 0.04° on the shoulder) and the intrinsics' error
-// at that pose, so their corners' errors are not independent, and (JᵀJ)⁻¹σ² would be several
-// times too small. The cluster-robust ("sandwich") covariance H⁻¹ (Σ_d g_d g_dᵀ) H⁻¹ · G/(G−1),
-// with H = JᵀJ over the free parameters and g_d = J_dᵀ r_d the gradient of dwell d's residuals.
+// at that pose, so their corners' errors are not independent, and the textbook (JᵀJ)⁻¹s² is several
+// times too small. Two estimates, the larger kept: the cluster-robust ("sandwich") covariance
+// H⁻¹ (Σ_d g_d g_dᵀ) H⁻¹ · G/(G−1), g_d = J_dᵀ r_d, which needs many more dwells G than parameters
+// and reads low when they are few; and the textbook one inflated by the frames per dwell (the
+// design effect of wholly correlated frames), an upper bound when they are not.
 std::array<double, kParams> dwell_robust_sigma(const Problem& prob, const std::vector<int>& dwell_of_block,
                                                const std::vector<int>& held, const Params& x, const Eigen::MatrixXd& J) {
-  std::vector<int> free;
-  for (int c = 0; c < kParams; ++c) {
-    if (std::find(held.begin(), held.end(), c) == held.end()) {
-      free.push_back(c);
-    }
-  }
+  const std::vector<int> free = free_columns(held);
   const Eigen::Index n = static_cast<Eigen::Index>(free.size());
   Eigen::MatrixXd A(J.rows(), n);
   for (Eigen::Index k = 0; k < n; ++k) {
     A.col(k) = J.col(free[static_cast<std::size_t>(k)]);
   }
   std::map<int, Eigen::VectorXd> gradient;  // per dwell
-  Eigen::Index row = 0;
+  double sum_sq = 0.0;
   for (std::size_t b = 0; b < prob.tags.size(); ++b) {
     double r[8];
-    if (!prob.tags[b](x.data(), r)) {
-      row += 8;
-      continue;
-    }
+    prob.tags[b](x.data(), r);  // as Evaluate computed J: every block evaluated there
+    const Eigen::Map<const Eigen::Matrix<double, 8, 1>> residual(r);
+    sum_sq += residual.squaredNorm();
     Eigen::VectorXd& g = gradient.try_emplace(dwell_of_block[b], Eigen::VectorXd::Zero(n)).first->second;
-    g += A.middleRows(row, 8).transpose() * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(r);
-    row += 8;
+    g += A.middleRows(static_cast<Eigen::Index>(8 * b), 8).transpose() * residual;
   }
   const Eigen::MatrixXd H_inv = (A.transpose() * A).ldlt().solve(Eigen::MatrixXd::Identity(n, n));
   Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(n, n);
@@ -224,10 +209,13 @@ std::array<double, kParams> dwell_robust_sigma(const Problem& prob, const std::v
     meat += g * g.transpose();
   }
   const double groups = static_cast<double>(gradient.size());
-  const Eigen::MatrixXd C = H_inv * meat * H_inv * (groups / std::max(1.0, groups - 1.0));
+  const Eigen::MatrixXd clustered = H_inv * meat * H_inv * (groups / std::max(1.0, groups - 1.0));
+  const double variance = sum_sq / std::max(1.0, static_cast<double>(A.rows() - n));
+  const double frames_per_dwell = static_cast<double>(std::set<std::size_t>(prob.frame_of.begin(), prob.frame_of.end()).size()) / groups;
   std::array<double, kParams> sigma{};
   for (Eigen::Index k = 0; k < n; ++k) {
-    sigma[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])] = std::sqrt(std::max(0.0, C(k, k)));
+    const double textbook = H_inv(k, k) * variance * frames_per_dwell;
+    sigma[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])] = std::sqrt(std::max({0.0, clustered(k, k), textbook}));
   }
   return sigma;
 }
@@ -243,14 +231,14 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   setup.lengths = kinematics::chain_lengths(nominal);
 
   // One PnP pose and one nominal tool pose per dwell.
-  std::map<int, std::size_t> first_frame;
+  std::map<int, std::pair<std::size_t, Isometry3>> first_frame;  // dwell → its first frame and PnP pose
   for (std::size_t f = 0; f < frames.size(); ++f) {
     if (!frames[f].q.allFinite()) {
       throw InputError("extrinsics: " + frames[f].name + ": joint angles are not finite");
     }
-    Isometry3 unused;
-    if (first_frame.count(frames[f].dwell) == 0 && bundle_pose(frames[f], bundle, camera, unused)) {
-      first_frame[frames[f].dwell] = f;
+    Isometry3 T_cam_bundle;
+    if (first_frame.count(frames[f].dwell) == 0 && bundle_pose(frames[f], bundle, camera, T_cam_bundle)) {
+      first_frame[frames[f].dwell] = {f, T_cam_bundle};
     }
   }
   if (first_frame.size() < 4) {
@@ -260,9 +248,8 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   std::vector<cv::Mat> R_world2cam, t_world2cam, R_base2gripper, t_base2gripper;
   std::vector<Isometry3> tool_poses;
   const Params zero{};
-  for (const auto& [dwell, f] : first_frame) {
-    Isometry3 T_cam_bundle;
-    bundle_pose(frames[f], bundle, camera, T_cam_bundle);
+  for (const auto& [dwell, first] : first_frame) {
+    const auto& [f, T_cam_bundle] = first;
     const Isometry3 T_base_tool = base_tool(setup, zero.data(), frames[f].q);
     tool_poses.push_back(T_base_tool);
     // OpenCV's A X = Z B with A = T_cam_bundle ("world" = the bundle), B = T_base_tool (its
@@ -310,12 +297,7 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   Eigen::MatrixXd J;
   for (;;) {
     solve(everything, held, options.huber_px, x, &J);
-    std::vector<int> free;
-    for (int c = 0; c < kParams; ++c) {
-      if (std::find(held.begin(), held.end(), c) == held.end()) {
-        free.push_back(c);
-      }
-    }
+    const std::vector<int> free = free_columns(held);
     Eigen::MatrixXd Js(J.rows(), static_cast<Eigen::Index>(free.size()));
     for (std::size_t k = 0; k < free.size(); ++k) {
       const double norm = J.col(free[k]).norm();
@@ -352,14 +334,11 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
                               ": not determined by these dwells (its effect is the same as other parameters'); held at "
                               "its nominal value");
   }
-  if (!options.kinematics) {
-    result.warnings.clear();  // the kinematics were held by choice
-  }
 
   // Hold-out: every fifth dwell left out of a fit of the others, then its residuals.
   std::vector<int> dwells;
-  for (const auto& [dwell, f] : first_frame) {
-    dwells.push_back(dwell);
+  for (const auto& entry : first_frame) {
+    dwells.push_back(entry.first);
   }
   std::set<int> held_out;
   const int stride = static_cast<int>(std::lround(1.0 / std::clamp(options.holdout_fraction, 0.05, 0.5)));
@@ -446,6 +425,18 @@ ExtrinsicsResult calibrate_extrinsics(const kinematics::RobotModel& nominal, con
   result.rms_px = std::sqrt(sq / std::max(1, result.corners));
   result.frames = static_cast<int>(frames.size());
   result.dwells = static_cast<int>(dwells.size());
+  // What docs/calibration.md calls acceptable, said where it is not.
+  const int free_parameters = kParams - static_cast<int>(held.size());
+  if (result.dwells <= free_parameters) {
+    result.warnings.push_back(std::to_string(result.dwells) + " dwells for " + std::to_string(free_parameters) +
+                              " parameters: too few to estimate the dwells' shared errors, the standard deviations "
+                              "are the frames-per-dwell bound alone (plan more poses than parameters)");
+  }
+  if (result.holdout_dwells > 0 && result.holdout_rms_px > 1.5 * result.rms_px) {
+    result.warnings.push_back("the held-out dwells' residuals (" + format_number(result.holdout_rms_px, 3) +
+                              " px) exceed 1.5× the fit's (" + format_number(result.rms_px, 3) +
+                              " px): the solution fits noise; plan more poses");
+  }
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include "exoservo/calibration/extrinsics.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/regressor.hpp"
+#include "pose_vector.hpp"
 
 namespace exoservo::calibration {
 
@@ -24,23 +25,6 @@ constexpr int kDe = 12;
 constexpr int kDw = 13;
 constexpr int kOffset0 = 14;
 using Params = std::array<double, kParams>;
-
-inline Isometry3 pose_of(const double* p) {
-  double R[9];
-  ceres::AngleAxisToRotationMatrix(p, ceres::ColumnMajorAdapter3x3(R));
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Eigen::Map<const Eigen::Matrix3d>(R);
-  T.translation() = Vector3(p[3], p[4], p[5]);
-  return T;
-}
-
-inline void set_pose(const Isometry3& T, double* p) {
-  const Eigen::Matrix3d R = T.linear();
-  ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R.data()), p);
-  p[3] = T.translation().x();
-  p[4] = T.translation().y();
-  p[5] = T.translation().z();
-}
 
 // Everything one residual needs that does not change during the solve.
 struct Setup {

@@ -8,6 +8,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "exoservo/core/error.hpp"
+#include "pose_vector.hpp"
 #include "radtan_projection.hpp"
 
 namespace exoservo::calibration {
@@ -17,21 +18,10 @@ using Pose6 = std::array<double, 6>;  // angle-axis, translation
 
 // Below this largest tilt the views are treated as face-on (docs/calibration.md asks for 20–45°).
 constexpr double kMinTiltDeg = 10.0;
-
-std::string format_number(double v, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-core::Isometry3 to_isometry(const Pose6& pose) {
-  double R[9];
-  ceres::AngleAxisToRotationMatrix(pose.data(), ceres::ColumnMajorAdapter3x3(R));
-  core::Isometry3 T = core::Isometry3::Identity();
-  T.linear() = Eigen::Map<const Eigen::Matrix3d>(R);
-  T.translation() = core::Vector3(pose[3], pose[4], pose[5]);
-  return T;
-}
+// Below this largest angle between two views' targets, the views are treated as parallel.
+constexpr double kMinSpreadDeg = 10.0;
+// Below this share of the image's coverage cells reached, distortion is learnt from too little.
+constexpr double kMinCoverage = 0.6;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -213,11 +203,26 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
   // before the covariance says only that it is singular.
   double tilt_max = 0.0;
   for (const Pose6& pose : s.poses) {
-    tilt_max = std::max(tilt_max, core::rad_to_deg(std::acos(std::min(1.0, std::abs(to_isometry(pose).linear()(2, 2))))));
+    tilt_max = std::max(tilt_max, core::rad_to_deg(std::acos(std::min(1.0, std::abs(pose_of(pose.data()).linear()(2, 2))))));
   }
   if (tilt_max < kMinTiltDeg) {
     throw InputError("intrinsics: every view sees the target nearly face-on (tilt at most " + format_number(tilt_max, 1) +
                      "°): the focal length cannot be told from the distance; tilt the target 20–45° in some views");
+  }
+  // Views whose targets are all parallel (one orientation, moved about) give Zhang's method one
+  // constraint on the focal length instead of one per view: as undetermined as face-on.
+  double spread = 0.0;
+  for (std::size_t a = 0; a < s.poses.size(); ++a) {
+    for (std::size_t b = a + 1; b < s.poses.size(); ++b) {
+      const core::Vector3 na = pose_of(s.poses[a].data()).linear().col(2);
+      const core::Vector3 nb = pose_of(s.poses[b].data()).linear().col(2);
+      spread = std::max(spread, std::acos(std::clamp(na.dot(nb), -1.0, 1.0)));
+    }
+  }
+  if (core::rad_to_deg(spread) < kMinSpreadDeg) {
+    throw InputError("intrinsics: the target is parallel in every view (its orientation differs by at most " +
+                     format_number(core::rad_to_deg(spread), 1) +
+                     "°): the focal length cannot be determined; turn the target to different sides between views");
   }
   solve(active, options.model, s, &result.sigma);  // converged already: this adds the covariance
 
@@ -241,7 +246,7 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
   for (std::size_t a = 0; a < active.size(); ++a) {
     ViewFit& fit = result.views[used[a]];
     residuals_of(*active[a], s.intrinsics, s.poses[a], fit);
-    fit.T_cam_target = to_isometry(s.poses[a]);
+    fit.T_cam_target = pose_of(s.poses[a].data());
     fit.tilt_deg = core::rad_to_deg(std::acos(std::min(1.0, std::abs(fit.T_cam_target.linear()(2, 2)))));
     result.tilt_min_deg = std::min(result.tilt_min_deg, fit.tilt_deg);
     result.tilt_max_deg = std::max(result.tilt_max_deg, fit.tilt_deg);
@@ -260,6 +265,16 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
   result.coverage_fraction =
       static_cast<double>(std::count_if(result.coverage.begin(), result.coverage.end(), [](int n) { return n > 0; })) /
       static_cast<double>(result.coverage.size());
+  // What docs/calibration.md calls acceptable, said where it is not.
+  if (result.coverage_fraction < kMinCoverage) {
+    result.warnings.push_back("the target reached " + format_number(100.0 * result.coverage_fraction, 0) +
+                              " % of the image's cells: distortion is extrapolated beyond them; add views near the "
+                              "image's edges and corners");
+  }
+  if (result.rms_px > 0.3) {
+    result.warnings.push_back("reprojection RMS " + format_number(result.rms_px, 3) +
+                              " px (over 0.3 px): a bent target, motion blur or a lens the model does not fit");
+  }
   return result;
 }
 

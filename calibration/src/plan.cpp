@@ -49,8 +49,9 @@ Eigen::MatrixXd visible_jacobian(const Setup& setup, const vision::CameraModel& 
     for (std::size_t t = 0; t < seen.size(); ++t) {
       double rp[8];
       double rm[8];
-      seen[t](plus.data(), rp);
-      seen[t](minus.data(), rm);
+      if (!seen[t](plus.data(), rp) || !seen[t](minus.data(), rm)) {
+        return Eigen::MatrixXd(0, static_cast<Eigen::Index>(kObservable.size()));  // a corner at the camera plane
+      }
       for (int k = 0; k < 8; ++k) {
         // Residuals are detected − projected: the projection's derivative is minus theirs. Per
         // mm and per mrad: 1e-3 of a metre or a radian.
@@ -154,22 +155,29 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
 
 std::string plan_exercise_yaml(const CalibrationPlan& plan, const kinematics::RobotModel& model, const core::Vector7& rest,
                                const std::string& name, double dwell_s, double max_velocity_deg_s) {
-  const auto degrees = [](double rad) {
+  const auto number = [](double v) {  // to a hundredth (of a degree, a second)
     std::string s;
-    core::append_number(s, std::round(core::rad_to_deg(rad) * 100.0) / 100.0);
+    core::append_number(s, std::round(v * 100.0) / 100.0);
     return s;
   };
+  const auto degrees = [&number](double rad) { return number(core::rad_to_deg(rad)); };
   std::string s = "# A calibration plan (exoservo calibrate plan, docs/calibration.md): " +
                   std::to_string(plan.poses.size()) +
                   " poses chosen to make the camera's placement, the cuff's mounting and the arm's lengths and joint "
                   "offsets observable, each with cuff tags facing the camera. Record it (sim/run --record), then "
                   "exoservo calibrate extrinsics DATASET --kinematics.\n";
-  s += "name: " + name + "\n";
+  std::string quoted_name = name;
+  for (char& ch : quoted_name) {
+    if (ch == '"' || ch == '\\' || ch == '\n') {
+      ch = '_';
+    }
+  }
+  s += "name: \"" + quoted_name + "\"\n";
   s += "description: \"calibration plan, " + std::to_string(plan.poses.size()) + " dwells\"\n";
   s += "space: joint\nprofile: cubic\ncalibration: true\n";
-  s += "max_velocity_deg_s: " + degrees(core::deg_to_rad(max_velocity_deg_s)) + "\n";
+  s += "max_velocity_deg_s: " + number(max_velocity_deg_s) + "\n";
   s += "repetitions: 1\n";
-  s += "dwell_s: " + degrees(core::deg_to_rad(dwell_s)) + "\n";
+  s += "dwell_s: " + number(dwell_s) + "\n";
   s += "rest_deg: [";
   for (int j = 0; j < core::kDof; ++j) {
     s += (j > 0 ? ", " : "") + degrees(rest[j]);

@@ -20,5 +20,5 @@ $X sim --config "$S" --exercise "$W/plan.yaml" --controller ctc --intrinsics "$W
   --record "$W/plan-data" --out "$W/plan-run" --quiet | tail -3
 $X calibrate extrinsics "$W/plan-data" --kinematics --out "$W/calibration.yaml" --quiet
 $X sim --config "$S" --exercise reaching --out "$W/before" --quiet | grep -E 'tool error'
-$X sim --config "$S" --exercise reaching --intrinsics "$W/camera.yaml" --calibration "$W/calibration.yaml" \
-  --out "$W/after" --quiet | grep -E 'tool error'
+$X sim --config "$S" --exercise reaching --calibration "$W/calibration.yaml" --out "$W/after" --quiet \
+  | grep -E 'tool error'

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Every calibrated parameter against the simulation's truth, as a markdown table.
 
-    python3 docs/experiments/calibration_table.py WORKDIR SESSION
+    python3 docs/experiments/calibration_table.py WORKDIR SESSION [ROBOT_FILE]
 
 WORKDIR is calibration_e2e.sh's; the truth is the session's camera placement (its position,
 look_at and image_up, as sim::look_at builds it), the intrinsics file with the focal lengths
-scaled by uncertainty.camera_scale (board/true_intrinsics.yaml), and the true arm the plan's
-recording kept (truth/data.csv: d_e, d_w, the tool offset). Plain Python 3."""
+scaled by uncertainty.camera_scale (board/true_intrinsics.yaml), the true arm the plan's
+recording kept (truth/data.csv: d_e, d_w, the tool offset, whose difference from the robot
+file's is T_tool_bundle's translation) and zero joint offsets. Plain Python 3."""
 import json
 import math
 import re
@@ -32,6 +33,15 @@ def cross(a, b):
 
 def dot(a, b):
     return sum(a[i] * b[i] for i in range(3))
+
+
+def rotation_vector(R):
+    """The angle-axis vector of a rotation matrix (rows), as Ceres's RotationMatrixToAngleAxis."""
+    angle = math.acos(max(-1.0, min(1.0, (R[0][0] + R[1][1] + R[2][2] - 1.0) / 2.0)))
+    if angle < 1e-12:
+        return [0.0, 0.0, 0.0]
+    k = angle / (2.0 * math.sin(angle))
+    return [k * (R[2][1] - R[1][2]), k * (R[0][2] - R[2][0]), k * (R[1][0] - R[0][1])]
 
 
 def look_at(position, target, up):
@@ -73,10 +83,30 @@ def main():
     for k, v in truth.items():
         q = intr[k]
         print(f"| {k} | {v:.5g} | {q['value']:.5g} | {q['sigma']:.2g} | {(q['value'] - v) / q['sigma']:+.1f} |")
-    print(f"| T_base_cam position (mm) | {position[0]*1e3:.2f}, {position[1]*1e3:.2f}, {position[2]*1e3:.2f} | "
-          f"{t[0]*1e3:.2f}, {t[1]*1e3:.2f}, {t[2]*1e3:.2f} | {p['T_cam_base.tx']['sigma']*1e3:.2f}–"
-          f"{p['T_cam_base.tz']['sigma']*1e3:.2f} (in the camera frame) | error {norm(vec(t, position))*1e3:.2f} mm |")
-    print(f"| T_base_cam rotation | | | | error {angle:.3f}° |")
+    # T_cam_base, as solved (angle-axis and translation of the base in the camera frame).
+    Rcb = [[axes[c][r] for r in range(3)] for c in range(3)]  # transpose of the camera's axes
+    tcb = [-dot(Rcb[r], position) for r in range(3)]
+    true_cb = rotation_vector(Rcb) + tcb
+    names = ["rx", "ry", "rz", "tx", "ty", "tz"]
+    for i, n in enumerate(names):
+        q = p["T_cam_base." + n]
+        scale, unit = (180 / math.pi, "°") if i < 3 else (1e3, "mm")
+        print(f"| T_cam_base.{n} ({unit}) | {true_cb[i]*scale:.3f} | {q['value']*scale:.3f} | {q['sigma']*scale:.3f} | "
+              f"{(q['value'] - true_cb[i]) / q['sigma']:+.1f} |")
+    print(f"| camera position in the base frame | | | | error {norm(vec(t, position))*1e3:.2f} mm, rotation {angle:.3f}° |")
+    # T_tool_bundle: the true tool offset against the robot file's (its tool frame is frame 7's
+    # orientation), no rotation in the simulated cuff.
+    robot = open(sys.argv[3] if len(sys.argv) > 3 else "config/robots/ets-marse.yaml").read()
+    tool = re.search(r"tool:\s*\n\s*translation_m:\s*\[([^\]]*)\]\s*\n\s*rpy_deg:\s*\[([^\]]*)\]", robot)
+    t_nominal = [float(v) for v in tool.group(1).split(",")]
+    assert all(float(v) == 0.0 for v in tool.group(2).split(",")), "the table assumes the tool frame is frame 7's"
+    t_true = [float(truth_row[17 + i]) for i in range(3)]
+    true_tb = [0.0, 0.0, 0.0] + [t_true[i] - t_nominal[i] for i in range(3)]
+    for i, n in enumerate(names):
+        q = p["T_tool_bundle." + n]
+        scale, unit = (180 / math.pi, "°") if i < 3 else (1e3, "mm")
+        print(f"| T_tool_bundle.{n} ({unit}) | {true_tb[i]*scale:.3f} | {q['value']*scale:.3f} | {q['sigma']*scale:.3f} | "
+              f"{(q['value'] - true_tb[i]) / q['sigma']:+.1f} |")
     for name, true_value in (("d_e", d_e), ("d_w", d_w)):
         q = p[name]
         print(f"| {name} (mm) | {true_value*1e3:.2f} | {q['value']*1e3:.2f} | {q['sigma']*1e3:.3f} | "

@@ -55,4 +55,33 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+void write_files_together(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> temporaries;
+  const auto remove_all = [&temporaries] {
+    for (const std::string& t : temporaries) {
+      std::remove(t.c_str());
+    }
+  };
+  for (const auto& [path, content] : files) {
+    const std::string temporary = path + ".partial-" + std::to_string(getpid());
+    temporaries.push_back(temporary);
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      remove_all();
+      throw InputError(path + ": cannot write the file (nothing of this result was written)");
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temporaries[i], files[i].first, ec);
+    if (ec) {
+      remove_all();
+      throw InputError(files[i].first + ": cannot move the finished file into place: " + ec.message());
+    }
+  }
+}
+
 }  // namespace exoservo::report

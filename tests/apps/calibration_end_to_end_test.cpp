@@ -6,6 +6,7 @@
 // calibration_test and cli_test's CliCalibrate cover the same code.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -44,8 +45,9 @@ TEST(CalibrationEndToEnd, TheTwoPercentCameraCaseIsCalibratedAway) {
                      "/camera.yaml --record " + w + "/plan-data --out " + w + "/plan-run --quiet")));
   ASSERT_TRUE(ok(run("calibrate extrinsics " + w + "/plan-data --kinematics --out " + w + "/calibration.yaml --quiet")));
   ASSERT_TRUE(ok(run("sim --config " + kSession + " --exercise reaching --out " + w + "/before --quiet")));
-  ASSERT_TRUE(ok(run("sim --config " + kSession + " --exercise reaching --intrinsics " + w + "/camera.yaml --calibration " +
-                     w + "/calibration.yaml --out " + w + "/after --quiet")));
+  // The calibration carries the lens it was solved with: --calibration alone tracks with it.
+  ASSERT_TRUE(ok(run("sim --config " + kSession + " --exercise reaching --calibration " + w +
+                     "/calibration.yaml --out " + w + "/after --quiet")));
 
   // Intrinsics: the true camera is the file's with its focal lengths 2 % longer.
   const vision::CameraModel truth = vision::load_camera(w + "/board/true_intrinsics.yaml");
@@ -56,6 +58,13 @@ TEST(CalibrationEndToEnd, TheTwoPercentCameraCaseIsCalibratedAway) {
 
   // The goals: T_cam_base within 1 mm and 0.1°, the lengths within 1 mm.
   const calibration::CalibrationFile c = calibration::load_calibration_file(w + "/calibration.yaml");
+  // The true placement: the 2 % session's camera block is the default session's (checked here),
+  // which tests/support builds in code.
+  const auto camera_block = [](const std::string& text) {
+    const std::size_t at = text.find("\ncamera:");
+    return text.substr(at, text.find("\n\n", at) - at);
+  };
+  ASSERT_EQ(camera_block(slurp(kSession)), camera_block(slurp(testing::shipped_file("sim", "default"))));
   const core::Isometry3 T_base_cam_true =
       testing::session_setup("reaching", "s1", sim::CameraMode::kRendered).camera.T_base_cam;
   EXPECT_LT((c.T_base_cam.translation() - T_base_cam_true.translation()).norm(), 0.001);
@@ -83,6 +92,20 @@ TEST(CalibrationEndToEnd, TheTwoPercentCameraCaseIsCalibratedAway) {
   // And the exercise: 11.7 mm true error before (docs/results.md), ≤ 2.5 mm after.
   EXPECT_GT(true_rms_error(w + "/before"), 0.010);
   EXPECT_LE(true_rms_error(w + "/after"), 0.0025);
+}
+
+// A recording in which one joint moves (the elbow flexing, rendered camera): the extrinsics are
+// refused, naming why, and nothing is written.
+TEST(CalibrationEndToEnd, OneJointMovingIsRefusedThroughTheCommand) {
+  const std::string w = fresh_dir("calibration_one_joint");
+  ASSERT_EQ(run("sim --exercise elbow-flexion-slow --controller ctc --record " + w + "/data --out " + w +
+                "/run --quiet").exit_code,
+            0);
+  const testing::CliRun r = run("calibrate extrinsics " + w + "/data --out " + w + "/calibration.yaml --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("one axis"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(w + "/calibration.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(w + "/calibration.json"));
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ TEST(CalibrationFile, ASolveWrittenAndReadBackPredictsTheTrueBundle) {
   options.kinematics = true;
   const ExtrinsicsResult r =
       calibrate_extrinsics(scene.nominal, scene.camera, scene.bundle, scene.dwells(30, 0.2, 7), options);
-  const CalibrationFile c = calibration_from(r, "kinect-v1.yaml", "plan-dataset", "2026-12-16T15:00:00Z");
+  const CalibrationFile c = calibration_from(r, scene.camera, "kinect-v1.yaml", "plan-dataset", "2026-12-16T15:00:00Z");
   const CalibrationFile back = load_calibration_file(write("calibration.yaml", calibration_yaml(c)));
   EXPECT_TRUE(back.T_base_cam.isApprox(c.T_base_cam, 0.0));
   EXPECT_TRUE(back.T_tool_bundle.isApprox(c.T_tool_bundle, 0.0));
@@ -36,6 +36,10 @@ TEST(CalibrationFile, ASolveWrittenAndReadBackPredictsTheTrueBundle) {
   EXPECT_EQ(back.created, c.created);
   EXPECT_EQ(back.rms_px, c.rms_px);
   EXPECT_TRUE(back.kinematics);
+  ASSERT_TRUE(back.camera.has_value());  // the lens, exactly
+  EXPECT_EQ(back.camera->fx, scene.camera.fx);
+  EXPECT_EQ(back.camera->k3, scene.camera.k3);
+  EXPECT_EQ(back.camera->width, scene.camera.width);
 
   const kinematics::RobotModel corrected = apply_corrections(scene.nominal, back);
   std::mt19937_64 rng(1);

@@ -44,6 +44,17 @@ TEST(Extrinsics, RecoversTheCameraTheCuffAndTheArmWithinTheirSigma) {
   EXPECT_NEAR(dw.value, dw_true, std::max(4.0 * dw.sigma, 1e-6));
   EXPECT_LT(std::abs(de.value - de_true), 0.001);
   EXPECT_LT(std::abs(dw.value - dw_true), 0.001);
+  // The cuff's mounting (its rotation 2°, its offset a few mm), within 4σ of each coordinate.
+  const char* bundle_names[] = {"T_tool_bundle.rx", "T_tool_bundle.ry", "T_tool_bundle.rz",
+                                "T_tool_bundle.tx", "T_tool_bundle.ty", "T_tool_bundle.tz"};
+  const Eigen::AngleAxisd true_rotation(truth.T_tool_bundle.linear());
+  const core::Vector3 true_rotation_vector = true_rotation.angle() * true_rotation.axis();
+  for (int i = 0; i < 6; ++i) {
+    const EstimatedParameter& p = find(r, bundle_names[i]);
+    const double true_value = i < 3 ? true_rotation_vector[i] : truth.T_tool_bundle.translation()[i - 3];
+    EXPECT_NEAR(p.value, true_value, 4.0 * p.sigma) << p.name;
+  }
+  EXPECT_LT(angle_deg(r.T_tool_bundle, truth.T_tool_bundle), 0.1);
   const EstimatedParameter& j2 = find(r, "joint 2 offset");
   EXPECT_NEAR(j2.value, 0.005, 4.0 * j2.sigma);
   // Joint 1's offset turns the whole arm about the base's z: the camera's rotation does the same.
@@ -95,7 +106,8 @@ TEST(Extrinsics, DegenerateMotionIsNamed) {
     one_joint.push_back(truth.see(q, d, 0.1, rng));
   }
   EXPECT_NE(message(one_joint).find("one axis"), std::string::npos) << message(one_joint);
-  // No turn at all between the dwells: only translation could be seen (here not even that).
+  // No turn at all between the dwells (the limiting case of pure translation: the arm's joints
+  // cannot translate the hand without turning it, so no real plan translates it purely).
   std::vector<ExtrinsicsFrame> still;
   for (int d = 0; d < 6; ++d) {
     still.push_back(truth.see(base, d, 0.1, rng));

@@ -7,6 +7,7 @@
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/sim/board_views.hpp"
+#include "opencv_views.hpp"
 #include "radtan_projection.hpp"
 #include "vision_defaults.hpp"
 
@@ -73,19 +74,7 @@ TEST(Intrinsics, RenderedViewsGiveBackTheTrueCameraAndAgreeWithOpenCv) {
     EXPECT_NEAR(solved[j], true_params[j], 4.0 * r.sigma[j]) << kIntrinsicNames[j];
   }
 
-  std::vector<std::vector<cv::Point3f>> object;
-  std::vector<std::vector<cv::Point2f>> image;
-  for (const ViewDetections& d : detections) {
-    if (d.pixels.empty()) {
-      continue;
-    }
-    object.emplace_back();
-    image.emplace_back();
-    for (std::size_t k = 0; k < d.pixels.size(); ++k) {
-      object.back().emplace_back(static_cast<float>(d.points[k].x()), static_cast<float>(d.points[k].y()), 0.0f);
-      image.back().emplace_back(static_cast<float>(d.pixels[k].x()), static_cast<float>(d.pixels[k].y()));
-    }
-  }
+  const testing::OpenCvViews cv_views = testing::opencv_views(detections);
   cv::Mat K;
   cv::Mat D;
   std::vector<cv::Mat> rvecs;
@@ -94,7 +83,7 @@ TEST(Intrinsics, RenderedViewsGiveBackTheTrueCameraAndAgreeWithOpenCv) {
   cv::Mat std_extrinsics;
   cv::Mat per_view;
   const double cv_rms =
-      cv::calibrateCamera(object, image, cv::Size(truth.width, truth.height), K, D, rvecs, tvecs, std_intrinsics,
+      cv::calibrateCamera(cv_views.object, cv_views.image, cv::Size(truth.width, truth.height), K, D, rvecs, tvecs, std_intrinsics,
                           std_extrinsics, per_view, 0,
                           cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12));
   const std::array<double, 9> cv_params = {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2),
@@ -187,6 +176,22 @@ TEST(Intrinsics, BadInputNamesWhatCannotBeDetermined) {
         }
       },
       InputError);
+  // The board at one orientation in every view, only moved about: parallel views.
+  std::vector<ViewDetections> parallel;
+  const core::Matrix3 R = Eigen::AngleAxisd(core::deg_to_rad(27.0), core::Vector3(0.6, 0.8, 0.0)).toRotationMatrix();
+  for (int i = 0; i < 8; ++i) {
+    core::Isometry3 T = core::Isometry3::Identity();
+    T.linear() = R;
+    T.translation() = core::Vector3(0.04 * (i % 4) - 0.06, 0.04 * (i / 4) - 0.02, 0.55 + 0.04 * i);
+    parallel.push_back(detect_chessboard(sim.render(T, 0.0)->image, kBoard, "parallel" + std::to_string(i)));
+    ASSERT_EQ(parallel.back().pixels.size(), 54u) << i;
+  }
+  try {
+    calibrate_intrinsics(parallel, truth.width, truth.height, {});
+    FAIL() << "parallel views solved";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parallel"), std::string::npos) << e.what();
+  }
   // A blank image: no board.
   vision::Image blank;
   blank.width = truth.width;

@@ -216,5 +216,21 @@ TEST(OutputFiles, AnExistingNonEmptyFolderIsRefusedAndLeftAlone) {
   EXPECT_THROW(write_file_atomically("/nonexistent/dir/x.json", "x"), InputError);
 }
 
+TEST(OutputFiles, FilesWrittenTogetherAreAllThereOrNoneIs) {
+  const std::string dir = ::testing::TempDir() + "/together_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_files_together({{dir + "/a.yaml", "a\n"}, {dir + "/b.json", "{}\n"}});
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/b.json"));
+  // The second cannot be written: the first is not left behind, nor any temporary.
+  EXPECT_THROW(write_files_together({{dir + "/c.yaml", "c\n"}, {dir + "/missing/d.json", "{}\n"}}), InputError);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 2);
+}
+
 }  // namespace
 }  // namespace exoservo::report

@@ -5,11 +5,13 @@
 // meta.yaml keeps) reads as a calibration without corrections.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
+#include "exoservo/vision/camera_model.hpp"
 
 namespace exoservo::calibration {
 
@@ -24,6 +26,9 @@ struct CalibrationFile {
   core::Vector7 joint_offsets_rad = core::Vector7::Zero();
   std::vector<std::string> held;  ///< parameters the data could not determine (held at nominal)
   std::string intrinsics;         ///< the intrinsics file the corners were projected with
+  /// Those intrinsics themselves: the lens the placement is right for. `sim`, `replay` and `run`
+  /// track with it unless --intrinsics says otherwise.
+  std::optional<vision::CameraModel> camera;
   std::string dataset;            ///< what it was solved from
   std::string created;            ///< ISO 8601, UTC
   double rms_px = 0.0;
@@ -33,8 +38,8 @@ struct CalibrationFile {
 };
 
 /// The file's contents from a solve.
-CalibrationFile calibration_from(const ExtrinsicsResult& result, const std::string& intrinsics,
-                                 const std::string& dataset, const std::string& created);
+CalibrationFile calibration_from(const ExtrinsicsResult& result, const vision::CameraModel& camera,
+                                 const std::string& intrinsics, const std::string& dataset, const std::string& created);
 
 /// The YAML text (every number exact).
 std::string calibration_yaml(const CalibrationFile& calibration);

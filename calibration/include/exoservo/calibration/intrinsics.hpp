@@ -75,12 +75,13 @@ struct IntrinsicsResult {
   double tilt_min_deg = 0.0;
   double tilt_max_deg = 0.0;
   int solver_iterations = 0;
+  std::vector<std::string> warnings;  ///< figures outside docs/calibration.md's acceptable ranges
 };
 
 /// Solves the intrinsics from views (those without detections are listed, unused). Throws
 /// InputError when fewer than options.min_views views have detections (naming how many and which
-/// were empty) or when the views cannot determine the focal length (all seen face-on: the tilt
-/// spread is too small).
+/// were empty) or when the views cannot determine the focal length (all seen face-on, or the
+/// target parallel in all of them).
 IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, int width, int height,
                                       const IntrinsicsOptions& options);
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace exoservo::report {
 
@@ -14,5 +16,8 @@ void check_new_or_empty(const std::string& dir, const std::string& option);
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`: a reader sees
 /// the old file or the whole new one, never a part. Throws InputError on failure.
 void write_file_atomically(const std::string& path, const std::string& content);
+/// Several files that belong together (a calibration's result and its companions): each written
+/// to its temporary beside it first, then all renamed; when one cannot be written, none is left.
+void write_files_together(const std::vector<std::pair<std::string, std::string>>& path_and_content);
 
 }  // namespace exoservo::report
