@@ -102,10 +102,9 @@ nlohmann::ordered_json metrics_json(const calibration::IntrinsicsResult& r, cons
   j["views_used"] = r.used_views;
   j["points_used"] = r.points;
   j["rms_px"] = r.rms_px;
-  const std::array<double, 9> p = {r.camera.fx, r.camera.fy, r.camera.cx, r.camera.cy, r.camera.k1,
-                                   r.camera.k2, r.camera.p1, r.camera.p2, r.camera.k3};
+  const std::array<double, 10> p = calibration::lens_parameters(r.camera);
   nlohmann::ordered_json params;
-  for (std::size_t i = 0; i < 9; ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     params[calibration::kIntrinsicNames[i]] = {{"value", p[i]}, {"sigma", r.sigma[i]}};
   }
   j["parameters"] = params;
@@ -274,10 +273,12 @@ std::string run_calibrate_intrinsics(const IntrinsicsRequest& request) {
   text += fmt::format("  reprojection RMS {:.3f} px; corners covered {:.0f} % of the image ({}×{} grid); tilts {:.0f}–{:.0f}°\n",
                       result.rms_px, 100.0 * result.coverage_fraction, result.coverage_cols, result.coverage_rows,
                       result.tilt_min_deg, result.tilt_max_deg);
-  const std::array<double, 9> p = {result.camera.fx, result.camera.fy, result.camera.cx, result.camera.cy, result.camera.k1,
-                                   result.camera.k2, result.camera.p1, result.camera.p2, result.camera.k3};
+  const std::array<double, 10> p = calibration::lens_parameters(result.camera);
   text += " ";
-  for (std::size_t i = 0; i < 9; ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (i >= 4 && result.sigma[i] == 0.0) {
+      continue;  // a coefficient this model does not have
+    }
     text += fmt::format(" {} {:.6g} ± {:.2g}", calibration::kIntrinsicNames[i], p[i], result.sigma[i]);
     if (i == 3) {
       text += "\n ";

@@ -109,10 +109,9 @@ std::string intrinsics_report_html(const calibration::IntrinsicsResult& r, const
                       html_escape(pattern), calibration::to_string(r.model), r.used_views, r.views.size(), r.points,
                       r.rms_px, 100.0 * r.coverage_fraction, r.coverage_cols, r.coverage_rows, r.tilt_min_deg,
                       r.tilt_max_deg);
-  const std::array<double, 9> p = {r.camera.fx, r.camera.fy, r.camera.cx, r.camera.cy, r.camera.k1,
-                                   r.camera.k2, r.camera.p1, r.camera.p2, r.camera.k3};
+  const std::array<double, 10> p = calibration::lens_parameters(r.camera);
   html += "<table><tr><th>parameter</th><th>value</th><th>σ</th></tr>";
-  for (std::size_t i = 0; i < 9; ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     html += fmt::format("<tr><td>{}</td><td>{:.8g}</td><td>{}</td></tr>", calibration::kIntrinsicNames[i], p[i],
                         r.sigma[i] > 0 ? fmt::format("{:.2g}", r.sigma[i]) : "held");
   }

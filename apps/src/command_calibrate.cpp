@@ -25,7 +25,7 @@ Command add_calibrate_command(CLI::App& app) {
   intrinsics->add_option("--pattern", r->pattern,
                          "chessboard:COLSxROWS:SQUARE_M (inner corners; the square in metres) or apriltag-grid:FILE")
       ->required();
-  intrinsics->add_option("--model", r->model, "pinhole-radtan (k1 k2 p1 p2) or pinhole-radtan-k3")
+  intrinsics->add_option("--model", r->model, "pinhole-radtan (k1 k2 p1 p2), pinhole-radtan-k3 or fisheye (k1 k2 k3 k4, OpenCV's equidistant)")
       ->capture_default_str();
   intrinsics->add_option("--out", r->out, "The intrinsics file to write (.yaml, OpenCV FileStorage); beside it "
                                           "NAME.camera_info.yaml, NAME.report.html and NAME.json")

@@ -101,11 +101,12 @@ std::string calibration_yaml(const CalibrationFile& c) {
   s += "intrinsics: " + quoted(c.intrinsics) + "\n";
   if (c.camera) {
     const vision::CameraModel& k = *c.camera;
-    s += "# the lens the placement was solved with (pinhole, k1 k2 p1 p2 k3)\n";
-    s += "camera: {width: " + std::to_string(k.width) + ", height: " + std::to_string(k.height) + ", fx: " + number(k.fx) +
+    s += "# the lens the placement was solved with (radial-tangential: k1 k2 p1 p2 k3; fisheye: k1 k2 k3 k4)\n";
+    s += std::string("camera: {lens: ") + (k.lens == vision::Lens::kFisheye ? "fisheye" : "radial-tangential") +
+         ", width: " + std::to_string(k.width) + ", height: " + std::to_string(k.height) + ", fx: " + number(k.fx) +
          ", fy: " + number(k.fy) + ", cx: " + number(k.cx) + ", cy: " + number(k.cy) + ", k1: " + number(k.k1) +
          ", k2: " + number(k.k2) + ", p1: " + number(k.p1) + ", p2: " + number(k.p2) + ", k3: " + number(k.k3) +
-         ", rate_hz: " + number(k.rate_hz) + "}\n";
+         ", k4: " + number(k.k4) + ", rate_hz: " + number(k.rate_hz) + "}\n";
   }
   s += "# the camera in the base frame, as the loop uses it\n";
   s += "T_base_cam: " + matrix_text(c.T_base_cam) + "\n";
@@ -147,8 +148,14 @@ CalibrationFile load_calibration_file(const std::string& path) {
   c.dataset = root.at("dataset").as_string();
   c.intrinsics = root.at("intrinsics").as_string();
   if (const auto camera = root.find("camera")) {
-    camera->allow_only({"width", "height", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "rate_hz"});
+    camera->allow_only({"lens", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "rate_hz"});
     vision::CameraModel k;
+    const core::ConfigNode lens = camera->at("lens");
+    if (lens.as_string() != "fisheye" && lens.as_string() != "radial-tangential") {
+      lens.fail("expected fisheye or radial-tangential");
+    }
+    k.lens = lens.as_string() == "fisheye" ? vision::Lens::kFisheye : vision::Lens::kRadialTangential;
+    k.k4 = camera->at("k4").as_double();
     k.width = camera->at("width").as_int_in(1, 20000);
     k.height = camera->at("height").as_int_in(1, 20000);
     k.fx = camera->at("fx").as_double();

@@ -113,17 +113,19 @@ bool bundle_pose(const ExtrinsicsFrame& frame, const vision::TagBundle& bundle, 
     for (int k = 0; k < 4; ++k) {
       const Vector3 p = tag.T_ee_tag * corners[static_cast<std::size_t>(k)];
       object.emplace_back(p.x(), p.y(), p.z());
-      image.emplace_back(seen.corners[static_cast<std::size_t>(k)].x(), seen.corners[static_cast<std::size_t>(k)].y());
+      // Undistorted by the camera model (either lens), so PnP needs K alone.
+      const core::Vector2 ideal = camera.undistort_pixel(seen.corners[static_cast<std::size_t>(k)]);
+      image.emplace_back(ideal.x(), ideal.y());
     }
   }
   if (object.size() < 4) {
     return false;
   }
   const cv::Mat K = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
-  const cv::Mat D = (cv::Mat_<double>(1, 5) << camera.k1, camera.k2, camera.p1, camera.p2, camera.k3);
   cv::Mat rvec;
   cv::Mat tvec;
-  if (!cv::solvePnP(object, image, K, D, rvec, tvec, false, object.size() == 4 ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_ITERATIVE)) {
+  if (!cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false,
+                    object.size() == 4 ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_ITERATIVE)) {
     return false;
   }
   cv::Mat R;

@@ -9,12 +9,27 @@
 
 #include "exoservo/core/error.hpp"
 #include "pose_vector.hpp"
-#include "radtan_projection.hpp"
+#include "lens_projection.hpp"
 
 namespace exoservo::calibration {
 namespace {
 
 using Pose6 = std::array<double, 6>;  // angle-axis, translation
+constexpr int kLensParams = 10;        // fx fy cx cy k1 k2 p1 p2 k3 k4 (kIntrinsicNames)
+using LensParams = std::array<double, kLensParams>;
+
+// The coefficients a model does not use, held at zero.
+std::vector<int> held_by(DistortionModel model) {
+  switch (model) {
+    case DistortionModel::kPinholeRadtan:
+      return {8, 9};
+    case DistortionModel::kPinholeRadtanK3:
+      return {9};
+    case DistortionModel::kFisheye:
+      return {6, 7};
+  }
+  return {};
+}
 
 // Below this largest tilt the views are treated as face-on (docs/calibration.md asks for 20–45°).
 constexpr double kMinTiltDeg = 10.0;
@@ -33,7 +48,7 @@ double median(std::vector<double> v) {
 // (cv::initCameraMatrix2D, Zhang's closed form with square pixels), each view's pose by PnP
 // without distortion.
 void initial_guess(const std::vector<const ViewDetections*>& views, int width, int height,
-                   std::array<double, 9>& intrinsics, std::vector<Pose6>& poses) {
+                   LensParams& intrinsics, std::vector<Pose6>& poses) {
   std::vector<std::vector<cv::Point3f>> object(views.size());
   std::vector<std::vector<cv::Point2f>> image(views.size());
   for (std::size_t i = 0; i < views.size(); ++i) {
@@ -44,7 +59,7 @@ void initial_guess(const std::vector<const ViewDetections*>& views, int width, i
     }
   }
   const cv::Mat K = cv::initCameraMatrix2D(object, image, cv::Size(width, height), 1.0);
-  intrinsics = {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2), 0, 0, 0, 0, 0};
+  intrinsics = {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2), 0, 0, 0, 0, 0, 0};
   poses.resize(views.size());
   for (std::size_t i = 0; i < views.size(); ++i) {
     cv::Mat rvec;
@@ -58,7 +73,8 @@ void initial_guess(const std::vector<const ViewDetections*>& views, int width, i
 }
 
 struct Solve {
-  std::array<double, 9> intrinsics{};
+  LensParams intrinsics{};
+  bool fisheye = false;
   std::vector<Pose6> poses;
   int iterations = 0;
 };
@@ -67,7 +83,7 @@ struct Solve {
 // Plain squared error (no robust loss): outliers are whole views, removed by the caller, and the
 // covariance below is then the textbook one.
 void solve(const std::vector<const ViewDetections*>& views, DistortionModel model, Solve& s,
-           std::array<double, 9>* sigma) {
+           std::array<double, kLensParams>* sigma) {
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -75,18 +91,16 @@ void solve(const std::vector<const ViewDetections*>& views, DistortionModel mode
   for (std::size_t i = 0; i < views.size(); ++i) {
     for (std::size_t k = 0; k < views[i]->pixels.size(); ++k) {
       const core::Vector3& X = views[i]->points[k];
-      auto* cost = new ceres::AutoDiffCostFunction<ReprojectionResidual, 2, 9, 6>(new ReprojectionResidual{
-          {X.x(), X.y(), X.z()}, views[i]->pixels[k].x(), views[i]->pixels[k].y()});
+      auto* cost = new ceres::AutoDiffCostFunction<ReprojectionResidual, 2, kLensParams, 6>(new ReprojectionResidual{
+          {X.x(), X.y(), X.z()}, views[i]->pixels[k].x(), views[i]->pixels[k].y(), s.fisheye});
       problem.AddResidualBlock(cost, nullptr, s.intrinsics.data(), s.poses[i].data());
       residuals += 2;
     }
   }
-  const std::vector<int> held = model == DistortionModel::kPinholeRadtan ? std::vector<int>{8} : std::vector<int>{};
-  if (!held.empty()) {
-    problem.SetManifold(s.intrinsics.data(), new ceres::SubsetManifold(9, held));
-  }
+  const std::vector<int> held = held_by(model);
+  problem.SetManifold(s.intrinsics.data(), new ceres::SubsetManifold(kLensParams, held));
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;  // 9 shared parameters, 6 per view
+  options.linear_solver_type = ceres::DENSE_SCHUR;  // the lens's parameters shared, 6 per view
   options.max_num_iterations = 200;
   options.function_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
@@ -111,24 +125,24 @@ void solve(const std::vector<const ViewDetections*>& views, DistortionModel mode
         "intrinsics: the views cannot determine every parameter (the information matrix is singular): "
         "show the target at more distances and tilts, and in the image's corners");
   }
-  double C[81];
+  double C[kLensParams * kLensParams];
   covariance.GetCovarianceBlock(s.intrinsics.data(), s.intrinsics.data(), C);
-  const int free_parameters = 9 - static_cast<int>(held.size()) + 6 * static_cast<int>(views.size());
+  const int free_parameters = kLensParams - static_cast<int>(held.size()) + 6 * static_cast<int>(views.size());
   const double variance = 2.0 * summary.final_cost / std::max(1, residuals - free_parameters);
-  for (int j = 0; j < 9; ++j) {
-    (*sigma)[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, C[j * 9 + j] * variance));
+  for (int j = 0; j < kLensParams; ++j) {
+    (*sigma)[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, C[j * kLensParams + j] * variance));
   }
 }
 
 // Residuals (detected − projected) and RMS of one view under the solution.
-void residuals_of(const ViewDetections& view, const std::array<double, 9>& intrinsics, const Pose6& pose,
+void residuals_of(const ViewDetections& view, const LensParams& intrinsics, bool fisheye, const Pose6& pose,
                   ViewFit& fit) {
   fit.residuals.clear();
   double sq = 0.0;
   for (std::size_t k = 0; k < view.pixels.size(); ++k) {
     const double X[3] = {view.points[k].x(), view.points[k].y(), view.points[k].z()};
     double uv[2];
-    project_radtan(intrinsics.data(), pose.data(), X, uv);
+    project_lens(intrinsics.data(), pose.data(), X, fisheye, uv);
     const core::Vector2 r(view.pixels[k].x() - uv[0], view.pixels[k].y() - uv[1]);
     fit.residuals.push_back(r);
     sq += r.squaredNorm();
@@ -174,6 +188,7 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
     active.push_back(&views[i]);
   }
   Solve s;
+  s.fisheye = options.model == DistortionModel::kFisheye;
   initial_guess(active, width, height, s.intrinsics, s.poses);
   // Solve; reject the worst view while it stands out (its RMS above outlier_factor × the median
   // and above the floor), one at a time, re-solving from the last solution.
@@ -182,7 +197,7 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
     std::vector<double> rms;
     for (std::size_t a = 0; a < active.size(); ++a) {
       ViewFit& fit = result.views[used[a]];
-      residuals_of(*active[a], s.intrinsics, s.poses[a], fit);
+      residuals_of(*active[a], s.intrinsics, s.fisheye, s.poses[a], fit);
       rms.push_back(fit.rms_px);
     }
     const double med = median(rms);
@@ -238,6 +253,8 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
   c.p1 = s.intrinsics[6];
   c.p2 = s.intrinsics[7];
   c.k3 = s.intrinsics[8];
+  c.k4 = s.intrinsics[9];
+  c.lens = s.fisheye ? vision::Lens::kFisheye : vision::Lens::kRadialTangential;
   result.solver_iterations = s.iterations;
   result.coverage.assign(static_cast<std::size_t>(result.coverage_cols * result.coverage_rows), 0);
   double sq = 0.0;
@@ -245,7 +262,7 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
   result.tilt_max_deg = 0.0;
   for (std::size_t a = 0; a < active.size(); ++a) {
     ViewFit& fit = result.views[used[a]];
-    residuals_of(*active[a], s.intrinsics, s.poses[a], fit);
+    residuals_of(*active[a], s.intrinsics, s.fisheye, s.poses[a], fit);
     fit.T_cam_target = pose_of(s.poses[a].data());
     fit.tilt_deg = core::rad_to_deg(std::acos(std::min(1.0, std::abs(fit.T_cam_target.linear()(2, 2)))));
     result.tilt_min_deg = std::min(result.tilt_min_deg, fit.tilt_deg);

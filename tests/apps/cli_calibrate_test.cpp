@@ -74,7 +74,7 @@ TEST(CliCalibrate, BadInputIsRefusedAndNothingIsWritten) {
        "chessboard:COLSxROWS:SQUARE_M"},
       {"calibrate intrinsics " + dir + "/four --pattern chessboard:2x6:0.025 --out " + dir + "/o.yaml", "3×3"},
       {"calibrate intrinsics " + dir + "/four --pattern chessboard:9x6:-1 --out " + dir + "/o.yaml", "square"},
-      {"calibrate intrinsics " + dir + "/four " + kPattern + " --model fisheye --out " + dir + "/o.yaml",
+      {"calibrate intrinsics " + dir + "/four " + kPattern + " --model fish-eye --out " + dir + "/o.yaml",
        "unknown camera model"},
       {"calibrate intrinsics " + dir + "/four " + kPattern + " --out " + dir + "/o.txt", "expected a .yaml"},
       {"calibrate intrinsics " + dir + "/nowhere " + kPattern + " --out " + dir + "/o.yaml", "nowhere"},

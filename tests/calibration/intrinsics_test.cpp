@@ -7,8 +7,9 @@
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/sim/board_views.hpp"
+#include "fisheye_camera.hpp"
 #include "opencv_views.hpp"
-#include "radtan_projection.hpp"
+#include "lens_projection.hpp"
 #include "vision_defaults.hpp"
 
 namespace exoservo::calibration {
@@ -26,14 +27,12 @@ std::vector<ViewDetections> detect_all(const std::vector<sim::BoardView>& views)
   return d;
 }
 
-std::array<double, 9> params(const vision::CameraModel& c) {
-  return {c.fx, c.fy, c.cx, c.cy, c.k1, c.k2, c.p1, c.p2, c.k3};
-}
+std::array<double, 10> params(const vision::CameraModel& c) { return lens_parameters(c); }
 
 // The Ceres projection is the camera model's (written twice only because Ceres needs a template).
 TEST(Intrinsics, TheSolvedProjectionIsTheCameraModels) {
   const vision::CameraModel camera = testing::shipped_kinect();
-  const std::array<double, 9> k = params(camera);
+  const std::array<double, 10> k = params(camera);
   const double pose[6] = {0.1, -0.2, 0.05, 0.02, -0.03, 0.7};
   core::Isometry3 T = core::Isometry3::Identity();
   T.linear() = Eigen::AngleAxisd(core::Vector3(0.1, -0.2, 0.05).norm(), core::Vector3(0.1, -0.2, 0.05).normalized())
@@ -42,7 +41,7 @@ TEST(Intrinsics, TheSolvedProjectionIsTheCameraModels) {
   for (const core::Vector3& X : kBoard.corners()) {
     const double x[3] = {X.x(), X.y(), X.z()};
     double uv[2];
-    project_radtan(k.data(), pose, x, uv);
+    project_lens(k.data(), pose, x, false, uv);
     const core::Vector2 expected = camera.project(T * X);
     EXPECT_NEAR(uv[0], expected.x(), 1e-9);
     EXPECT_NEAR(uv[1], expected.y(), 1e-9);
@@ -66,8 +65,8 @@ TEST(Intrinsics, RenderedViewsGiveBackTheTrueCameraAndAgreeWithOpenCv) {
   }
   EXPECT_GE(r.used_views, 18);
   EXPECT_LT(r.rms_px, 0.15);   // corner noise of a sharp rendering: a tenth of a pixel
-  const std::array<double, 9> solved = params(r.camera);
-  const std::array<double, 9> true_params = params(truth);
+  const std::array<double, 10> solved = params(r.camera);
+  const std::array<double, 10> true_params = params(truth);
   for (std::size_t j = 0; j < 9; ++j) {
     EXPECT_GT(r.sigma[j], 0.0) << kIntrinsicNames[j];
     // 4σ: a test of nine parameters at 3σ would fail one run in forty by chance alone.
@@ -86,7 +85,7 @@ TEST(Intrinsics, RenderedViewsGiveBackTheTrueCameraAndAgreeWithOpenCv) {
       cv::calibrateCamera(cv_views.object, cv_views.image, cv::Size(truth.width, truth.height), K, D, rvecs, tvecs, std_intrinsics,
                           std_extrinsics, per_view, 0,
                           cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12));
-  const std::array<double, 9> cv_params = {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2),
+  const std::array<double, 10> cv_params = {K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2),
                                            K.at<double>(1, 2), D.at<double>(0),    D.at<double>(1),
                                            D.at<double>(2),    D.at<double>(3),    D.at<double>(4)};
   // OpenCV reports the RMS over coordinates' pairs as we do: the same minimum of the same cost.
@@ -201,6 +200,7 @@ TEST(Intrinsics, BadInputNamesWhatCannotBeDetermined) {
   EXPECT_TRUE(detect_chessboard(blank, kBoard, "blank").pixels.empty());
   // Unknown model names.
   EXPECT_THROW(parse_distortion_model("fisheye-ish"), InputError);
+  EXPECT_EQ(parse_distortion_model("fisheye"), DistortionModel::kFisheye);
 }
 
 }  // namespace
@@ -232,10 +232,89 @@ TEST(Intrinsics, RenderedTagGridViewsGiveBackTheTrueCamera) {
   const IntrinsicsResult r = calibrate_intrinsics(detections, truth.width, truth.height, options);
   EXPECT_EQ(r.used_views, 16);
   EXPECT_LT(r.rms_px, 0.3);
-  const std::array<double, 9> solved = params(r.camera);
-  const std::array<double, 9> true_params = params(truth);
+  const std::array<double, 10> solved = params(r.camera);
+  const std::array<double, 10> true_params = params(truth);
   for (std::size_t j = 0; j < 5; ++j) {
     EXPECT_NEAR(solved[j], true_params[j], 4.0 * r.sigma[j]) << kIntrinsicNames[j];
+  }
+}
+
+}  // namespace
+}  // namespace exoservo::calibration
+
+namespace exoservo::calibration {
+namespace {
+
+// The projection template's fisheye branch is the camera model's fisheye.
+TEST(Intrinsics, TheSolvedFisheyeProjectionIsTheCameraModels) {
+  const vision::CameraModel camera = testing::fisheye_camera();
+  const std::array<double, 10> k = lens_parameters(camera);
+  const double pose[6] = {0.3, -0.2, 0.1, 0.05, -0.03, 0.4};
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.linear() = Eigen::AngleAxisd(core::Vector3(0.3, -0.2, 0.1).norm(), core::Vector3(0.3, -0.2, 0.1).normalized())
+                   .toRotationMatrix();
+  T.translation() = core::Vector3(0.05, -0.03, 0.4);
+  for (const core::Vector3& X : kBoard.corners()) {
+    const double x[3] = {X.x(), X.y(), X.z()};
+    double uv[2];
+    project_lens(k.data(), pose, x, /*fisheye=*/true, uv);
+    const core::Vector2 expected = camera.project(T * X);
+    EXPECT_NEAR(uv[0], expected.x(), 1e-9);
+    EXPECT_NEAR(uv[1], expected.y(), 1e-9);
+  }
+}
+
+// Rendered views through a fisheye lens: `--model fisheye` gives back its parameters within 4σ and
+// agrees with OpenCV's cv::fisheye::calibrate on the same detections within a fifth of a σ.
+TEST(Intrinsics, RenderedFisheyeViewsGiveBackTheTrueLensAndAgreeWithOpenCv) {
+  const vision::CameraModel truth = testing::fisheye_camera();
+  // A board of 40 mm squares: through a 120° lens at 0.45–0.85 m the 25 mm one is too small to
+  // find in half the views.
+  const vision::Chessboard board{9, 6, 0.04};
+  std::vector<ViewDetections> detections;
+  int i = 0;
+  for (const sim::BoardView& v : render_board_views(truth, board, 20, 7)) {
+    detections.push_back(detect_chessboard(v.image, board, "view" + std::to_string(i++)));
+  }
+  IntrinsicsOptions options;
+  options.model = DistortionModel::kFisheye;
+  const IntrinsicsResult r = calibrate_intrinsics(detections, truth.width, truth.height, options);
+  // cv::findChessboardCorners misses boards the lens bends strongly near the image's edge (7 of
+  // these 20); the others are all used.
+  EXPECT_GE(r.used_views, 10);
+  for (const ViewFit& v : r.views) {
+    EXPECT_TRUE(v.used || v.rejected == "target not found") << v.name << ": " << v.rejected;
+  }
+  EXPECT_EQ(r.camera.lens, vision::Lens::kFisheye);
+  EXPECT_LT(r.rms_px, 0.15);
+  const std::array<double, 10> solved = lens_parameters(r.camera);
+  const std::array<double, 10> true_params = lens_parameters(truth);
+  for (const std::size_t j : {0u, 1u, 2u, 3u, 4u, 5u, 8u, 9u}) {
+    EXPECT_GT(r.sigma[j], 0.0) << kIntrinsicNames[j];
+    EXPECT_NEAR(solved[j], true_params[j], 4.0 * r.sigma[j]) << kIntrinsicNames[j];
+  }
+  EXPECT_EQ(r.sigma[6], 0.0);  // no tangential terms
+  EXPECT_EQ(r.camera.p1, 0.0);
+
+  const testing::OpenCvViews cv_views = testing::opencv_views(detections);
+  std::vector<std::vector<cv::Point3d>> object;
+  std::vector<std::vector<cv::Point2d>> image;
+  for (std::size_t v = 0; v < cv_views.object.size(); ++v) {
+    object.emplace_back(cv_views.object[v].begin(), cv_views.object[v].end());
+    image.emplace_back(cv_views.image[v].begin(), cv_views.image[v].end());
+  }
+  cv::Matx33d K;
+  cv::Vec4d D;
+  std::vector<cv::Vec3d> rvecs;
+  std::vector<cv::Vec3d> tvecs;
+  const double cv_rms =
+      cv::fisheye::calibrate(object, image, cv::Size(truth.width, truth.height), K, D, rvecs, tvecs,
+                             cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW,
+                             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12));
+  const std::array<double, 10> cv_params = {K(0, 0), K(1, 1), K(0, 2), K(1, 2), D[0], D[1], 0.0, 0.0, D[2], D[3]};
+  EXPECT_NEAR(r.rms_px, cv_rms, 0.05 * cv_rms);
+  for (const std::size_t j : {0u, 1u, 2u, 3u, 4u, 5u, 8u, 9u}) {
+    EXPECT_NEAR(solved[j], cv_params[j], 0.2 * r.sigma[j]) << kIntrinsicNames[j];
   }
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "exoservo/core/error.hpp"
+#include "fisheye_camera.hpp"
 #include "models.hpp"
 
 namespace exoservo::vision {
@@ -89,6 +90,21 @@ TEST(CameraFile, WritesRosCameraInfoThatReadsBackExactly) {
   EXPECT_EQ(back.width, cam.width);
   EXPECT_EQ(back.height, cam.height);
   EXPECT_EQ(back.name, cam.name);
+}
+
+// A fisheye lens reads back bit for bit from both forms, and stays a fisheye.
+TEST(CameraFile, AFisheyeLensReadsBackFromBothForms) {
+  const CameraModel cam = testing::fisheye_camera();
+  for (const CameraFileFormat format : {CameraFileFormat::kOpenCv, CameraFileFormat::kRos}) {
+    const std::string path = temp(format == CameraFileFormat::kOpenCv ? "fisheye.yaml" : "fisheye.camera_info.yaml");
+    save_camera(path, cam, format);
+    const CameraModel back = load_camera(path);
+    EXPECT_EQ(back.lens, Lens::kFisheye);
+    for (const auto& [a, b] : {std::pair{back.fx, cam.fx}, {back.cy, cam.cy}, {back.k1, cam.k1}, {back.k2, cam.k2},
+                               {back.k3, cam.k3}, {back.k4, cam.k4}, {back.p1, 0.0}}) {
+      EXPECT_EQ(a, b);
+    }
+  }
 }
 
 TEST(CameraFile, RejectsMissingAndMalformedFieldsNamingThem) {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <map>
 #include <opencv2/imgproc.hpp>
-#include <regex>
+#include <cstdio>
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
@@ -28,13 +28,19 @@ TEST(TagGrid, ThePrintedSvgIsDetectedTagByTagAtItsPlace) {
   const int width = static_cast<int>(2.0 * grid.half_width() * 1000.0 * px_per_mm);
   const int height = static_cast<int>(2.0 * grid.half_height() * 1000.0 * px_per_mm);
   cv::Mat page(height, width, CV_8UC1, cv::Scalar(255));
-  const std::regex rect(R"re(<rect x="([0-9.]+)" y="([0-9.]+)" width="([0-9.]+)" height="([0-9.]+)"/>)re");
+  // Each black cell is `<rect x=".." y=".." width=".." height=".."/>` (read without std::regex,
+  // which GCC 12's -Wmaybe-uninitialized trips over under the sanitizers).
   int rects = 0;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), rect); it != std::sregex_iterator(); ++it, ++rects) {
-    const double x = std::stod((*it)[1]) * px_per_mm;
-    const double y = std::stod((*it)[2]) * px_per_mm;
-    const double w = std::stod((*it)[3]) * px_per_mm;
-    const double h = std::stod((*it)[4]) * px_per_mm;
+  for (std::size_t at = svg.find("<rect x="); at != std::string::npos; at = svg.find("<rect x=", at + 1), ++rects) {
+    double x = 0.0;
+    double y = 0.0;
+    double w = 0.0;
+    double h = 0.0;
+    ASSERT_EQ(std::sscanf(svg.c_str() + at, "<rect x=\"%lf\" y=\"%lf\" width=\"%lf\" height=\"%lf\"", &x, &y, &w, &h), 4);
+    x *= px_per_mm;
+    y *= px_per_mm;
+    w *= px_per_mm;
+    h *= px_per_mm;
     cv::rectangle(page, cv::Point(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))),
                   cv::Point(static_cast<int>(std::lround(x + w)) - 1, static_cast<int>(std::lround(y + h)) - 1),
                   cv::Scalar(0), cv::FILLED);

@@ -72,14 +72,32 @@ CameraModel load_opencv(const std::string& path) {
   c.cx = K.at<double>(2);
   c.fy = K.at<double>(4);
   c.cy = K.at<double>(5);
-  c.k1 = D.at<double>(0);
-  c.k2 = D.at<double>(1);
-  c.p1 = D.at<double>(2);
-  c.p2 = D.at<double>(3);
-  c.k3 = D.total() > 4 ? D.at<double>(4) : 0.0;
-  for (std::size_t i = 5; i < D.total(); ++i) {
-    if (D.at<double>(static_cast<int>(i)) != 0.0) {
-      field_error(path, "distortion_coefficients", "only the five-coefficient radial–tangential model is supported");
+  // exoservo's key for the lens (OpenCV's FileStorage has none): a fisheye file says so.
+  const cv::FileNode model = fs["distortion_model"];
+  if (!model.empty() && (!model.isString() || (static_cast<std::string>(model) != "fisheye" &&
+                                               static_cast<std::string>(model) != "radial-tangential"))) {
+    field_error(path, "distortion_model", "expected fisheye or radial-tangential");
+  }
+  if (!model.empty() && static_cast<std::string>(model) == "fisheye") {
+    if (D.total() != 4) {
+      field_error(path, "distortion_coefficients", "a fisheye lens has 4 coefficients (k1 k2 k3 k4)");
+    }
+    c.lens = Lens::kFisheye;
+    c.k1 = D.at<double>(0);
+    c.k2 = D.at<double>(1);
+    c.k3 = D.at<double>(2);
+    c.k4 = D.at<double>(3);
+  } else {
+    c.k1 = D.at<double>(0);
+    c.k2 = D.at<double>(1);
+    c.p1 = D.at<double>(2);
+    c.p2 = D.at<double>(3);
+    c.k3 = D.total() > 4 ? D.at<double>(4) : 0.0;
+    for (std::size_t i = 5; i < D.total(); ++i) {
+      if (D.at<double>(static_cast<int>(i)) != 0.0) {
+        field_error(path, "distortion_coefficients",
+                    "only the five-coefficient radial–tangential model and the fisheye model are supported");
+      }
     }
   }
   if (!fs["frame_rate_hz"].empty()) {
@@ -105,14 +123,31 @@ CameraModel load_ros(const std::string& path) {
   c.cx = k[2];
   c.fy = k[4];
   c.cy = k[5];
+  bool fisheye = false;
   if (const auto model = root.find("distortion_model")) {
     const std::string m = model->as_string();
-    if (m != "plumb_bob" && m != "rational_polynomial") {
-      model->fail("only plumb_bob (radial–tangential) distortion is supported");
+    if (m != "plumb_bob" && m != "rational_polynomial" && m != "equidistant") {
+      model->fail("only plumb_bob (radial–tangential) and equidistant (fisheye) distortion are supported");
     }
+    fisheye = m == "equidistant";
   }
   const core::ConfigNode Dnode = root.at("distortion_coefficients").at("data");
   const std::size_t n = Dnode.size();
+  if (fisheye) {
+    if (n != 4) {
+      Dnode.fail("expected 4 equidistant coefficients (k1, k2, k3, k4)");
+    }
+    const std::vector<double> d = Dnode.as_doubles(4);
+    c.lens = Lens::kFisheye;
+    c.k1 = d[0];
+    c.k2 = d[1];
+    c.k3 = d[2];
+    c.k4 = d[3];
+    if (const auto rate = root.find("frame_rate_hz")) {
+      c.rate_hz = rate->as_double_in(0.1, 1000.0);
+    }
+    return c;
+  }
   if (n != 4 && n != 5) {
     Dnode.fail("expected 4 or 5 distortion coefficients (k1, k2, p1, p2[, k3])");
   }
@@ -151,8 +186,14 @@ std::string opencv_text(const CameraModel& c) {
   cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << "image_width" << c.width << "image_height" << c.height;
   const cv::Mat K = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-  const cv::Mat D = (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
-  fs << "camera_matrix" << K << "distortion_coefficients" << D << "frame_rate_hz" << c.rate_hz;
+  if (c.lens == Lens::kFisheye) {
+    const cv::Mat D = (cv::Mat_<double>(1, 4) << c.k1, c.k2, c.k3, c.k4);
+    fs << "distortion_model" << "fisheye";
+    fs << "camera_matrix" << K << "distortion_coefficients" << D << "frame_rate_hz" << c.rate_hz;
+  } else {
+    const cv::Mat D = (cv::Mat_<double>(1, 5) << c.k1, c.k2, c.p1, c.p2, c.k3);
+    fs << "camera_matrix" << K << "distortion_coefficients" << D << "frame_rate_hz" << c.rate_hz;
+  }
   return fs.releaseAndGetString();
 }
 
@@ -176,8 +217,13 @@ std::string ros_text(const CameraModel& c) {
   std::string s = "image_width: " + std::to_string(c.width) + "\nimage_height: " + std::to_string(c.height) + "\n";
   s += "camera_name: \"" + name + "\"\n";
   s += "camera_matrix:\n  rows: 3\n  cols: 3\n  data: " + list({c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1}) + "\n";
-  s += "distortion_model: plumb_bob\n";
-  s += "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: " + list({c.k1, c.k2, c.p1, c.p2, c.k3}) + "\n";
+  if (c.lens == Lens::kFisheye) {
+    s += "distortion_model: equidistant\n";
+    s += "distortion_coefficients:\n  rows: 1\n  cols: 4\n  data: " + list({c.k1, c.k2, c.k3, c.k4}) + "\n";
+  } else {
+    s += "distortion_model: plumb_bob\n";
+    s += "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: " + list({c.k1, c.k2, c.p1, c.p2, c.k3}) + "\n";
+  }
   s += "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: " + list({1, 0, 0, 0, 1, 0, 0, 0, 1}) + "\n";
   s += "projection_matrix:\n  rows: 3\n  cols: 4\n  data: " + list({c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0}) + "\n";
   std::string rate;

@@ -6,7 +6,24 @@
 
 namespace exoservo::vision {
 
+namespace {
+
+// θ_d = θ (1 + k1 θ² + k2 θ⁴ + k3 θ⁶ + k4 θ⁸), θ the angle from the optical axis (cv::fisheye).
+double fisheye_theta_d(const CameraModel& c, double theta) noexcept {
+  const double t2 = theta * theta;
+  return theta * (1.0 + t2 * (c.k1 + t2 * (c.k2 + t2 * (c.k3 + t2 * c.k4))));
+}
+
+}  // namespace
+
 Vector2 CameraModel::distort(const Vector2& n) const noexcept {
+  if (lens == Lens::kFisheye) {
+    const double r = n.norm();
+    if (r < 1e-12) {
+      return n;
+    }
+    return n * (fisheye_theta_d(*this, std::atan(r)) / r);
+  }
   const double x = n.x();
   const double y = n.y();
   const double r2 = x * x + y * y;
@@ -16,6 +33,24 @@ Vector2 CameraModel::distort(const Vector2& n) const noexcept {
 }
 
 Vector2 CameraModel::undistort_normalized(const Vector2& d) const noexcept {
+  if (lens == Lens::kFisheye) {
+    // θ from θ_d by Newton's method (as cv::fisheye::undistortPoints), then r = tan θ.
+    const double theta_d = d.norm();
+    if (theta_d < 1e-12) {
+      return d;
+    }
+    double theta = theta_d;
+    for (int i = 0; i < 20; ++i) {
+      const double t2 = theta * theta;
+      const double slope = 1.0 + t2 * (3.0 * k1 + t2 * (5.0 * k2 + t2 * (7.0 * k3 + t2 * 9.0 * k4)));
+      const double step = (fisheye_theta_d(*this, theta) - theta_d) / slope;
+      theta -= step;
+      if (std::abs(step) < 1e-15) {
+        break;
+      }
+    }
+    return d * (std::tan(theta) / theta_d);
+  }
   // Fixed point x = (d − tangential(x)) / radial(x), as cv::undistortPoints does.
   Vector2 n = d;
   for (int i = 0; i < 20; ++i) {
@@ -55,10 +90,16 @@ CameraModel::Problem CameraModel::problem() const {
       return {"camera_matrix", "must hold finite numbers"};
     }
   }
-  for (double v : {k1, k2, p1, p2, k3}) {
+  for (double v : {k1, k2, p1, p2, k3, k4}) {
     if (!std::isfinite(v)) {
       return {"distortion_coefficients", "must be finite numbers"};
     }
+  }
+  if (lens == Lens::kFisheye && (p1 != 0.0 || p2 != 0.0)) {
+    return {"distortion_coefficients", "a fisheye lens has no tangential terms (p1, p2)"};
+  }
+  if (lens == Lens::kRadialTangential && k4 != 0.0) {
+    return {"distortion_coefficients", "k4 belongs to the fisheye model"};
   }
   if (!(fx > 0.0) || !(fy > 0.0)) {
     return {"camera_matrix",

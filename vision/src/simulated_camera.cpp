@@ -112,7 +112,7 @@ SimulatedCamera::SimulatedCamera(CameraModel camera, const Chessboard& board, Si
 void SimulatedCamera::init(std::uint64_t seed) {
   camera_.validate("simulated camera");
   if (!config_.distortion) {
-    camera_.k1 = camera_.k2 = camera_.p1 = camera_.p2 = camera_.k3 = 0.0;
+    camera_.remove_distortion();
   }
   impl_->rng.seed(seed);
   // A smooth random background: coarse noise blown up, so it has structure but no tag-like edges.

@@ -15,10 +15,12 @@
 
 namespace exoservo::calibration {
 
-/// Which distortion coefficients are solved: k1 k2 p1 p2 (k3 held at 0), or all five.
-enum class DistortionModel { kPinholeRadtan, kPinholeRadtanK3 };
+/// Which distortion coefficients are solved: k1 k2 p1 p2 (k3 held at 0), all five, or a fisheye
+/// lens's k1 k2 k3 k4 (OpenCV's equidistant model, cv::fisheye).
+enum class DistortionModel { kPinholeRadtan, kPinholeRadtanK3, kFisheye };
 
-/// "pinhole-radtan" or "pinhole-radtan-k3"; anything else is an InputError naming the choices.
+/// "pinhole-radtan", "pinhole-radtan-k3" or "fisheye"; anything else is an InputError naming the
+/// choices.
 DistortionModel parse_distortion_model(const std::string& name);
 const char* to_string(DistortionModel model) noexcept;
 
@@ -55,13 +57,18 @@ struct ViewFit {
   std::vector<core::Vector2> residuals;  ///< detected − projected, px
 };
 
-/// Parameter order of `sigma`: fx fy cx cy k1 k2 p1 p2 k3.
-inline constexpr std::array<const char*, 9> kIntrinsicNames = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"};
+/// Parameter order of `sigma`: fx fy cx cy k1 k2 p1 p2 k3 k4 (p1, p2 held for a fisheye lens, k4
+/// for the others).
+inline constexpr std::array<const char*, 10> kIntrinsicNames = {"fx", "fy", "cx", "cy", "k1",
+                                                                "k2", "p1", "p2", "k3", "k4"};
+
+/// A camera's lens parameters in kIntrinsicNames' order.
+std::array<double, 10> lens_parameters(const vision::CameraModel& camera) noexcept;
 
 struct IntrinsicsResult {
   vision::CameraModel camera;
   DistortionModel model = DistortionModel::kPinholeRadtan;
-  std::array<double, 9> sigma{};  ///< one standard deviation; 0 for a held parameter
+  std::array<double, 10> sigma{};  ///< one standard deviation; 0 for a held parameter
   double rms_px = 0.0;            ///< over the used views' points
   std::vector<ViewFit> views;     ///< every view given, in order
   int used_views = 0;

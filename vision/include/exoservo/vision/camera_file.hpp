@@ -1,7 +1,9 @@
 // Intrinsics files. Read: OpenCV FileStorage YAML or XML as OpenCV's calibration sample writes it
 // (camera_matrix, distortion_coefficients, image_width, image_height), and ROS camera_info YAML
-// (image_width, image_height, camera_matrix.data, distortion_coefficients.data or D). Write: the
-// OpenCV FileStorage form and the ROS camera_info form. A missing or malformed field is an error naming it.
+// (image_width, image_height, camera_matrix.data, distortion_coefficients.data or D). A fisheye
+// lens: `distortion_model: fisheye` and 4 coefficients in the FileStorage form (exoservo's key),
+// `distortion_model: equidistant` in camera_info (ROS's). Write: both forms. A missing or
+// malformed field is an error naming it.
 #pragma once
 
 #include <string>

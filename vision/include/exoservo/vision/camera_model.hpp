@@ -1,7 +1,9 @@
 // Pinhole camera with radial–tangential (Brown–Conrady) distortion, OpenCV's five-coefficient
-// model (k1, k2, p1, p2, k3). Written out here, not called through OpenCV, because the tracker and
-// the simulated camera evaluate it per point in tight loops and it keeps OpenCV out of this header;
-// tests/vision/camera_model_test.cpp checks it against cv::projectPoints and cv::undistortPoints.
+// model (k1, k2, p1, p2, k3), or a fisheye lens, OpenCV's equidistant model (cv::fisheye: k1..k4).
+// Written out here, not called through OpenCV, because the tracker and the simulated camera
+// evaluate it per point in tight loops and it keeps OpenCV out of this header;
+// tests/vision/camera_model_test.cpp checks it against cv::projectPoints / cv::undistortPoints
+// and cv::fisheye::projectPoints / cv::fisheye::undistortPoints.
 #pragma once
 
 #include <string>
@@ -13,7 +15,11 @@ namespace exoservo::vision {
 using core::Vector2;
 using core::Vector3;
 
+/// Which distortion: radial–tangential (k1 k2 p1 p2 k3) or fisheye (equidistant, k1 k2 k3 k4).
+enum class Lens { kRadialTangential, kFisheye };
+
 struct CameraModel {
+  Lens lens = Lens::kRadialTangential;
   int width = 0;
   int height = 0;
   double fx = 0.0;
@@ -25,6 +31,7 @@ struct CameraModel {
   double p1 = 0.0;
   double p2 = 0.0;
   double k3 = 0.0;
+  double k4 = 0.0;        ///< fisheye only
   double rate_hz = 30.0;  ///< nominal frame rate
   std::string name;
 
@@ -39,7 +46,14 @@ struct CameraModel {
   Vector3 unproject(const Vector2& pixel) const noexcept;
   /// A distorted pixel to where an ideal pinhole camera with the same K would see it.
   Vector2 undistort_pixel(const Vector2& pixel) const noexcept;
-  bool has_distortion() const noexcept { return k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0 || k3 != 0.0; }
+  bool has_distortion() const noexcept {
+    return lens == Lens::kFisheye || k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0 || k3 != 0.0;
+  }
+  /// No distortion at all (the simulated camera's pinhole option).
+  void remove_distortion() noexcept {
+    lens = Lens::kRadialTangential;
+    k1 = k2 = p1 = p2 = k3 = k4 = 0.0;
+  }
 
   /// The first thing wrong with the parameters, as {field, problem}; {"", ""} when they are usable
   /// (finite, positive focal lengths, a plausible image size, the principal point inside it).
