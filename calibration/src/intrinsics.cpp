@@ -2,6 +2,9 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -115,22 +118,39 @@ void solve(const std::vector<const ViewDetections*>& views, DistortionModel mode
   if (sigma == nullptr) {
     return;
   }
-  // Covariance = (JᵀJ)⁻¹ scaled by the residuals' variance, Σr² / (residuals − free parameters).
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type = ceres::DENSE_SVD;
-  ceres::Covariance covariance(covariance_options);
-  const std::vector<std::pair<const double*, const double*>> blocks = {{s.intrinsics.data(), s.intrinsics.data()}};
-  if (!covariance.Compute(blocks, &problem)) {
+  // Covariance = (JᵀJ)⁻¹ scaled by the residuals' variance, Σr² / (residuals − free parameters),
+  // from the Jacobian at the solution (Evaluate gives it in the held coefficients' tangent space:
+  // the lens's free parameters first, then 6 per view). Formed here rather than by
+  // ceres::Covariance, whose dense SVD frees Eigen temporaries across the library's boundary in a
+  // way the address sanitizer reports (an aligned allocation freed as a plain one).
+  ceres::CRSMatrix crs;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[static_cast<std::size_t>(r)]; k < crs.rows[static_cast<std::size_t>(r) + 1]; ++k) {
+      J(r, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+    }
+  }
+  // Rank, on unit-norm columns (focal lengths in hundreds of px, k3 near 1 would hide it).
+  const Eigen::VectorXd norms = J.colwise().norm().transpose().cwiseMax(1e-300);
+  const Eigen::MatrixXd Js = J * norms.cwiseInverse().asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Js.transpose() * Js);
+  if (!(eig.eigenvalues()[0] > 1e-14 * eig.eigenvalues()[eig.eigenvalues().size() - 1])) {
     throw InputError(
         "intrinsics: the views cannot determine every parameter (the information matrix is singular): "
         "show the target at more distances and tilts, and in the image's corners");
   }
-  double C[kLensParams * kLensParams];
-  covariance.GetCovarianceBlock(s.intrinsics.data(), s.intrinsics.data(), C);
+  const Eigen::MatrixXd H_inv = (J.transpose() * J).ldlt().solve(Eigen::MatrixXd::Identity(J.cols(), J.cols()));
   const int free_parameters = kLensParams - static_cast<int>(held.size()) + 6 * static_cast<int>(views.size());
   const double variance = 2.0 * summary.final_cost / std::max(1, residuals - free_parameters);
+  sigma->fill(0.0);
+  Eigen::Index column = 0;
   for (int j = 0; j < kLensParams; ++j) {
-    (*sigma)[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, C[j * kLensParams + j] * variance));
+    if (std::find(held.begin(), held.end(), j) != held.end()) {
+      continue;
+    }
+    (*sigma)[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, H_inv(column, column) * variance));
+    ++column;
   }
 }
 
