@@ -32,6 +32,7 @@ add_subdirectory(calibration)
 add_subdirectory(adaptive)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(robotlink)
 add_subdirectory(report)
 add_subdirectory(apps)
 

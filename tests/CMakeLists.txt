@@ -45,6 +45,10 @@ exoservo_add_test(sim_test
   SOURCES sim/camera_rig_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/session_test.cpp
   LIBS exoservo::sim exoservo::report exoservo_test_support)
 
+exoservo_add_test(robotlink_test
+  SOURCES robotlink/link_test.cpp robotlink/protocol_test.cpp
+  LIBS exoservo::robotlink)
+
 find_package(nlohmann_json 3 REQUIRED)
 exoservo_add_test(report_test
   SOURCES report/report_test.cpp
