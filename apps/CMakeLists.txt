@@ -18,20 +18,27 @@ add_library(exoservo_cli STATIC
   src/command_lists.cpp
   src/command_model.cpp
   src/command_replay.cpp
+  src/command_robot_server.cpp
+  src/command_run.cpp
   src/command_sim.cpp
   src/config_paths.cpp
   src/dataset_import.cpp
   src/dataset_recording.cpp
+  src/live_pacer.cpp
+  src/live_session.cpp
   src/parse.cpp
   src/progress_bar.cpp
+  src/realtime_setup.cpp
   src/replay_camera_only.cpp
   src/replay_files.cpp
   src/replay_pacer.cpp
   src/replay_session.cpp
+  src/robot_server.cpp
   src/run_session.cpp
-  src/session_config.cpp)
+  src/session_config.cpp
+  src/stop_signals.cpp)
 target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report
+target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report exoservo::robotlink
                                    PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(exoservo_cli PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -1,17 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# exoservo_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary, its cases registered with
+# exoservo_add_test(<name> [SERIAL] SOURCES ... LIBS ... [LABELS ...]): one GoogleTest binary, its cases registered with
 # CTest one by one (gtest_discover_tests). Built in unity batches of three files: GoogleTest, Eigen
 # and the module headers are parsed once per batch (the tests' build 116 s → 80 s on two cores),
 # so helpers shared by test files belong in tests/support, not copied into anonymous namespaces.
 function(exoservo_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(properties TIMEOUT 300)
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   exoservo_warnings(${name})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 exoservo_add_test(core_test
@@ -86,6 +93,14 @@ target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exose
 add_dependencies(cli_test exoservo)
 
 # Issue 12's calibration end to end through the binary: about 100 s of simulation, so labelled
+# The live session on the wall clock, two processes on loopback: serial, so that no other test
+# competes for the two cores while a 10 ms watchdog runs.
+exoservo_add_test(cli_live_test SERIAL
+  SOURCES apps/cli_live_test.cpp
+  LIBS exoservo::robotlink nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_live_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+add_dependencies(cli_live_test exoservo)
+
 # `heavy` and left out of the sanitizer stage (CMakePresets.json), where calibration_test and
 # cli_test cover the same code.
 exoservo_add_test(calibration_end_to_end_test

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       add_sim_command(app),      add_compare_command(app), add_exercises_command(app), add_controllers_command(app),
       add_subjects_command(app), add_detect_command(app),  add_model_command(app),     add_fk_command(app),
       add_dataset_command(app),  add_replay_command(app),
-      add_calibrate_command(app)};
+      add_calibrate_command(app), add_run_command(app),      add_robot_server_command(app)};
 
   try {
     app.parse(argc, argv);
@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "exoservo: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const exoservo::ConfigError& e) {
+    fmt::print(stderr, "exoservo: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const exoservo::DriverError& e) {  // the robot unreachable or refused before any torque
     fmt::print(stderr, "exoservo: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const exoservo::DatasetError& e) {

@@ -129,7 +129,7 @@ bool ReplayPacer::start() {
   return true;
 }
 
-void ReplayPacer::await_next_tick(const control::TickRecord& done) {
+bool ReplayPacer::await_next_tick(const control::TickRecord& done) {
   compare(done);
   capture(row_.joints.t_ns);
   if (!ticks_.next(row_)) {
@@ -137,7 +137,7 @@ void ReplayPacer::await_next_tick(const control::TickRecord& done) {
       throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than counted before the replay");
     }
     ended_ = true;
-    return;  // the recording ends: the loop's tick count ends with it
+    return true;  // the recording ends: the loop's tick count (its rows) ends with it
   }
   clock_.set(loop_time(row_.joints.t_ns, dt_));
   driver_.set(row_.joints, clock_.now());
@@ -145,6 +145,7 @@ void ReplayPacer::await_next_tick(const control::TickRecord& done) {
     mailbox_.post(scheduled_.front().second);
     scheduled_.pop_front();
   }
+  return true;
 }
 
 void ReplayPacer::compare(const control::TickRecord& done) {

@@ -129,7 +129,7 @@ class ReplayPacer final : public control::TickPacer {
               core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures);
   /// Loads the first recorded tick; false when there is none.
   bool start();
-  void await_next_tick(const control::TickRecord& done) override;
+  bool await_next_tick(const control::TickRecord& done) override;
 
  private:
   void compare(const control::TickRecord& done);

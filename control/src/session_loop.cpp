@@ -20,11 +20,11 @@ LoopStats run_session_loop(SessionTick& tick, SessionIo io, std::int64_t max_tic
     stats.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     stats.ticks = k + 1;
     stats.end_time = t;
-    io.pacer.await_next_tick(record);
+    const bool go_on = io.pacer.await_next_tick(record);
     if (progress && k % report_every == 0) {
       progress(static_cast<double>(k) / static_cast<double>(max_ticks));
     }
-    if (tick.finished(t)) {
+    if (!go_on || tick.finished(t)) {
       break;
     }
   }

@@ -18,6 +18,10 @@ const char* to_string(SafetyEventKind kind) noexcept {
       return "non_finite";
     case SafetyEventKind::kControllerFault:
       return "controller_fault";
+    case SafetyEventKind::kOperatorStop:
+      return "operator_stop";
+    case SafetyEventKind::kCommunication:
+      return "communication";
   }
   return "unknown";
 }

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <string>
-#include <thread>
+#include <cerrno>
+#include <ctime>
 
 #include "exoservo/core/error.hpp"
 
@@ -21,10 +22,17 @@ double SteadyClock::now() const noexcept {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void SteadyClock::sleep_until(double t) const {
+// An absolute deadline on CLOCK_MONOTONIC (libstdc++'s steady_clock): no drift from the time
+// spent computing the sleep, unlike a relative one.
+void SteadyClock::sleep_until(double t) const noexcept {
   const auto deadline =
       start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t));
-  std::this_thread::sleep_until(deadline);
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline.time_since_epoch()).count();
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(ns / 1000000000);
+  ts.tv_nsec = static_cast<long>(ns % 1000000000);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
 }
 
 }  // namespace exoservo::core

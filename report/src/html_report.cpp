@@ -118,10 +118,13 @@ std::string html_report(const SessionView& log, const RunInfo& info, const Metri
                      ".stop{color:#b00;font-weight:bold}</style></head><body>\n";
   html += "<h1>" + html_escape(info.exercise) + " &middot; " + html_escape(info.controller) + " &middot; subject " +
           html_escape(info.subject) + "</h1>\n";
-  html += "<p>seed " + std::to_string(info.seed) + ", " + num(m.duration_s, 2) + " s simulated at " +
+  html += "<p>seed " + std::to_string(info.seed) + ", " + num(m.duration_s, 2) + (info.live ? " s live at " : " s simulated at ") +
           num(1.0 / info.dt, 0) + " Hz (" + std::to_string(m.ticks) + " ticks), " + num(m.real_time_factor, 1) +
           "&times; real time; controller tick " + num(m.tick_us_p50, 2) + " &micro;s median, " + num(m.tick_us_p99, 2) +
           " &micro;s p99.</p>\n";
+  if (info.live) {
+    html += "<p>A live run: the errors are taken against " + html_escape(info.scored_against) + ".</p>\n";
+  }
   if (info.stopped) {
     html += "<p class=\"stop\">The safety supervisor stopped the exercise.</p>\n";
   }

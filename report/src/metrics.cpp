@@ -147,6 +147,7 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   j["duration_s"] = m.duration_s;
   j["ticks"] = m.ticks;
   j["dt_s"] = info.dt;
+  j["scored_against"] = info.scored_against;
   nlohmann::ordered_json moving = nlohmann::ordered_json::array();
   for (int joint : info.moving_joints) {
     moving.push_back(joint + 1);

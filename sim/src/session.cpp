@@ -6,31 +6,6 @@
 
 namespace exoservo::sim {
 
-namespace {
-
-// The in-memory log and a recording's recorder, fed the same records.
-class TeeRecorder final : public control::Recorder {
- public:
-  TeeRecorder(control::SessionLog& log, control::Recorder* extra) : log_(log), extra_(extra) {}
-  void record(const control::TickRecord& r) noexcept override {
-    log_.record(r);
-    if (extra_ != nullptr) {
-      extra_->record(r);
-    }
-  }
-  void measurement(double t, const core::PoseMeasurement& m) noexcept override {
-    if (extra_ != nullptr) {
-      extra_->measurement(t, m);
-    }
-  }
-
- private:
-  control::SessionLog& log_;
-  control::Recorder* extra_;
-};
-
-}  // namespace
-
 kinematics::RobotModel true_model(const SessionSetup& setup) {
   return perturb_kinematics(make_true_model(setup.robot, setup.subject, setup.plant, setup.seed), setup.uncertainty,
                             setup.seed);
@@ -73,7 +48,7 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   world.set_truth_sink(taps.truth);
   world.set_frame_sink(taps.frames);
   result.log.reserve(static_cast<std::size_t>(max_ticks));
-  TeeRecorder recorder(result.log, taps.recorder);
+  control::TeeRecorder recorder(result.log, taps.recorder);
   result.loop =
       control::run_session_loop(tick, {world.clock(), world.plant(), world.mailbox(), recorder, world}, max_ticks, progress);
 

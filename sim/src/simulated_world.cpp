@@ -20,7 +20,7 @@ SimulatedWorld::SimulatedWorld(WorldTruth truth, const PlantConfig& plant, const
   truth_.reserve(reserve_ticks);
 }
 
-void SimulatedWorld::await_next_tick(const control::TickRecord& done) {
+bool SimulatedWorld::await_next_tick(const control::TickRecord& done) {
   core::TruthSample s;
   s.t = done.t;
   s.q = plant_.true_position();
@@ -48,6 +48,7 @@ void SimulatedWorld::await_next_tick(const control::TickRecord& done) {
   }
   clock_.advance();
   camera_.deliver(clock_.now(), mailbox_);
+  return true;  // virtual time: the task's end or its tick count ends the session
 }
 
 }  // namespace exoservo::sim

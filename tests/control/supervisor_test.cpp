@@ -136,5 +136,28 @@ TEST_F(Supervisor, AControllerFaultStops) {
   EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kControllerFault);
 }
 
+TEST_F(Supervisor, AStopRequestedFromOutsideHoldsThenStopsLikeAViolation) {
+  SafetySupervisor sup(model_, limits_);
+  EXPECT_EQ(sup.filter(state_at(0), Vector7::Constant(0.5), true), Vector7::Constant(0.5));
+  sup.request_stop(0.2, SafetyEventKind::kOperatorStop);
+  ASSERT_EQ(sup.event_count(), 1u);
+  EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kOperatorStop);
+  EXPECT_STREQ(to_string(sup.event(0).kind), "operator_stop");
+  EXPECT_EQ(sup.state(), SafetyState::kHolding);
+  // The law's command no longer passes: the hold's torque does, until the hold time has run.
+  double t = 0.2;
+  for (; t < 0.2 + limits_.hold_time - kDt; t += kDt) {
+    EXPECT_NE(sup.filter(state_at(t), Vector7::Constant(0.5), true), Vector7::Constant(0.5));
+    EXPECT_EQ(sup.state(), SafetyState::kHolding) << t;
+  }
+  for (; t < 0.2 + limits_.hold_time + 0.01; t += kDt) {
+    sup.filter(state_at(t), Vector7::Constant(0.5), true);
+  }
+  EXPECT_EQ(sup.state(), SafetyState::kStopped);
+  sup.request_stop(t, SafetyEventKind::kCommunication);  // a second cause is recorded, the state stays
+  EXPECT_EQ(sup.event_count(), 2u);
+  EXPECT_EQ(sup.state(), SafetyState::kStopped);
+}
+
 }  // namespace
 }  // namespace exoservo::control

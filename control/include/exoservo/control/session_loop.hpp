@@ -24,8 +24,9 @@ namespace exoservo::control {
 class TickPacer {
  public:
   virtual ~TickPacer() = default;
-  /// Called after each tick with its record; returns when the next tick is due.
-  virtual void await_next_tick(const TickRecord& done) = 0;
+  /// Called after each tick with its record; returns when the next tick is due: true to run it,
+  /// false to end the session here (a live run whose stop sequence has ended, or lost its robot).
+  virtual bool await_next_tick(const TickRecord& done) = 0;
 };
 
 /// Everything a loop is handed.

@@ -53,6 +53,8 @@ class SessionTick {
   const adaptive::CameraFusion& fusion() const noexcept { return fusion_; }
   const adaptive::EstimatedKinematics& model() const noexcept { return model_; }
   bool finished(double t) const noexcept { return phases_.finished(t); }
+  /// An operator's stop or a lost link, between ticks: the supervisor's stop sequence.
+  void request_stop(double t, SafetyEventKind cause) noexcept { supervisor_.request_stop(t, cause); }
 
  private:
   void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;

@@ -31,7 +31,15 @@ struct SupervisorLimits {
 
 enum class SafetyState { kRunning, kHolding, kStopped };
 
-enum class SafetyEventKind { kWorkspace, kVelocity, kTorqueLimit, kNonFinite, kControllerFault };
+enum class SafetyEventKind {
+  kWorkspace,
+  kVelocity,
+  kTorqueLimit,
+  kNonFinite,
+  kControllerFault,
+  kOperatorStop,   ///< the operator asked the session to stop (SIGINT, SIGTERM)
+  kCommunication,  ///< the robot's state stopped arriving
+};
 
 struct SafetyEvent {
   double t = 0.0;
@@ -52,6 +60,10 @@ class SafetySupervisor {
   /// The torque to send this tick, given the measured state and the controller's command.
   /// `command_ok` false (a controller fault) stops like any violation.
   Vector7 filter(const core::RobotState& state, const Vector7& command, bool command_ok) noexcept;
+
+  /// Stops the exercise from outside the tick (an operator's stop, a lost link) as a violation
+  /// does: the hold, then zero torque. Real-time safe; call between ticks on the loop's thread.
+  void request_stop(double t, SafetyEventKind cause) noexcept { trip({t, cause, -1, 0.0, 0.0}); }
 
   SafetyState state() const noexcept { return state_; }
   bool stopped() const noexcept { return state_ != SafetyState::kRunning; }

@@ -69,4 +69,26 @@ class SessionLog final : public Recorder {
   std::size_t dropped_ = 0;
 };
 
+/// The in-memory log and a second recorder (a dataset's), fed the same records; the measurements
+/// go to the second only (the log keeps none).
+class TeeRecorder final : public Recorder {
+ public:
+  TeeRecorder(SessionLog& log, Recorder* extra) : log_(log), extra_(extra) {}
+  void record(const TickRecord& r) noexcept override {
+    log_.record(r);
+    if (extra_ != nullptr) {
+      extra_->record(r);
+    }
+  }
+  void measurement(double t, const core::PoseMeasurement& m) noexcept override {
+    if (extra_ != nullptr) {
+      extra_->measurement(t, m);
+    }
+  }
+
+ private:
+  SessionLog& log_;
+  Recorder* extra_;
+};
+
 }  // namespace exoservo::control

@@ -36,7 +36,7 @@ class SteadyClock final : public Clock {
   SteadyClock() noexcept;
   double now() const noexcept override;
   /// Sleeps until now() ≥ t (returns at once when t is already past).
-  void sleep_until(double t) const;
+  void sleep_until(double t) const noexcept;
 
  private:
   std::chrono::steady_clock::time_point start_;

@@ -80,6 +80,9 @@ struct RunInfo {
   std::vector<double> tick_us;  ///< wall time per tick (not part of the log)
   double wall_seconds = 0.0;
   std::string measured_source = "encoders";  ///< what x_measured came from
+  /// What the errors are taken against: a simulator's truth, or (a live run) the encoders.
+  std::string scored_against = "the simulator's truth";
+  bool live = false;  ///< a live run on the wall clock (`run`), not a simulation
   int camera_frames = 0;
   int camera_detections = 0;
   std::vector<double> camera_latency_ms;

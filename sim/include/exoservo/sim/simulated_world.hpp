@@ -43,7 +43,7 @@ class SimulatedWorld final : public control::TickPacer {
 
   /// The camera exposes at this tick's true pose (the loop's prediction as its prior), the plant
   /// steps under the torque the tick sent, the clock moves on, what has arrived is posted.
-  void await_next_tick(const control::TickRecord& done) override;
+  bool await_next_tick(const control::TickRecord& done) override;
 
  private:
   WorldTruth world_;

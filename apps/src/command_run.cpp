@@ -1,0 +1,56 @@
+// exoservo run: a live session against a robot over the driver protocol (docs/protocol.md).
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "live_session.hpp"
+#include "run_session.hpp"
+
+namespace exoservo::apps {
+
+Command add_run_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("run", "Run a therapy session live, against a robot over UDP (docs/protocol.md)");
+  auto request = std::make_shared<LiveRequest>();
+  request->controller = "ctc";
+  request->subject = "s1";
+  auto quiet = std::make_shared<bool>(false);
+  sub->add_option("--robot", request->robot_url, "The robot's controller: udp://HOST:PORT (e.g. udp://127.0.0.1:47000)")
+      ->required();
+  sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file; joint-space for now")
+      ->required();
+  sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
+      ->capture_default_str();
+  sub->add_option("--subject", request->subject, "Subject name (exoservo subjects) or file")->capture_default_str();
+  sub->add_option("--model", request->robot, "Robot model name or file")->capture_default_str();
+  sub->add_option("--config", request->config,
+                  "Session file: loop rate, nominal model, supervisor (default: the shipped sim/default.yaml)");
+  sub->add_option("--calibration", request->calibration,
+                  "Calibration file (exoservo calibrate extrinsics): its corrections applied to the nominal model");
+  sub->add_option("--record", request->record_dir, "Record the session as a dataset into this folder, new or empty");
+  sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
+  sub->add_flag("--rt", request->realtime,
+                "Real-time control thread: SCHED_FIFO, mlockall, pinned to the last CPU (a warning where refused)");
+  sub->add_option("--connect-timeout", request->connect_timeout, "s to wait for the robot's first state")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 60.0));
+  sub->add_flag("--quiet", *quiet, "No status line");
+  return {sub, [request, quiet]() {
+            LiveRequest r = *request;
+            if (r.out_dir.empty()) {
+              r.out_dir = fresh_run_dir("runs");
+            }
+            r.show_status = !*quiet;
+            const LiveOutcome outcome = run_live(r);
+            fmt::print("{}", outcome.summary);
+            if (outcome.link_lost) {
+              fmt::print(stderr, "exoservo: error: the robot at {} stopped answering; its watchdog brakes it (files "
+                                 "written to {})\n", r.robot_url, r.out_dir);
+              return kExitFailure;
+            }
+            return kExitOk;
+          }};
+}
+
+}  // namespace exoservo::apps

@@ -1,0 +1,61 @@
+#include "live_pacer.hpp"
+
+#include <algorithm>
+
+namespace exoservo::apps {
+
+LivePacer::LivePacer(const core::SteadyClock& clock, double dt, double start, double duration,
+                     robotlink::RobotClient& robot,
+                     control::SessionTick& tick, const std::atomic<bool>& stop_requested, LiveStatus& status,
+                     std::size_t reserve_ticks)
+    : clock_(clock), dt_(dt), start_(start), duration_(duration), robot_(robot), tick_(tick), stop_requested_(stop_requested),
+      status_(status) {
+  figures_.lateness.reserve(reserve_ticks);
+}
+
+bool LivePacer::await_next_tick(const control::TickRecord& done) {
+  status_.t.store(done.t, std::memory_order_relaxed);
+  status_.phase.store(static_cast<int>(done.phase), std::memory_order_relaxed);
+  status_.safety.store(static_cast<int>(done.safety), std::memory_order_relaxed);
+  const bool cartesian = done.x_ref.allFinite();
+  status_.error.store(cartesian ? (done.x_ref - done.x_measured).norm() : (done.q_ref - done.q).norm(),
+                      std::memory_order_relaxed);
+  status_.torque.store(done.tau_sent.norm(), std::memory_order_relaxed);
+  status_.stale.store(robot_.counters().stale_ticks, std::memory_order_relaxed);
+
+  if (stop_requested_.load(std::memory_order_relaxed) && !figures_.operator_stop) {
+    figures_.operator_stop = true;
+    tick_.request_stop(done.t, control::SafetyEventKind::kOperatorStop);
+  }
+  if (robot_.link_lost()) {
+    // Nothing this side sends reaches a robot that has stopped answering: its own watchdog brakes
+    // it. End the session now; the stop is recorded.
+    figures_.link_lost = true;
+    tick_.request_stop(done.t, control::SafetyEventKind::kCommunication);
+    return false;
+  }
+  if (done.safety == control::SafetyState::kStopped) {
+    return false;  // the stop sequence (decelerate, hold) has ended: the caller brakes the robot
+  }
+  if (done.safety == control::SafetyState::kRunning && done.t - start_ >= duration_) {
+    figures_.finished = true;  // on the wall clock: ticks may have been late, time was not
+    return false;
+  }
+
+  ++k_;
+  const double deadline = start_ + static_cast<double>(k_) * dt_;
+  if (clock_.now() > deadline) {
+    ++figures_.overruns;
+  }
+  clock_.sleep_until(deadline);
+  const double late = clock_.now() - deadline;
+  if (figures_.lateness.size() < figures_.lateness.capacity()) {
+    figures_.lateness.push_back(late);
+  }
+  if (late > status_.lateness_max.load(std::memory_order_relaxed)) {
+    status_.lateness_max.store(late, std::memory_order_relaxed);
+  }
+  return true;
+}
+
+}  // namespace exoservo::apps

@@ -1,0 +1,328 @@
+#include "live_session.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "config_paths.hpp"
+#include "dataset_recording.hpp"
+#include "exoservo/calibration/calibration_file.hpp"
+#include "exoservo/control/cartesian_exercise.hpp"
+#include "exoservo/control/controller_file.hpp"
+#include "exoservo/control/exercise.hpp"
+#include "exoservo/control/session_loop.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/robot_file.hpp"
+#include "exoservo/kinematics/swivel_angle.hpp"
+#include "exoservo/report/html_report.hpp"
+#include "exoservo/report/output_files.hpp"
+#include "exoservo/robotlink/udp_socket.hpp"
+#include "exoservo/sim/subject.hpp"
+#include "live_pacer.hpp"
+#include "realtime_setup.hpp"
+#include "session_config.hpp"
+#include "stop_signals.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+// How far the measured posture may be from the exercise's rest before the session starts: the
+// first reference is the rest posture, and a law that starts far from it would jump.
+constexpr double kStartTolerance = core::deg_to_rad(5.0);
+
+void check_start(const core::RobotState& s, const control::TherapyTask& task, const kinematics::RobotModel& robot,
+                 const std::string& url) {
+  for (int j = 0; j < core::kDof; ++j) {
+    const auto& joint = robot.joints[static_cast<std::size_t>(j)];
+    if (s.q[j] < joint.limits.lower || s.q[j] > joint.limits.upper) {
+      throw DriverError(fmt::format("robot {}: joint {} ({}) reads {:.1f}°, outside its workspace [{:.1f}°, {:.1f}°] "
+                                    "in {}: no torque was sent",
+                                    url, j + 1, joint.name, core::rad_to_deg(s.q[j]),
+                                    core::rad_to_deg(joint.limits.lower), core::rad_to_deg(joint.limits.upper),
+                                    robot.source.empty() ? robot.name : robot.source));
+    }
+    if (std::abs(s.q[j] - task.rest()[j]) > kStartTolerance) {
+      throw DriverError(fmt::format(
+          "robot {}: joint {} ({}) is at {:.1f}°, the exercise {} starts at {:.1f}° (more than {:.0f}° away): bring the "
+          "arm to the exercise's rest posture first; no torque was sent",
+          url, j + 1, joint.name, core::rad_to_deg(s.q[j]), task.name(), core::rad_to_deg(task.rest()[j]),
+          core::rad_to_deg(kStartTolerance)));
+    }
+  }
+}
+
+// A live run has no truth: the report's "true" columns are what the encoders say, through the
+// nominal model (RunInfo::scored_against says so in metrics.json and report.html).
+std::vector<core::TruthSample> encoder_truth(const std::vector<control::TickRecord>& records,
+                                             const kinematics::RobotModel& model) {
+  std::vector<core::TruthSample> out;
+  out.reserve(records.size());
+  kinematics::Frames frames;
+  for (const control::TickRecord& r : records) {
+    core::TruthSample s;
+    s.t = r.t;
+    s.q = r.q;
+    s.dq = r.dq;
+    s.tau_joint = r.tau_sent;
+    kinematics::forward_kinematics(model, r.q_ref, frames);
+    s.x_ref = frames.T_base_tool.translation();
+    kinematics::forward_kinematics(model, r.q, frames);
+    s.x = frames.T_base_tool.translation();
+    s.swivel_rad = kinematics::swivel_angle(frames, model.gravity);
+    out.push_back(s);
+  }
+  return out;
+}
+
+double ms(double s) { return s * 1000.0; }
+
+// The end of every session, on the control thread straight after its last tick: the brakes, sent
+// once a tick for 5 ms (one datagram may be lost; the robot's watchdog stays the last resort).
+void brake(robotlink::RobotClient& client, const core::SteadyClock& clock) noexcept {
+  for (int i = 0; i < 10; ++i) {
+    client.send_mode(robotlink::CommandMode::kBrake);
+    clock.sleep_until(clock.now() + 0.0005);
+  }
+}
+
+nlohmann::ordered_json link_section(const robotlink::RobotClient& client) {
+  const robotlink::ClientCounters& c = client.counters();
+  const std::vector<double>& rtt = client.round_trips();
+  return {{"robot", "udp://" + client.robot().to_string()},
+          {"protocol_version", robotlink::kProtocolVersion},
+          {"states", c.states},
+          {"lost", c.lost},
+          {"duplicates", c.duplicates},
+          {"reordered", c.reordered},
+          {"late", c.late},
+          {"corrupt", c.corrupt},
+          {"wrong_version", c.wrong_version},
+          {"foreign", c.foreign},
+          {"stale_ticks", c.stale_ticks},
+          {"commands_sent", c.commands_sent},
+          {"send_failures", c.send_failures},
+          {"round_trip_ms_p50", ms(report::percentile(rtt, 50))},
+          {"round_trip_ms_p99", ms(report::percentile(rtt, 99))},
+          {"round_trip_ms_max", ms(report::percentile(rtt, 100))}};
+}
+
+std::string stop_cause(const LiveFigures& f, bool supervisor_stopped) {
+  if (f.link_lost) return "the robot's state stopped arriving";
+  if (f.operator_stop) return "operator stop (SIGINT/SIGTERM)";
+  if (supervisor_stopped) return "the safety supervisor";
+  return f.finished ? "the exercise finished" : "the session's tick limit";
+}
+
+// The status line, redrawn in place on a terminal (a line every 2 s otherwise), from the main
+// thread while the loop runs.
+class StatusLine {
+ public:
+  explicit StatusLine(bool enabled) : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
+  void draw(LiveStatus& s, bool cartesian) {
+    if (!enabled_ || (!terminal_ && ++calls_ % 8 != 0)) return;
+    const double late = s.lateness_max.exchange(0.0);
+    const std::string error =
+        cartesian ? fmt::format("{:.2f} mm", s.error.load() * 1000.0) : fmt::format("{:.2f}°", core::rad_to_deg(s.error.load()));
+    std::fprintf(stderr, "%st %6.2f s · %-10s · %-8s · error %s · ‖τ‖ %6.2f N·m · late max %.3f ms · stale %llu%s",
+                 terminal_ ? "\r" : "", s.t.load(), control::to_string(static_cast<control::SessionPhase>(s.phase.load())),
+                 control::to_string(static_cast<control::SafetyState>(s.safety.load())), error.c_str(), s.torque.load(),
+                 late * 1000.0, static_cast<unsigned long long>(s.stale.load()), terminal_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && terminal_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  bool terminal_;
+  int calls_ = 0;
+};
+
+}  // namespace
+
+LiveOutcome run_live(const LiveRequest& request) {
+  // Everything is read and checked before the robot is contacted, and the robot before any torque.
+  const robotlink::Endpoint robot_address = robotlink::parse_udp_url(request.robot_url, "--robot");
+  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
+  const SessionConfig config =
+      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  std::optional<calibration::CalibrationFile> calibration;
+  if (!request.calibration.empty()) {
+    calibration = calibration::load_calibration_file(request.calibration);
+    nominal.model = calibration::apply_corrections(nominal.model, *calibration);
+  }
+  const std::string exercise_path = resolve_config_file("exercises", request.exercise);
+  if (control::exercise_space(exercise_path) == "cartesian") {
+    throw InputError("--exercise " + request.exercise +
+                     ": a Cartesian exercise needs the camera in the loop, which `run` does not read yet; run a "
+                     "joint-space exercise (exoservo exercises), or this one in `exoservo sim`");
+  }
+  const control::TherapyTask task = control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  const std::string subject_path = resolve_config_file("subjects", request.subject);
+  const sim::Subject subject = sim::load_subject(subject_path);
+  const std::string controller_path = resolve_config_file("controllers", request.controller);
+  std::unique_ptr<control::Controller> controller =
+      control::load_controller(controller_path, nominal, task, robot, config.dt);
+  const std::string controller_name = controller->name();
+  report::check_new_or_empty(request.out_dir, "--out");
+  if (!request.record_dir.empty()) {
+    report::check_new_or_empty(request.record_dir, "--record");
+  }
+  const core::Isometry3 T_base_cam = calibration ? calibration->T_base_cam : config.camera.T_base_cam;
+
+  // The robot: a remote one only by its explicit address; this side binds loopback for a local one.
+  robotlink::UdpSocket socket({robot_address.is_loopback() ? robotlink::kLoopback : 0u, 0});
+  core::SteadyClock clock;
+  const std::int64_t stop_ticks = static_cast<std::int64_t>(std::ceil((config.supervisor.hold_time + 0.5) / config.dt));
+  const std::int64_t task_ticks = task.max_ticks(config.settle_s, config.cartesian_settle_s, config.dt);
+  const std::int64_t max_ticks = task_ticks + stop_ticks;
+  robotlink::RobotClient client(socket, robot_address, clock,
+                                {request.state_timeout, static_cast<std::size_t>(max_ticks)});
+  const core::RobotState first = client.connect(request.connect_timeout);
+  check_start(first, task, robot, request.robot_url);
+
+  report::prepare_output_dir(request.out_dir);
+  std::unique_ptr<Recording> recording;
+  if (!request.record_dir.empty()) {
+    RecordingSource source;
+    source.producer = "run";
+    source.truth = false;
+    source.files = {{"robot", resolve_config_file("robots", request.robot)},
+                    {"exercise", exercise_path},
+                    {"controller", controller_path},
+                    {"subject", subject_path},
+                    {"session", config.source}};
+    calibration::CalibrationFile placement;
+    placement.T_base_cam = T_base_cam;
+    source.calibration_yaml = calibration::calibration_yaml(calibration ? *calibration : placement);
+    recording = std::make_unique<Recording>(request.record_dir, source);
+  }
+
+  control::SessionTickConfig tick_config;
+  tick_config.dt = config.dt;
+  tick_config.settle_time = config.cartesian_settle_s;
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor),
+                            adaptive::CameraFusion(config.fusion),
+                            adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
+  core::MeasurementMailbox mailbox;  // joint exercises: no camera posts into it
+  control::SessionLog log;
+  log.reserve(static_cast<std::size_t>(max_ticks));
+  control::TeeRecorder recorder(log, recording ? recording->taps().recorder : nullptr);
+  LiveStatus status;
+  const StopSignals signals;
+
+  // The loop on its own thread (real-time attributes with --rt); the status line on this one.
+  std::vector<std::string> rt_warnings;
+  std::atomic<bool> done{false};
+  std::exception_ptr failure;
+  control::LoopStats stats;
+  LiveFigures figures;
+  std::thread control_thread([&] {
+    try {
+      if (request.realtime) {
+        rt_warnings = make_thread_realtime();
+      }
+      LivePacer pacer(clock, config.dt, clock.now(), static_cast<double>(task_ticks) * config.dt, client, tick,
+                      StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
+      stats = control::run_session_loop(tick, {clock, client, mailbox, recorder, pacer}, max_ticks);
+      figures = pacer.figures();
+      brake(client, clock);
+    } catch (...) {
+      brake(client, clock);
+      failure = std::current_exception();
+    }
+    done.store(true);
+  });
+  StatusLine line(request.show_status);
+  while (!done.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    line.draw(status, false);
+  }
+  control_thread.join();
+  line.finish();
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
+  for (const std::string& w : rt_warnings) {
+    fmt::print(stderr, "exoservo: warning: {}\n", w);
+  }
+
+  report::RunInfo info;
+  info.live = true;
+  info.scored_against = "the encoders through the nominal model (a live run has no truth)";
+  info.controller = controller_name;
+  info.exercise = task.name();
+  info.subject = subject.name;
+  info.dt = config.dt;
+  for (const auto& joint : robot.joints) info.joint_names.push_back(joint.name);
+  info.moving_joints = task.moving_joints();
+  const control::SafetySupervisor& supervisor = tick.supervisor();
+  info.stopped = supervisor.stopped();
+  for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
+    const control::SafetyEvent& e = supervisor.event(i);
+    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+  }
+  info.tick_us = stats.tick_us;
+  info.wall_seconds = stats.wall_seconds;
+  if (recording) {
+    const datasets::WriterStats w = recording->close();
+    info.recording_dir = request.record_dir;
+    info.recording = {{"joint_rows", static_cast<double>(w.joints)},
+                      {"measurement_rows", static_cast<double>(w.measurements)},
+                      {"event_rows", static_cast<double>(w.events)},
+                      {"estimate_rows", static_cast<double>(w.estimates)},
+                      {"rows_dropped", static_cast<double>(w.joints_dropped + w.measurements_dropped +
+                                                           w.events_dropped + w.estimates_dropped)},
+                      {"megabytes", static_cast<double>(w.bytes) / 1e6}};
+  }
+  const std::vector<core::TruthSample> truth = encoder_truth(log.records(), nominal.model);
+  const report::SessionView view(log.records(), truth);
+  const report::Metrics metrics = report::compute_metrics(view, info);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
+  j["link"] = link_section(client);
+  j["live"] = {{"stop_cause", stop_cause(figures, supervisor.stopped())},
+               {"tick_lateness_ms_p50", ms(report::percentile(figures.lateness, 50))},
+               {"tick_lateness_ms_p99", ms(report::percentile(figures.lateness, 99))},
+               {"tick_lateness_ms_p999", ms(report::percentile(figures.lateness, 99.9))},
+               {"tick_lateness_ms_max", ms(report::percentile(figures.lateness, 100))},
+               {"overruns", figures.overruns},
+               {"log_rows_dropped", log.dropped()},
+               {"realtime_requested", request.realtime},
+               {"realtime_warnings", rt_warnings}};
+  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(view, stride));
+  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(view, info, metrics));
+  report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
+
+  const auto& live = j["live"];
+  const robotlink::ClientCounters& c = client.counters();
+  std::string s = fmt::format("{} · {} · {} on {} → {}\n", info.exercise, info.controller, info.subject,
+                              request.robot_url, request.out_dir);
+  s += fmt::format("  {:.2f} s live, ended by {}\n", metrics.duration_s, live["stop_cause"].get<std::string>());
+  for (int joint : info.moving_joints) {
+    s += fmt::format("  joint {} {}: RMS error {:.3f}° (max {:.3f}°) against the encoders\n", joint + 1,
+                     info.joint_names[static_cast<std::size_t>(joint)], metrics.rms_error_deg[joint],
+                     metrics.max_abs_error_deg[joint]);
+  }
+  s += fmt::format("  tick lateness p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms; {} overruns; tick body {:.1f} µs median\n",
+                   live["tick_lateness_ms_p50"].get<double>(), live["tick_lateness_ms_p99"].get<double>(),
+                   live["tick_lateness_ms_max"].get<double>(), figures.overruns, metrics.tick_us_p50);
+  s += fmt::format("  link: {} states, {} lost, {} late, {} stale ticks, {} corrupt; round trip p50 {:.3f} ms\n", c.states,
+                   c.lost, c.late, c.stale_ticks, c.corrupt, j["link"]["round_trip_ms_p50"].get<double>());
+  for (const report::SafetyEventRecord& e : info.events) {
+    s += fmt::format("  safety: {} at t = {:.3f} s\n", e.kind, e.t);
+  }
+  return {s, figures.link_lost};
+}
+
+}  // namespace exoservo::apps

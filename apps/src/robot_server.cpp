@@ -1,0 +1,131 @@
+#include "robot_server.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "config_paths.hpp"
+#include "exoservo/core/clock.hpp"
+#include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/dynamics.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/robot_file.hpp"
+#include "exoservo/robotlink/robot_endpoint.hpp"
+#include "exoservo/robotlink/udp_socket.hpp"
+#include "exoservo/sim/plant.hpp"
+#include "exoservo/sim/uncertainty.hpp"
+#include "session_config.hpp"
+#include "stop_signals.hpp"
+
+namespace exoservo::apps {
+namespace {
+
+using robotlink::CommandMode;
+
+// The robot's own posture control while holding or braked: a joint PD about the posture where the
+// mode began, with the robot's nominal gravity model. The simulated brake is this PD made stiff
+// (a real exoskeleton's brake is mechanical and needs no torque).
+constexpr double kHoldKp = 200.0, kHoldKd = 20.0, kBrakeKp = 1000.0, kBrakeKd = 40.0;
+
+}  // namespace
+
+int run_robot_server(const ServerRequest& request) {
+  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
+  const SessionConfig config =
+      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+  const sim::Subject subject = sim::load_subject(resolve_config_file("subjects", request.subject));
+  core::Vector7 q0;
+  for (int j = 0; j < core::kDof; ++j) {
+    q0[j] = core::deg_to_rad(request.start_deg[static_cast<std::size_t>(j)]);
+    const auto& limits = robot.joints[static_cast<std::size_t>(j)].limits;
+    if (q0[j] < limits.lower || q0[j] > limits.upper) {
+      throw InputError(fmt::format("--start-deg: joint {} at {}° is outside its workspace [{:.1f}°, {:.1f}°]", j + 1,
+                                   request.start_deg[static_cast<std::size_t>(j)], core::rad_to_deg(limits.lower),
+                                   core::rad_to_deg(limits.upper)));
+    }
+  }
+  if (!(request.watchdog_ms > 0.0) || request.watchdog_ms > 1000.0) {
+    throw InputError(fmt::format("--watchdog-ms {}: expected a time in (0, 1000] ms", request.watchdog_ms));
+  }
+  const robotlink::Endpoint listen = robotlink::parse_udp_url(
+      "udp://" + request.listen + ":" + std::to_string(request.port), "--listen/--port");
+  // A real robot differs from its files: the plant's dynamics and kinematics as `sim` draws them.
+  const kinematics::RobotModel true_model = sim::perturb_kinematics(
+      sim::make_true_model(robot, subject, config.plant, request.seed), config.uncertainty, request.seed);
+  const kinematics::RobotModel firmware_model = make_nominal_model(robot, config.nominal).model;
+  const double dt = config.dt;
+  sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
+  robotlink::UdpSocket socket(listen);
+  robotlink::RobotEndpoint endpoint(socket, {request.watchdog_ms / 1000.0, 1.0});
+  const StopSignals signals;
+
+  fmt::print("robot-server: the simulated {} with subject {} (seed {}) on udp://{} at {:.0f} Hz; watchdog {} ms; "
+             "Ctrl-C to stop\n",
+             robot.name, subject.name, request.seed, socket.local().to_string(), 1.0 / dt, request.watchdog_ms);
+  std::fflush(stdout);
+
+  core::SteadyClock clock;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  kinematics::Frames frames;
+  CommandMode mode = CommandMode::kBrake;
+  core::Vector7 q_hold = q0;
+  bool had_controller = false;
+  std::size_t brakes_shown = 0;
+  double worst_late = 0.0;
+  double next_status = 0.5;
+  core::RobotState state = plant.read();
+  for (std::int64_t k = 0;; ++k) {
+    const double deadline = static_cast<double>(k) * dt;
+    clock.sleep_until(deadline);
+    const double t = clock.now();
+    const double late = t - deadline;
+    worst_late = std::max(worst_late, late);
+    if (StopSignals::requested() || (request.duration_s > 0.0 && t >= request.duration_s)) {
+      break;
+    }
+    const robotlink::RobotCommand command = endpoint.poll(t);
+    if (endpoint.has_controller() && !had_controller) {
+      had_controller = true;
+      fmt::print("t = {:.3f} s: controller {} took the robot\n", t, endpoint.controller().to_string());
+    }
+    if (endpoint.brake_count() > brakes_shown) {
+      const robotlink::WatchdogBrake& b = endpoint.brake(brakes_shown++);
+      fmt::print("t = {:.3f} s: watchdog: no valid command for {:.2f} ms (limit {} ms) → brakes engaged (this tick "
+                 "{:.3f} ms late)\n",
+                 b.t, b.silent_for * 1000.0, request.watchdog_ms, late * 1000.0);
+    }
+    if (command.mode != mode) {
+      q_hold = state.q;
+      mode = command.mode;
+      fmt::print("t = {:.3f} s: {}\n", t, robotlink::to_string(mode));
+    }
+    std::fflush(stdout);
+    core::Vector7 tau = command.tau;
+    if (mode != CommandMode::kTorque) {
+      const bool brake = mode == CommandMode::kBrake;
+      kinematics::forward_kinematics(firmware_model, state.q, frames);
+      tau = kinematics::gravity_torque(firmware_model, frames) +
+            (brake ? kBrakeKp : kHoldKp) * (q_hold - state.q) - (brake ? kBrakeKd : kHoldKd) * state.dq;
+    }
+    plant.write(tau);
+    plant.advance();
+    state = plant.read();
+    endpoint.publish(t, state.q, state.dq, plant.joint_torque());
+    if (!request.quiet && t >= next_status) {
+      next_status += terminal ? 0.5 : 5.0;
+      std::fprintf(stderr, "%srobot-server t %7.1f s · %-6s · commands %llu · late max %.3f ms%s", terminal ? "\r" : "", t,
+                   robotlink::to_string(mode), static_cast<unsigned long long>(endpoint.counters().commands),
+                   worst_late * 1000.0, terminal ? "   " : "\n");
+      worst_late = 0.0;
+    }
+  }
+  const robotlink::EndpointCounters& c = endpoint.counters();
+  if (!request.quiet && terminal) std::fprintf(stderr, "\n");
+  fmt::print("robot-server: stopped; {} commands, {} corrupt, {} other version, {} from another address, {} out of "
+             "order, {} refused unarmed, {} watchdog brakes\n",
+             c.commands, c.corrupt, c.wrong_version, c.foreign, c.out_of_order, c.unarmed, c.watchdog_brakes);
+  return 0;
+}
+
+}  // namespace exoservo::apps

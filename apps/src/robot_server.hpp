@@ -1,0 +1,31 @@
+// `exoservo robot-server`: the simulated ETS-MARSE and subject (the MuJoCo plant of `sim`) behind
+// the driver protocol on the wall clock, standing in for the exoskeleton's real-time controller.
+// Each 0.5 ms: take the controller's commands (robotlink::RobotEndpoint: one owner, arming, the
+// watchdog), apply torque, hold or brake, step the plant, publish the encoders. The plant's truth
+// never leaves the server.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace exoservo::apps {
+
+struct ServerRequest {
+  std::uint16_t port = 47000;
+  std::string listen = "127.0.0.1";  ///< loopback unless the user names another address
+  std::string subject = "s1";
+  std::string robot = "ets-marse";
+  std::string config;  ///< session file (its plant: and uncertainty: sections); empty: the shipped one
+  std::uint64_t seed = 1;
+  std::array<double, 7> start_deg{30, 20, 0, 90, 0, -5, 0};
+  double watchdog_ms = 10.0;
+  double duration_s = 0.0;  ///< 0: until SIGINT / SIGTERM
+  bool quiet = false;
+};
+
+/// Runs until stopped; prints events (controller connected, mode changes, watchdog brakes) on
+/// stdout and a status line on stderr. Returns the exit code.
+int run_robot_server(const ServerRequest& request);
+
+}  // namespace exoservo::apps

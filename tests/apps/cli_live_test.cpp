@@ -1,0 +1,252 @@
+// `exoservo robot-server` and `exoservo run` on loopback, on the wall clock, as two processes: a
+// session completes and its recording checks and replays; a killed controller is braked within
+// the server's watchdog; SIGINT stops in a controlled way; bad robots are refused before any
+// torque. Wall-clock tests: their binary runs serially (tests/CMakeLists.txt), and nothing here
+// gates on a timing figure except the watchdog's bound, which the server's own lateness widens.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <thread>
+
+#include "cli_run.hpp"
+#include "exoservo/robotlink/protocol.hpp"
+#include "exoservo/robotlink/udp_socket.hpp"
+
+namespace exoservo {
+namespace {
+
+using testing::CliRun;
+using testing::fresh_dir;
+using testing::run;
+using testing::slurp;
+
+// A port free a moment ago (the OS's choice for port 0).
+std::uint16_t free_port() {
+  const robotlink::UdpSocket probe({robotlink::kLoopback, 0});
+  return probe.local().port;
+}
+
+// A process in the background, its output in files; waited for (or killed) by the test.
+class Background {
+ public:
+  Background(const std::string& args, const std::string& stem) : out_(stem + ".out"), err_(stem + ".err") {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string command = std::string("exec ") + EXOSERVO_BINARY + " " + args + " >" + out_ + " 2>" + err_;
+      execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Background() {
+    if (pid_ > 0 && !waited_) {
+      kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  void signal(int sig) const { kill(pid_, sig); }
+  int wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    waited_ = true;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+  std::string out() const { return slurp(out_); }
+  std::string err() const { return slurp(err_); }
+
+ private:
+  pid_t pid_ = -1;
+  bool waited_ = false;
+  std::string out_;
+  std::string err_;
+};
+
+// Waits until the server has printed its banner (it is listening).
+void await_listening(const Background& server) {
+  for (int i = 0; i < 200 && server.out().find("Ctrl-C to stop") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_NE(server.out().find("Ctrl-C to stop"), std::string::npos) << server.err();
+}
+
+// A short elbow exercise (a few seconds) starting at the server's default posture.
+std::string short_exercise(const std::string& dir, int repetitions) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/short-elbow.yaml";
+  std::ofstream(path) << "name: short-elbow\ndescription: \"10° of elbow flexion, for the live tests\"\nspace: joint\n"
+                         "profile: cubic\nmax_velocity_deg_s: 25\nrepetitions: "
+                      << repetitions << "\ndwell_s: 0.2\nrest_deg: [30, 20, 0, 90, 0, -5, 0]\nwaypoints:\n"
+                         "  - {elbow: 80}\n";
+  return path;
+}
+
+nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
+
+TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
+  const std::string dir = fresh_dir("live_complete");
+  const std::string exercise = short_exercise(dir, 1);
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+  await_listening(server);
+  const CliRun r = run("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+                       " --controller ctc --out " + dir + "/out --record " + dir + "/rec");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json m = read_json(dir + "/out/metrics.json");
+  EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
+  EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
+  EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
+  // Every tick took a state or counted it stale; none was corrupt on loopback.
+  EXPECT_EQ(m["link"]["corrupt"], 0);
+  EXPECT_GT(m["link"]["states"].get<double>(), 0.5 * m["ticks"].get<double>());
+  EXPECT_GT(m["link"]["round_trip_ms_p50"].get<double>(), 0.0);
+  // The elbow followed its 10° move: the error is a small part of it (the same law in `sim`
+  // tracks this within 0.2°; the link adds a tick or two of delay).
+  EXPECT_LT(m["joint"]["max_abs_error_deg"][3].get<double>(), 2.0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/report.html"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/log.csv"));
+
+  const CliRun check = run("dataset check " + dir + "/rec");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  const CliRun replay = run("replay " + dir + "/rec --quiet --out " + dir + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  // Open loop on the recorded encoders and times, the same law gives the same torque.
+  EXPECT_LT(read_json(dir + "/replay/metrics.json")["replay"]["torque_rms_difference_nm"].get<double>(), 1e-6);
+
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+  const std::string log = server.out();
+  EXPECT_NE(log.find(": torque\n"), std::string::npos) << log;
+  EXPECT_NE(log.find(": brake\n"), std::string::npos) << "the run ends by braking the robot\n" << log;
+  EXPECT_NE(log.find("0 watchdog brakes"), std::string::npos) << log;
+}
+
+TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
+  const std::string dir = fresh_dir("live_kill");
+  const std::string exercise = short_exercise(dir, 10);
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+  await_listening(server);
+  Background controller("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
+                            "/out",
+                        dir + "/run");
+  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  controller.signal(SIGKILL);
+  EXPECT_EQ(controller.wait(), -SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+  const std::string log = server.out();
+  std::smatch match;
+  const std::regex brake(R"(watchdog: no valid command for ([0-9.]+) ms \(limit 10 ms\) → brakes engaged \(this tick ([0-9.]+) ms late\))");
+  ASSERT_TRUE(std::regex_search(log, match, brake)) << log;
+  const double silent_ms = std::stod(match[1]);
+  const double late_ms = std::stod(match[2]);
+  // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after the
+  // last command, which is at most one period later, plus however late that tick woke (the
+  // printed figures are rounded to 0.01 ms).
+  EXPECT_GT(silent_ms, 10.0 - 0.01);
+  EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
+  EXPECT_NE(log.find("1 watchdog brakes"), std::string::npos) << log;
+}
+
+TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
+  const std::string dir = fresh_dir("live_sigint");
+  const std::string exercise = short_exercise(dir, 10);
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+  await_listening(server);
+  Background controller("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
+                            "/out",
+                        dir + "/run");
+  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  controller.signal(SIGINT);
+  ASSERT_EQ(controller.wait(), 0) << controller.out() << controller.err();
+  const nlohmann::json m = read_json(dir + "/out/metrics.json");
+  EXPECT_EQ(m["live"]["stop_cause"], "operator stop (SIGINT/SIGTERM)");
+  ASSERT_FALSE(m["safety"]["events"].empty());
+  EXPECT_EQ(m["safety"]["events"][0]["kind"], "operator_stop");
+  // The stop sequence ran: the hold (1 s in the shipped session file) before the session ended.
+  EXPECT_GE(m["duration_s"].get<double>() - m["safety"]["events"][0]["t_s"].get<double>(), 1.0 - 0.01);
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+  EXPECT_NE(server.out().find(": brake\n"), std::string::npos) << server.out();
+  EXPECT_NE(server.out().find("0 watchdog brakes"), std::string::npos) << server.out();
+}
+
+TEST(LiveSession, NoRobotIsAClearErrorAndNothingIsWritten) {
+  const std::string dir = fresh_dir("live_nobody");
+  const CliRun r = run("run --quiet --connect-timeout 0.3 --robot udp://127.0.0.1:" + std::to_string(free_port()) +
+                       " --exercise elbow-flexion-slow --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no state from the robot at udp://127.0.0.1:"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(LiveSession, ARobotOfAnotherProtocolVersionIsRefused) {
+  const std::string dir = fresh_dir("live_version");
+  robotlink::UdpSocket robot({robotlink::kLoopback, 0});
+  std::atomic<bool> stop{false};
+  std::thread answer([&] {
+    // Answers every command with a state of protocol version 2.
+    std::array<std::uint8_t, robotlink::kMaxDatagram> buffer{};
+    while (!stop) {
+      if (!robot.wait(0.05)) continue;
+      robotlink::Endpoint from;
+      while (robot.receive(buffer.data(), buffer.size(), from) > 0) {
+        robotlink::StateBytes bytes;
+        robotlink::encode(robotlink::StatePacket{}, bytes);
+        bytes[4] = 2;
+        robot.send(from, bytes.data(), bytes.size());
+      }
+    }
+  });
+  const CliRun r = run("run --quiet --robot udp://127.0.0.1:" + std::to_string(robot.local().port) +
+                       " --exercise elbow-flexion-slow --out " + dir + "/out");
+  stop = true;
+  answer.join();
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("speaks protocol version 2, this controller version 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(LiveSession, AnArmAwayFromTheExercisesRestIsRefusedBeforeAnyTorque) {
+  const std::string dir = fresh_dir("live_posture");
+  std::filesystem::create_directories(dir);
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 60 --start-deg 30,20,0,60,0,-5,0 --port " + port, dir + "/server");
+  await_listening(server);
+  const CliRun r =
+      run("run --quiet --robot udp://127.0.0.1:" + port + " --exercise elbow-flexion-slow --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("joint 4 (elbow) is at 60.0°, the exercise elbow-flexion-slow starts at 90.0°"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+  EXPECT_EQ(server.out().find(": torque\n"), std::string::npos) << "no torque was ever applied\n" << server.out();
+}
+
+TEST(LiveSession, BadAddressesAreRefused) {
+  const CliRun r = run("run --robot tcp://127.0.0.1:5 --exercise elbow-flexion-slow --out /tmp/never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--robot tcp://127.0.0.1:5: not a udp:// address"), std::string::npos) << r.err;
+  const CliRun s = run("robot-server --listen 10.0.0.300");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("is not an IPv4 address"), std::string::npos) << s.err;
+}
+
+}  // namespace
+}  // namespace exoservo
