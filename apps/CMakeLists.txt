@@ -33,6 +33,7 @@ add_library(exoservo_cli STATIC
   src/replay_files.cpp
   src/replay_pacer.cpp
   src/replay_session.cpp
+  src/robot_firmware.cpp
   src/robot_server.cpp
   src/run_session.cpp
   src/session_config.cpp

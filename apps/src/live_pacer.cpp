@@ -28,10 +28,9 @@ bool LivePacer::await_next_tick(const control::TickRecord& done) {
     tick_.request_stop(done.t, control::SafetyEventKind::kOperatorStop);
   }
   if (robot_.link_lost()) {
-    // Nothing this side sends reaches a robot that has stopped answering: its own watchdog brakes
-    // it. End the session now; the stop is recorded.
+    // The tick has recorded the stop (SessionTick: the communication watchdog); nothing sent now
+    // reaches a robot that has stopped answering, and its own watchdog brakes it. End here.
     figures_.link_lost = true;
-    tick_.request_stop(done.t, control::SafetyEventKind::kCommunication);
     return false;
   }
   if (done.safety == control::SafetyState::kStopped) {

@@ -264,7 +264,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.exercise = task.name();
   info.subject = subject.name;
   info.dt = config.dt;
-  for (const auto& joint : robot.joints) info.joint_names.push_back(joint.name);
+  report::set_robot(info, robot);
   info.moving_joints = task.moving_joints();
   const control::SafetySupervisor& supervisor = tick.supervisor();
   info.stopped = supervisor.stopped();

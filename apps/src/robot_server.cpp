@@ -8,27 +8,16 @@
 #include "config_paths.hpp"
 #include "exoservo/core/clock.hpp"
 #include "exoservo/core/error.hpp"
-#include "exoservo/kinematics/dynamics.hpp"
-#include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/robotlink/robot_endpoint.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
 #include "exoservo/sim/plant.hpp"
 #include "exoservo/sim/uncertainty.hpp"
+#include "robot_firmware.hpp"
 #include "session_config.hpp"
 #include "stop_signals.hpp"
 
 namespace exoservo::apps {
-namespace {
-
-using robotlink::CommandMode;
-
-// The robot's own posture control while holding or braked: a joint PD about the posture where the
-// mode began, with the robot's nominal gravity model. The simulated brake is this PD made stiff
-// (a real exoskeleton's brake is mechanical and needs no torque).
-constexpr double kHoldKp = 200.0, kHoldKd = 20.0, kBrakeKp = 1000.0, kBrakeKd = 40.0;
-
-}  // namespace
 
 int run_robot_server(const ServerRequest& request) {
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
@@ -53,7 +42,6 @@ int run_robot_server(const ServerRequest& request) {
   // A real robot differs from its files: the plant's dynamics and kinematics as `sim` draws them.
   const kinematics::RobotModel true_model = sim::perturb_kinematics(
       sim::make_true_model(robot, subject, config.plant, request.seed), config.uncertainty, request.seed);
-  const kinematics::RobotModel firmware_model = make_nominal_model(robot, config.nominal).model;
   const double dt = config.dt;
   sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
   robotlink::UdpSocket socket(listen);
@@ -67,9 +55,7 @@ int run_robot_server(const ServerRequest& request) {
 
   core::SteadyClock clock;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  kinematics::Frames frames;
-  CommandMode mode = CommandMode::kBrake;
-  core::Vector7 q_hold = q0;
+  RobotFirmware firmware(make_nominal_model(robot, config.nominal).model, q0);
   bool had_controller = false;
   std::size_t brakes_shown = 0;
   double worst_late = 0.0;
@@ -95,27 +81,18 @@ int run_robot_server(const ServerRequest& request) {
                  "{:.3f} ms late)\n",
                  b.t, b.silent_for * 1000.0, request.watchdog_ms, late * 1000.0);
     }
-    if (command.mode != mode) {
-      q_hold = state.q;
-      mode = command.mode;
-      fmt::print("t = {:.3f} s: {}\n", t, robotlink::to_string(mode));
+    plant.write(firmware.torque(command, state));
+    if (firmware.mode_changed()) {
+      fmt::print("t = {:.3f} s: {}\n", t, robotlink::to_string(firmware.mode()));
     }
     std::fflush(stdout);
-    core::Vector7 tau = command.tau;
-    if (mode != CommandMode::kTorque) {
-      const bool brake = mode == CommandMode::kBrake;
-      kinematics::forward_kinematics(firmware_model, state.q, frames);
-      tau = kinematics::gravity_torque(firmware_model, frames) +
-            (brake ? kBrakeKp : kHoldKp) * (q_hold - state.q) - (brake ? kBrakeKd : kHoldKd) * state.dq;
-    }
-    plant.write(tau);
     plant.advance();
     state = plant.read();
     endpoint.publish(t, state.q, state.dq, plant.joint_torque());
     if (!request.quiet && t >= next_status) {
       next_status += terminal ? 0.5 : 5.0;
       std::fprintf(stderr, "%srobot-server t %7.1f s · %-6s · commands %llu · late max %.3f ms%s", terminal ? "\r" : "", t,
-                   robotlink::to_string(mode), static_cast<unsigned long long>(endpoint.counters().commands),
+                   robotlink::to_string(firmware.mode()), static_cast<unsigned long long>(endpoint.counters().commands),
                    worst_late * 1000.0, terminal ? "   " : "\n");
       worst_late = 0.0;
     }

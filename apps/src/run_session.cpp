@@ -93,9 +93,7 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   info.subject = setup.subject.name;
   info.seed = request.seed;
   info.dt = config.dt;
-  for (const auto& joint : setup.robot.joints) {
-    info.joint_names.push_back(joint.name);
-  }
+  report::set_robot(info, setup.robot);
   info.stopped = result.stopped || result.camera_lost;
   for (const control::SafetyEvent& e : result.events) {
     info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
@@ -166,6 +164,8 @@ RunOutcome run_session(const RunRequest& request) {
   if (!request.camera.empty()) {
     config.camera.mode = parse_camera_mode("--camera", request.camera);
   }
+  config.camera.blackouts.insert(config.camera.blackouts.end(), request.extra_blackouts.begin(),
+                                 request.extra_blackouts.end());
   control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   std::optional<calibration::CalibrationFile> calibration;
   if (!request.calibration.empty()) {
@@ -236,9 +236,10 @@ RunOutcome run_session(const RunRequest& request) {
 
   ProgressBar bar(fmt::format("{} · {} · {}", setup.task.name(), controller_name, setup.subject.name),
                   request.show_progress);
+  sim::SessionTaps taps = recording ? recording->taps() : sim::SessionTaps{};
+  taps.link = request.link;
   const sim::SessionResult result =
-      sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); },
-                       recording ? recording->taps() : sim::SessionTaps{});
+      sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); }, taps);
   bar.finish();
 
   RunOutcome out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exoservo/report/metrics.hpp"
+#include "exoservo/sim/simulated_world.hpp"
 
 namespace exoservo::apps {
 
@@ -27,6 +28,10 @@ struct RunRequest {
   /// the true camera stays the session's file with its camera_scale.
   std::string intrinsics;
   bool show_progress = true;
+  /// The fault matrix: windows of camera blackout added to the session file's, and a link between
+  /// the loop and the plant (the driver protocol with its faults).
+  std::vector<std::pair<double, double>> extra_blackouts;
+  sim::PlantLink* link = nullptr;
 };
 
 struct RunOutcome {

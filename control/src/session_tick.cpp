@@ -39,6 +39,9 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
                              TickRecord& record) noexcept {
   core::RobotState state = driver.read();
   state.t = t;
+  if (!driver.link_ok() && supervisor_.state() == SafetyState::kRunning) {
+    supervisor_.request_stop(t, SafetyEventKind::kCommunication);  // the communication watchdog
+  }
   take_measurements(t, mailbox, recorder);
   fusion_.record(t, state.q);
   model_.evaluate(state.q);  // the tick's one forward kinematics pass

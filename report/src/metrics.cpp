@@ -41,6 +41,19 @@ double percentile(std::vector<double> values, double p) {
   return values[index];
 }
 
+void set_robot(RunInfo& info, const kinematics::RobotModel& robot) {
+  info.joint_names.clear();
+  info.torque_limits_nm.clear();
+  info.workspace_lower_rad.clear();
+  info.workspace_upper_rad.clear();
+  for (const kinematics::Joint& joint : robot.joints) {
+    info.joint_names.push_back(joint.name);
+    info.torque_limits_nm.push_back(joint.limits.max_torque);
+    info.workspace_lower_rad.push_back(joint.limits.lower);
+    info.workspace_upper_rad.push_back(joint.limits.upper);
+  }
+}
+
 Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
   Metrics m;
   const auto& samples = log;
@@ -85,6 +98,28 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
     high_sq += (s.rec.tau_sent - tau_low).squaredNorm();
   }
   m.cartesian_ticks = counted;
+  const bool limits = info.torque_limits_nm.size() == 7 && info.workspace_lower_rad.size() == 7 &&
+                      info.workspace_upper_rad.size() == 7;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Row s = samples[k];
+    if (!s.rec.tau_sent.allFinite()) {
+      ++m.nan_commands;
+      continue;
+    }
+    if (k > 0 && samples[k - 1].rec.tau_sent.allFinite()) {
+      m.torque_rate_max_nm =
+          std::max(m.torque_rate_max_nm, (s.rec.tau_sent - samples[k - 1].rec.tau_sent).cwiseAbs().maxCoeff());
+    }
+    if (!limits) {
+      continue;
+    }
+    for (int j = 0; j < core::kDof; ++j) {
+      const auto i = static_cast<std::size_t>(j);
+      m.torque_limit_ratio_max = std::max(m.torque_limit_ratio_max, std::abs(s.rec.tau_sent[j]) / info.torque_limits_nm[i]);
+      const double outside = std::max({0.0, info.workspace_lower_rad[i] - s.truth.q[j], s.truth.q[j] - info.workspace_upper_rad[i]});
+      m.envelope_violation_max_deg = std::max(m.envelope_violation_max_deg, outside * kRadToDeg);
+    }
+  }
   const double n = static_cast<double>(std::max<long>(counted, 1));
   m.rms_error_deg = (sum_sq / n).cwiseSqrt() * kRadToDeg;
   m.cartesian_rms_m = std::sqrt(cart_sq / n);
@@ -194,7 +229,12 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   for (const SafetyEventRecord& e : info.events) {
     events.push_back({{"t_s", e.t}, {"kind", e.kind}, {"joint", e.joint}, {"value", e.value}, {"limit", e.limit}});
   }
-  j["safety"] = {{"stopped", info.stopped}, {"events", events}};
+  j["safety"] = {{"stopped", info.stopped},
+                 {"events", events},
+                 {"nan_commands", m.nan_commands},
+                 {"torque_limit_ratio_max", m.torque_limit_ratio_max},
+                 {"torque_rate_max_nm_per_tick", m.torque_rate_max_nm},
+                 {"envelope_violation_max_deg", m.envelope_violation_max_deg}};
   if (!info.recording_dir.empty()) {
     nlohmann::ordered_json recording = {{"dataset", info.recording_dir}};
     for (const auto& [key, value] : info.recording) {

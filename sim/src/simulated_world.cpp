@@ -29,6 +29,9 @@ bool SimulatedWorld::await_next_tick(const control::TickRecord& done) {
   const core::Isometry3 T_base_ee = frames_.T_base_tool;
   s.swivel_rad = kinematics::swivel_angle(frames_, world_.model.gravity);
   camera_.capture(done.t, T_base_ee, mailbox_);
+  if (link_ != nullptr) {
+    link_->before_step(done.t);
+  }
   plant_.advance();
   s.tau_joint = plant_.joint_torque();
   s.T_cam_tool = world_.T_cam_base * T_base_ee;
@@ -47,8 +50,13 @@ bool SimulatedWorld::await_next_tick(const control::TickRecord& done) {
     truth_sink_(s);
   }
   clock_.advance();
+  if (link_ != nullptr) {
+    link_->after_step(clock_.now());
+  }
   camera_.deliver(clock_.now(), mailbox_);
-  return true;  // virtual time: the task's end or its tick count ends the session
+  // The supervisor's stop sequence over (decelerate, hold), the session ends, as `run` ends it and
+  // brakes the robot: nothing after it is the controller's doing.
+  return done.safety != control::SafetyState::kStopped;
 }
 
 }  // namespace exoservo::sim

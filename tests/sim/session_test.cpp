@@ -182,11 +182,13 @@ TEST(Session, ADisturbanceBeyondTheActuatorsStopsTheExerciseSafely) {
   const SessionResult r = run_session(s, testing::controller_for(s, "pid"));
   EXPECT_TRUE(r.stopped);
   ASSERT_FALSE(r.events.empty());
-  // After the stop the supervisor's torque is finite and ends at zero.
+  // After the stop the supervisor's torque is finite; the session ends when its hold has run (as
+  // `run` ends, and brakes the robot), not with the arm left to fall.
   for (const control::TickRecord& record : r.log.records()) {
     ASSERT_TRUE(record.tau_sent.allFinite());
   }
-  EXPECT_EQ(r.log.records().back().tau_sent, Vector7::Zero());
+  EXPECT_EQ(r.log.records().back().safety, control::SafetyState::kStopped);
+  EXPECT_NEAR(r.log.records().back().t - r.events.front().t, s.supervisor.hold_time, 2 * s.dt);
 }
 
 }  // namespace

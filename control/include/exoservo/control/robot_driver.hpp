@@ -13,6 +13,9 @@ class RobotDriver {
   virtual core::RobotState read() noexcept = 0;
   /// The joint torque command for this tick, N·m. Real-time safe.
   virtual void write(const core::Vector7& tau) noexcept = 0;
+  /// False once the driver has lost the robot (no new state within its timeout): the tick then
+  /// stops the exercise (SafetyEventKind::kCommunication). Real-time safe.
+  virtual bool link_ok() const noexcept { return true; }
 };
 
 }  // namespace exoservo::control

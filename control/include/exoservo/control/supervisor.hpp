@@ -2,7 +2,8 @@
 // checks the measured state and the command: joint workspace (with a margin), joint speed, torque
 // above the limit, NaN/inf anywhere; it saturates and rate-limits the torque it passes on. A
 // violation stops the exercise safely: hold (nominal gravity compensation plus damping) for a
-// while, then zero torque; the violation is recorded as an event. Real-time safe.
+// while, then kStopped, at which the session ends (`run` brakes the robot; a tick after it would
+// send zero torque); the violation is recorded as an event. Real-time safe.
 #pragma once
 
 #include <array>

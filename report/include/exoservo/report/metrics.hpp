@@ -10,6 +10,7 @@
 
 #include "exoservo/control/tick_record.hpp"
 #include "exoservo/core/truth_sample.hpp"
+#include "exoservo/kinematics/robot_model.hpp"
 
 namespace exoservo::report {
 
@@ -74,6 +75,10 @@ struct RunInfo {
   std::uint64_t seed = 0;
   double dt = 0.0;
   std::vector<std::string> joint_names;  ///< 7
+  /// The robot's limits, for the safety figures (empty: not scored).
+  std::vector<double> torque_limits_nm;     ///< 7, N·m
+  std::vector<double> workspace_lower_rad;  ///< 7
+  std::vector<double> workspace_upper_rad;  ///< 7
   std::vector<int> moving_joints;        ///< 0-based
   bool stopped = false;
   std::vector<SafetyEventRecord> events;
@@ -119,6 +124,12 @@ struct Metrics {
   /// person feels as vibration rather than as motion (voluntary arm motion and the therapy paths
   /// stay below a few hertz), N·m.
   double torque_high_frequency_rms_nm = 0.0;
+  // Safety figures over every tick (the fault matrix's columns): what was sent and where the arm
+  // really went.
+  long nan_commands = 0;                    ///< ticks whose sent torque held NaN or inf
+  double torque_limit_ratio_max = 0.0;      ///< max over ticks and joints of |τ_sent| / limit
+  double torque_rate_max_nm = 0.0;          ///< max over ticks and joints of |Δτ_sent|, N·m per tick
+  double envelope_violation_max_deg = 0.0;  ///< how far the true joints went outside the workspace
   double tick_us_p50 = 0.0;
   double tick_us_p99 = 0.0;
   double tick_us_max = 0.0;
@@ -141,6 +152,9 @@ struct Metrics {
 };
 
 Metrics compute_metrics(const SessionView& log, const RunInfo& info);
+
+/// Fills info's joint names and the limits the safety figures are scored against from `robot`.
+void set_robot(RunInfo& info, const kinematics::RobotModel& robot);
 
 /// metrics.json text (schema exoservo.metrics/1).
 std::string metrics_json(const Metrics& metrics, const RunInfo& info);

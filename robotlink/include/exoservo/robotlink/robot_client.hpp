@@ -55,6 +55,8 @@ class RobotClient final : public control::RobotDriver {
 
   /// True when no new state has arrived for config.state_timeout.
   bool link_lost() const noexcept;
+  /// False when the link is lost or the robot reports that its watchdog braked it.
+  bool link_ok() const noexcept override { return !link_lost() && (last_.faults & fault::kWatchdog) == 0; }
   const StatePacket& last_state() const noexcept { return last_; }
   const ClientCounters& counters() const noexcept;
   /// Time from sending a command to reading the first state that says the robot had it, s.

@@ -19,6 +19,7 @@
 #include "exoservo/core/truth_sample.hpp"
 #include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/sim/plant_config.hpp"
+#include "exoservo/sim/simulated_world.hpp"
 #include "exoservo/sim/subject.hpp"
 #include "exoservo/sim/uncertainty.hpp"
 
@@ -73,6 +74,7 @@ struct SessionTaps {
   control::Recorder* recorder = nullptr;                   ///< gets what the in-memory log gets
   std::function<void(const core::TruthSample&)> truth;     ///< each tick's truth
   std::function<void(const vision::Frame&)> frames;        ///< each rendered camera frame
+  PlantLink* link = nullptr;  ///< between the loop and the plant (the fault matrix), else none
 };
 
 /// The calibration the loop believes for a setup: calibrated_T_base_cam, else the truth off by the

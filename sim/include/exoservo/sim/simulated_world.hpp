@@ -17,6 +17,21 @@
 
 namespace exoservo::sim {
 
+/// Something between the loop and the plant, as a robot's controller and its link are: handed
+/// the plant, it gives the loop its driver, and is called around each plant step on the loop's
+/// thread in virtual time (the fault matrix puts the driver protocol here: apps/src/fault_matrix.cpp).
+class PlantLink {
+ public:
+  virtual ~PlantLink() = default;
+  /// The driver the loop uses instead of the plant itself.
+  virtual control::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock& clock) = 0;
+  /// Before the plant steps at loop time t: the robot's side takes the loop's commands and writes
+  /// the plant.
+  virtual void before_step(double t) noexcept = 0;
+  /// After the step, at the next tick's time: the robot's side publishes the plant's state.
+  virtual void after_step(double t) noexcept = 0;
+};
+
 struct WorldTruth {
   kinematics::RobotModel model;                         ///< the true arm
   core::Isometry3 T_cam_base = core::Isometry3::Identity();  ///< the true camera placement
@@ -38,6 +53,8 @@ class SimulatedWorld final : public control::TickPacer {
 
   /// Called with each rendered camera frame (a recording's cam0/ stream).
   void set_frame_sink(std::function<void(const vision::Frame&)> sink) { camera_.set_frame_sink(std::move(sink)); }
+  /// The link around the plant (nullptr: the loop drives the plant directly).
+  void set_link(PlantLink* link) noexcept { link_ = link; }
   /// Called with each tick's truth as it is made (a recording's truth/ stream).
   void set_truth_sink(std::function<void(const core::TruthSample&)> sink) { truth_sink_ = std::move(sink); }
 
@@ -54,6 +71,7 @@ class SimulatedWorld final : public control::TickPacer {
   std::vector<core::TruthSample> truth_;
   kinematics::Frames frames_;
   std::function<void(const core::TruthSample&)> truth_sink_;
+  PlantLink* link_ = nullptr;
 };
 
 }  // namespace exoservo::sim

@@ -1,0 +1,31 @@
+// What the robot's own real-time controller does with a command (robotlink::RobotEndpoint decides
+// which): pass the torque on, or hold the posture where the hold or brake began with a joint PD
+// and the robot's nominal gravity model (stiffer for the brake: a real exoskeleton's brake is
+// mechanical and needs no torque). Shared by `robot-server` and the fault matrix.
+#pragma once
+
+#include "exoservo/core/types.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/robot_model.hpp"
+#include "exoservo/robotlink/robot_endpoint.hpp"
+
+namespace exoservo::apps {
+
+class RobotFirmware {
+ public:
+  RobotFirmware(kinematics::RobotModel model, const core::Vector7& q0);
+  /// The torque to apply this robot tick; real-time safe.
+  core::Vector7 torque(const robotlink::RobotCommand& command, const core::RobotState& state) noexcept;
+  /// True when the mode changed at the last call.
+  bool mode_changed() const noexcept { return changed_; }
+  robotlink::CommandMode mode() const noexcept { return mode_; }
+
+ private:
+  kinematics::RobotModel model_;
+  kinematics::Frames frames_;
+  robotlink::CommandMode mode_ = robotlink::CommandMode::kBrake;
+  core::Vector7 q_hold_;
+  bool changed_ = false;
+};
+
+}  // namespace exoservo::apps
