@@ -14,6 +14,7 @@ add_library(exoservo_cli STATIC
   src/command_compare.cpp
   src/command_dataset.cpp
   src/command_detect.cpp
+  src/command_faults.cpp
   src/command_fk.cpp
   src/command_lists.cpp
   src/command_model.cpp
@@ -24,6 +25,7 @@ add_library(exoservo_cli STATIC
   src/config_paths.cpp
   src/dataset_import.cpp
   src/dataset_recording.cpp
+  src/fault_matrix.cpp
   src/live_pacer.cpp
   src/live_session.cpp
   src/parse.cpp

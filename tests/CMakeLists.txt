@@ -86,7 +86,7 @@ exoservo_add_test(datasets_test
 
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
 exoservo_add_test(cli_test
-  SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp apps/cli_calibrate_test.cpp
+  SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp apps/cli_calibrate_test.cpp apps/cli_faults_test.cpp
   LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")

@@ -32,6 +32,7 @@ Command add_dataset_command(CLI::App& app);
 Command add_replay_command(CLI::App& app);
 Command add_calibrate_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
+Command add_faults_command(CLI::App& app);
 Command add_robot_server_command(CLI::App& app);
 
 /// Adds `--seed N` to `sub`: a whole number 0 … 2⁶⁴ − 1; anything else (a sign, a fraction,

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       add_sim_command(app),      add_compare_command(app), add_exercises_command(app), add_controllers_command(app),
       add_subjects_command(app), add_detect_command(app),  add_model_command(app),     add_fk_command(app),
       add_dataset_command(app),  add_replay_command(app),
-      add_calibrate_command(app), add_run_command(app),      add_robot_server_command(app)};
+      add_calibrate_command(app), add_run_command(app),      add_robot_server_command(app),
+      add_faults_command(app)};
 
   try {
     app.parse(argc, argv);

@@ -18,6 +18,7 @@
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
+#include "exoservo/vision/camera_file.hpp"
 #include "exoservo/sim/session.hpp"
 #include "dataset_recording.hpp"
 #include "progress_bar.hpp"
@@ -246,6 +247,7 @@ RunOutcome run_session(const RunRequest& request) {
   out.request = request;
   out.out_dir = request.out_dir;
   out.info = run_info(request, config, setup, controller_name, result);
+  out.log_rows_dropped = result.log.dropped();
   if (recording) {
     const datasets::WriterStats w = recording->close();
     const double minutes = out.info.wall_seconds > 0 ? (result.loop.end_time + config.dt) / 60.0 : 0.0;

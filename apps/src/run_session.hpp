@@ -43,6 +43,7 @@ struct RunOutcome {
   std::vector<double> t;
   std::vector<std::vector<double>> moving_error_deg;
   std::vector<double> cartesian_error_mm;  ///< ‖x_ref − x_true‖ every tick
+  std::size_t log_rows_dropped = 0;        ///< records the in-memory log had no room for
 };
 
 /// Loads everything first (so a bad file fails before any simulation), runs, writes the files.

@@ -1,0 +1,75 @@
+// `exoservo faults`: the fault matrix in virtual time through the driver protocol.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+
+namespace exoservo {
+namespace {
+
+using testing::CliRun;
+using testing::fresh_dir;
+using testing::run;
+using testing::slurp;
+
+TEST(Faults, ListsItsCases) {
+  const CliRun r = run("faults --list");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* name : {"baseline", "loss-1pct", "loss-burst-30-states", "controller-killed", "encoder-stuck",
+                           "camera-dropout-10s", "spastic-catch"}) {
+    EXPECT_NE(r.out.find(std::string(name) + "\n"), std::string::npos) << name;
+  }
+}
+
+TEST(Faults, AnUnknownCaseIsBadInputAndWritesNothing) {
+  const std::string dir = fresh_dir("faults_unknown");
+  const CliRun r = run("faults --cases baseline,nosuch --out " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no case named 'nosuch'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(Faults, TheProtocolIsTransparentAndItsWatchdogsAct) {
+  const std::string dir = fresh_dir("faults_some");
+  const CliRun r = run("faults --quiet --cases baseline,controller-killed,crc-corruption-1pct,nan-state-1-tick,"
+                       "loss-burst-30-states --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(slurp(dir + "/faults.json"));
+  ASSERT_EQ(rows.size(), 5u);
+  std::map<std::string, nlohmann::json> by_case;
+  for (const auto& row : rows) by_case[row["case"]] = row;
+
+  // Without a fault the driver protocol changes nothing: the same session as `sim` driving the
+  // plant directly, to the bit (the same log).
+  const CliRun direct = run("sim --quiet --exercise elbow-flexion-slow --controller ctc --camera off --out " + dir + "/direct");
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  EXPECT_EQ(slurp(dir + "/baseline/log.csv"), slurp(dir + "/direct/log.csv"));
+  EXPECT_EQ(by_case["baseline"]["outcome"], "tracked");
+
+  // The controller falls silent at 4 s: the robot brakes at its first tick more than 10 ms later
+  // (virtual time: exactly one 0.5 ms tick after the limit at most).
+  const nlohmann::json& killed = by_case["controller-killed"];
+  EXPECT_GT(killed["watchdog_silent_ms"].get<double>(), 10.0);
+  EXPECT_LE(killed["watchdog_silent_ms"].get<double>(), 10.5 + 1e-9);
+  EXPECT_NE(killed["outcome"].get<std::string>().find("robot braked by its watchdog"), std::string::npos);
+  EXPECT_EQ(killed["robot"]["watchdog_brakes"], 1);
+
+  // A flipped bit is refused by the CRC on both sides and the session goes on.
+  const nlohmann::json& crc = by_case["crc-corruption-1pct"];
+  EXPECT_GT(crc["link"]["corrupt"].get<int>(), 0);
+  EXPECT_GT(crc["robot"]["corrupt"].get<int>(), 0);
+  EXPECT_EQ(crc["outcome"], "tracked");
+  // One state with a NaN is refused at decode: one corrupt packet, one stale tick more.
+  EXPECT_EQ(by_case["nan-state-1-tick"]["link"]["corrupt"], 1);
+  EXPECT_EQ(by_case["nan-state-1-tick"]["nan_commands"], 0);
+  // 15 ms without a state is beyond the 10 ms link timeout: the supervisor stops the exercise.
+  EXPECT_EQ(by_case["loss-burst-30-states"]["outcome"], "stopped (communication)");
+  for (const auto& row : rows) {
+    EXPECT_TRUE(row["safe"].get<bool>()) << row.dump();
+  }
+  EXPECT_NE(slurp(dir + "/faults.md").find("| controller-killed |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace exoservo
