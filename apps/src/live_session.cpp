@@ -121,6 +121,33 @@ std::string stop_cause(const LiveFigures& f, bool supervisor_stopped) {
   return f.finished ? "the exercise finished" : "the session's tick limit";
 }
 
+// Between the robot's first state and the loop's first tick (files created, --rt's mlockall,
+// which can take longer than the robot's 10 ms watchdog): hold commands every millisecond, and the
+// states read, so that the robot stays armed and the link fresh. Stopped before the loop uses the
+// client (one thread at a time).
+class KeepAlive {
+ public:
+  KeepAlive(robotlink::RobotClient& client, const core::SteadyClock& clock)
+      : thread_([this, &client, &clock] {
+          while (!stop_.load()) {
+            client.send_mode(robotlink::CommandMode::kHold);
+            client.read();
+            clock.sleep_until(clock.now() + 0.001);
+          }
+        }) {}
+  ~KeepAlive() { stop(); }
+  KeepAlive(const KeepAlive&) = delete;
+  KeepAlive& operator=(const KeepAlive&) = delete;
+  void stop() {
+    stop_.store(true);
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 // The status line, redrawn in place on a terminal (a line every 2 s otherwise), from the main
 // thread while the loop runs.
 class StatusLine {
@@ -189,6 +216,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   robotlink::RobotClient client(socket, robot_address, clock,
                                 {request.state_timeout, static_cast<std::size_t>(max_ticks)});
   const core::RobotState first = client.connect(request.connect_timeout);
+  KeepAlive keep_alive(client, clock);
   check_start(first, task, robot, request.robot_url);
 
   report::prepare_output_dir(request.out_dir);
@@ -232,6 +260,7 @@ LiveOutcome run_live(const LiveRequest& request) {
       if (request.realtime) {
         rt_warnings = make_thread_realtime();
       }
+      keep_alive.stop();  // the loop's first tick follows at once
       LivePacer pacer(clock, config.dt, clock.now(), static_cast<double>(task_ticks) * config.dt, client, tick,
                       StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
       stats = control::run_session_loop(tick, {clock, client, mailbox, recorder, pacer}, max_ticks);

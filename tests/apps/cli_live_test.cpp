@@ -94,11 +94,14 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   const std::string port = std::to_string(free_port());
   Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
   await_listening(server);
-  const CliRun r = run("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+  // --rt: its mlockall and priority (or the OS's refusal) come between the robot's first state
+  // and the first tick, and must not let the robot's watchdog fire.
+  const CliRun r = run("run --quiet --rt --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
                        " --controller ctc --out " + dir + "/out --record " + dir + "/rec");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
   EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
+  EXPECT_TRUE(m["live"]["realtime_requested"].get<bool>());
   EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
   EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
   // Every tick took a state or counted it stale; none was corrupt on loopback.
