@@ -6,6 +6,7 @@ exoservo_add_module(control
     src/controller_file.cpp
     src/exercise.cpp
     src/joint_controllers.cpp
+    src/patient_envelope.cpp
     src/supervisor.cpp
     src/supervisor_file.cpp
     src/session_loop.cpp

@@ -89,7 +89,8 @@ exoservo_add_test(cli_test
   SOURCES apps/cli_test.cpp apps/cli_dataset_test.cpp apps/cli_calibrate_test.cpp apps/cli_faults_test.cpp
   LIBS exoservo::kinematics exoservo::vision exoservo_test_support nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(cli_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+target_compile_definitions(cli_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>"
+                                           EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_dependencies(cli_test exoservo)
 
 # Issue 12's calibration end to end through the binary: about 100 s of simulation, so labelled

@@ -197,6 +197,8 @@ LiveOutcome run_live(const LiveRequest& request) {
   const control::TherapyTask task = control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
   const std::string subject_path = resolve_config_file("subjects", request.subject);
   const sim::Subject subject = sim::load_subject(subject_path);
+  control::check_envelope(subject.envelope, robot);
+  control::check_task_within(subject.envelope, task, robot);
   const std::string controller_path = resolve_config_file("controllers", request.controller);
   std::unique_ptr<control::Controller> controller =
       control::load_controller(controller_path, nominal, task, robot, config.dt);
@@ -239,7 +241,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   control::SessionTickConfig tick_config;
   tick_config.dt = config.dt;
   tick_config.settle_time = config.cartesian_settle_s;
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor),
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor, subject.envelope),
                             adaptive::CameraFusion(config.fusion),
                             adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
   core::MeasurementMailbox mailbox;  // joint exercises: no camera posts into it

@@ -19,6 +19,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/report/svg_plot.hpp"
+#include "exoservo/sim/subject.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
@@ -249,7 +250,9 @@ std::string run_replay(const ReplayRequest& request) {
   control::SessionTickConfig tick_config;
   tick_config.dt = config.dt;
   tick_config.settle_time = config.cartesian_settle_s;
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor),
+  // The patient's envelope as the session had it: the subject file's copy.
+  const control::PatientEnvelope envelope = sim::load_subject(files.path("subject")).envelope;
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor, envelope),
                             adaptive::CameraFusion(config.fusion),
                             adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
   ReplayClock clock;

@@ -136,6 +136,8 @@ sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& 
     calibration_plan = exercise.calibration;
     setup.task = control::TherapyTask::joint(exercise);
   }
+  control::check_envelope(setup.subject.envelope, robot);
+  control::check_task_within(setup.subject.envelope, setup.task, robot);
   setup.plant = config.plant;
   // The arm's and camera's uncertainty is what seed 001's adaptation handles: drawn for Cartesian
   // exercises and for calibration plans (which must see the arm as it really is); joint-space

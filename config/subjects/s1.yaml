@@ -5,6 +5,13 @@
 # order reported for relaxed adults (elbow: Wiegner & Watts 1986; wrist and forearm: Formica,
 # Charles, Zanotto & Hogan 2012); docs/simulation.md lists them. The neutral posture is where
 # the passive spring is relaxed.
+# Optional `envelope:` (the therapist's limits for this patient, inside the robot's workspace and
+# speeds; docs/safety.md): the supervisor keeps every session inside it, and an exercise that
+# leaves it is refused before it starts, e.g.
+#   envelope:
+#     lower_deg: [0, 0, -30, 30, -45, -20, -30]
+#     upper_deg: [90, 90, 30, 115, 45, 15, 40]
+#     max_velocity_deg_s: [60, 60, 60, 60, 90, 90, 90]
 name: s1
 description: "Subject-1 of Brahmi et al. 2018 (27 years, 177 cm, 83 kg)"
 age_years: 27

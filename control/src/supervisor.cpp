@@ -1,5 +1,6 @@
 #include "exoservo/control/supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "exoservo/kinematics/dynamics.hpp"
@@ -38,14 +39,16 @@ const char* to_string(SafetyState state) noexcept {
   return "unknown";
 }
 
-SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits)
+SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits,
+                                   const PatientEnvelope& envelope)
     : nominal_(std::move(nominal)), limits_(limits) {
   for (int j = 0; j < core::kDof; ++j) {
     const auto& l = nominal_.joints[static_cast<std::size_t>(j)].limits;
     max_torque_[j] = l.max_torque;
-    max_velocity_[j] = l.max_velocity * limits_.velocity_fraction;
-    lower_[j] = l.lower + limits_.workspace_margin;
-    upper_[j] = l.upper - limits_.workspace_margin;
+    max_velocity_[j] = std::min(l.max_velocity * limits_.velocity_fraction, envelope.max_velocity[j]);
+    // The patient's range where it is narrower than the robot's workspace less its margin.
+    lower_[j] = std::max(l.lower + limits_.workspace_margin, envelope.lower[j]);
+    upper_[j] = std::min(l.upper - limits_.workspace_margin, envelope.upper[j]);
   }
 }
 

@@ -28,7 +28,7 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   control::SessionTickConfig tick_config = setup.tick;
   tick_config.dt = setup.dt;
   control::SessionTick tick(setup.task, std::move(controller),
-                            control::SafetySupervisor(setup.nominal_model, setup.supervisor),
+                            control::SafetySupervisor(setup.nominal_model, setup.supervisor, setup.subject.envelope),
                             adaptive::CameraFusion(setup.fusion),
                             adaptive::EstimatedKinematics(setup.nominal_model, result.T_base_cam_nominal.inverse()),
                             tick_config);

@@ -6,7 +6,7 @@ namespace exoservo::sim {
 using core::ConfigNode;
 
 Subject parse_subject(const ConfigNode& root) {
-  root.allow_only({"name", "description", "age_years", "height_m", "mass_kg", "passive", "spasticity"});
+  root.allow_only({"name", "description", "age_years", "height_m", "mass_kg", "passive", "spasticity", "envelope"});
   Subject s;
   s.source = root.file();
   s.name = root.at("name").as_string();
@@ -29,6 +29,9 @@ Subject parse_subject(const ConfigNode& root) {
     s.spasticity.catch_torque = sp->at("catch_nm").as_double_in(0.0, 30.0);
     s.spasticity.onset_s = sp->at("onset_s").as_double_in(1e-3, 5.0);
     s.spasticity.release_s = sp->at("release_s").as_double_in(1e-3, 5.0);
+  }
+  if (const auto envelope = root.find("envelope")) {
+    s.envelope = control::parse_envelope(*envelope);
   }
   return s;
 }

@@ -499,3 +499,56 @@ TEST(Cli, ReplayRefusesWhatItCannotDoBeforeWritingAnything) {
 
 }  // namespace
 }  // namespace exoservo
+
+namespace exoservo {
+namespace {
+
+// A copy of the shipped subject s1 with an `envelope:` section.
+std::string subject_with_envelope(const std::string& dir, const std::string& envelope) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/s1-envelope.yaml";
+  std::ofstream(path) << testing::slurp(std::string(EXOSERVO_SOURCE_CONFIG_DIR) + "/subjects/s1.yaml") << "\n"
+                      << envelope;
+  return path;
+}
+
+TEST(Cli, AnExerciseBeyondThePatientsEnvelopeIsRefusedBeforeItRuns) {
+  const std::string dir = testing::fresh_dir("envelope_narrow");
+  // elbow-flexion-slow goes from 90° to 20° and 110°: this patient may only reach 40°..120°.
+  const std::string subject = subject_with_envelope(
+      dir, "envelope:\n  lower_deg: [0, 0, -80, 40, -80, -30, -50]\n  upper_deg: [140, 140, 75, 120, 85, 20, 60]\n");
+  const testing::CliRun r = testing::run("sim --quiet --exercise elbow-flexion-slow --controller ctc --subject " +
+                                         subject + " --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("joint 4 (elbow) reaches"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outside the patient's envelope [40.0°, 120.0°]"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(Cli, AnEnvelopeBeyondTheRobotIsAConfigError) {
+  const std::string dir = testing::fresh_dir("envelope_wide");
+  const std::string subject = subject_with_envelope(
+      dir, "envelope:\n  lower_deg: [0, 0, -80, 0, -80, -30, -50]\n  upper_deg: [140, 140, 75, 170, 85, 20, 60]\n");
+  const testing::CliRun r = testing::run("sim --quiet --exercise elbow-flexion-slow --controller ctc --subject " +
+                                         subject + " --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("s1-envelope.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("envelope.upper_deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("beyond the robot's workspace"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(Cli, AnExerciseInsideTheEnvelopeRuns) {
+  const std::string dir = testing::fresh_dir("envelope_ok");
+  const std::string subject = subject_with_envelope(
+      dir, "envelope:\n  lower_deg: [0, 0, -30, 10, -30, -30, -30]\n  upper_deg: [60, 60, 30, 120, 30, 20, 30]\n"
+           "  max_velocity_deg_s: [60, 60, 60, 60, 60, 60, 60]\n");
+  const testing::CliRun r = testing::run("sim --quiet --camera off --exercise elbow-flexion-slow --controller ctc --subject " +
+                                         subject + " --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(testing::slurp(dir + "/out/metrics.json"));
+  EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
+}
+
+}  // namespace
+}  // namespace exoservo

@@ -159,5 +159,35 @@ TEST_F(Supervisor, AStopRequestedFromOutsideHoldsThenStopsLikeAViolation) {
   EXPECT_EQ(sup.state(), SafetyState::kStopped);
 }
 
+TEST_F(Supervisor, ThePatientsEnvelopeNarrowsTheWorkspaceAndTheSpeeds) {
+  PatientEnvelope envelope;
+  envelope.set = true;
+  envelope.lower[3] = core::deg_to_rad(60.0);
+  envelope.upper[3] = core::deg_to_rad(100.0);
+  envelope.max_velocity[3] = core::deg_to_rad(30.0);
+  {
+    SafetySupervisor sup(model_, limits_, envelope);
+    core::RobotState s = state_at(0);
+    s.q[3] = core::deg_to_rad(99.0);  // inside the patient's range: runs
+    sup.filter(s, Vector7::Zero(), true);
+    EXPECT_FALSE(sup.stopped());
+    s.t = kDt;
+    s.q[3] = core::deg_to_rad(101.0);  // inside the robot's, outside the patient's
+    sup.filter(s, Vector7::Zero(), true);
+    ASSERT_TRUE(sup.stopped());
+    EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kWorkspace);
+    EXPECT_NEAR(sup.event(0).limit, core::deg_to_rad(100.0), 1e-12);
+  }
+  {
+    SafetySupervisor sup(model_, limits_, envelope);
+    core::RobotState s = state_at(0);
+    s.dq[3] = core::deg_to_rad(35.0);  // below the robot's speed limit, above the patient's
+    sup.filter(s, Vector7::Zero(), true);
+    ASSERT_TRUE(sup.stopped());
+    EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kVelocity);
+    EXPECT_NEAR(sup.event(0).limit, core::deg_to_rad(30.0), 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace exoservo::control

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 
+#include "exoservo/control/patient_envelope.hpp"
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
@@ -55,8 +56,9 @@ const char* to_string(SafetyState state) noexcept;
 
 class SafetySupervisor {
  public:
-  /// `nominal` supplies torque and speed limits and the gravity model for the hold.
-  SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits);
+  /// `nominal` supplies torque and speed limits and the gravity model for the hold; `envelope`
+  /// narrows the workspace and speeds to what the patient is allowed (check_envelope first).
+  SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits, const PatientEnvelope& envelope = {});
 
   /// The torque to send this tick, given the measured state and the controller's command.
   /// `command_ok` false (a controller fault) stops like any violation.

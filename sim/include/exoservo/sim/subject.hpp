@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "exoservo/control/patient_envelope.hpp"
 #include "exoservo/core/types.hpp"
 
 namespace exoservo::core {
@@ -40,6 +41,8 @@ struct Subject {
   Vector7 passive_damping = Vector7::Zero();    ///< N·m·s/rad
   Vector7 passive_neutral = Vector7::Zero();    ///< posture where the passive spring is relaxed, rad
   Spasticity spasticity;
+  /// The range of motion and speeds the therapist allows (`envelope:`); unset: the robot's.
+  control::PatientEnvelope envelope;
 };
 
 Subject load_subject(const std::string& path);
