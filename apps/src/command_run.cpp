@@ -35,9 +35,15 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--connect-timeout", request->connect_timeout, "s to wait for the robot's first state")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 60.0));
+  auto link_timeout_ms = std::make_shared<double>(10.0);
+  sub->add_option("--link-timeout-ms", *link_timeout_ms,
+                  "No new state for this long and the session stops (the controller's communication watchdog)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1000.0));
   sub->add_flag("--quiet", *quiet, "No status line");
-  return {sub, [request, quiet]() {
+  return {sub, [request, quiet, link_timeout_ms]() {
             LiveRequest r = *request;
+            r.state_timeout = *link_timeout_ms / 1000.0;
             if (r.out_dir.empty()) {
               r.out_dir = fresh_run_dir("runs");
             }

@@ -51,6 +51,8 @@ supervisor:
   torque_trip_factor: 3.0      # ... and above 3 × the limit, stop at once
   hold_damping_nms_per_rad: 2.0
   hold_s: 1.0
+  tracking_error_deg: 10       # the law running, a joint this far from its reference: stop
+  tracking_error_m: 0.05       # ... or, Cartesian, the hand this far from x_d (as the loop measures it)
 
 camera:
   mode: rendered               # rendered (images through the tag tracker), ideal (pose + noise), off

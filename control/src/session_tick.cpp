@@ -58,6 +58,9 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   if (change == PhaseMachine::Change::kLawTakesOver) {
     controller_->reset(in, model_);
   }
+  if (phases_.law_active() && supervisor_.state() == SafetyState::kRunning) {
+    check_tracking(t, in, T_hat);
+  }
 
   Vector7 command = Vector7::Zero();
   ControlStatus status = ControlStatus::kOk;
@@ -78,6 +81,23 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   fill_record(in, T_hat, command, sent, record);
   record.gamma_hat = gamma;
   model_.set_gamma(gamma);  // the adaptation's one write, for the next tick
+}
+
+// The tracking-error bound: measured against the reference the law follows, in its own space.
+void SessionTick::check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept {
+  const SupervisorLimits& limits = supervisor_.limits();
+  if (task_.is_cartesian()) {
+    const double e = (in.cartesian_reference.x - T_hat.translation()).norm();
+    if (e > limits.tracking_error_cartesian) {
+      supervisor_.request_stop(t, SafetyEventKind::kTrackingError, -1, e, limits.tracking_error_cartesian);
+    }
+    return;
+  }
+  int joint = 0;
+  const double e = (in.joint_reference.q - in.state.q).cwiseAbs().maxCoeff(&joint);
+  if (e > limits.tracking_error_joint) {
+    supervisor_.request_stop(t, SafetyEventKind::kTrackingError, joint, e, limits.tracking_error_joint);
+  }
 }
 
 ControlInput SessionTick::control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept {

@@ -19,6 +19,8 @@ const char* to_string(SafetyEventKind kind) noexcept {
       return "non_finite";
     case SafetyEventKind::kControllerFault:
       return "controller_fault";
+    case SafetyEventKind::kTrackingError:
+      return "tracking_error";
     case SafetyEventKind::kOperatorStop:
       return "operator_stop";
     case SafetyEventKind::kCommunication:

@@ -5,7 +5,8 @@ namespace exoservo::control {
 
 SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node) {
   node.allow_only({"workspace_margin_deg", "velocity_fraction", "torque_rate_nm_s", "torque_trip_factor",
-                   "torque_trip_s", "hold_damping_nms_per_rad", "hold_s"});
+                   "torque_trip_s", "hold_damping_nms_per_rad", "hold_s", "tracking_error_deg",
+                   "tracking_error_m"});
   SupervisorLimits l;
   l.workspace_margin = core::deg_to_rad(node.at("workspace_margin_deg").as_double_in(0.0, 20.0));
   l.velocity_fraction = node.at("velocity_fraction").as_double_in(0.05, 1.0);
@@ -14,6 +15,12 @@ SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node) {
   l.torque_trip_time = node.at("torque_trip_s").as_double_in(0.0, 5.0);
   l.hold_damping = node.at("hold_damping_nms_per_rad").as_double_in(0.0, 100.0);
   l.hold_time = node.at("hold_s").as_double_in(0.0, 60.0);
+  if (const auto e = node.find("tracking_error_deg")) {
+    l.tracking_error_joint = core::deg_to_rad(e->as_double_in(0.5, 90.0));
+  }
+  if (const auto e = node.find("tracking_error_m")) {
+    l.tracking_error_cartesian = e->as_double_in(0.005, 0.5);
+  }
   return l;
 }
 

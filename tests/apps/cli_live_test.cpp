@@ -3,6 +3,8 @@
 // the server's watchdog; SIGINT stops in a controlled way; bad robots are refused before any
 // torque. Wall-clock tests: their binary runs serially (tests/CMakeLists.txt), and nothing here
 // gates on a timing figure except the watchdog's bound, which the server's own lateness widens.
+// Where a test is about what a session does rather than about the watchdogs, both watchdogs are
+// set to 200 ms (kRelaxed): a virtual machine can stall a process for more than 10 ms.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -88,15 +90,18 @@ std::string short_exercise(const std::string& dir, int repetitions) {
 
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
 
+const std::string kRelaxedServer = " --watchdog-ms 200";
+const std::string kRelaxedRun = " --link-timeout-ms 200";
+
 TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   const std::string dir = fresh_dir("live_complete");
   const std::string exercise = short_exercise(dir, 1);
   const std::string port = std::to_string(free_port());
-  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+  Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer, dir + "/server");
   await_listening(server);
   // --rt: its mlockall and priority (or the OS's refusal) come between the robot's first state
   // and the first tick, and must not let the robot's watchdog fire.
-  const CliRun r = run("run --quiet --rt --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+  const CliRun r = run("run --quiet --rt" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
                        " --controller ctc --out " + dir + "/out --record " + dir + "/rec");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
@@ -135,7 +140,7 @@ TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
   const std::string port = std::to_string(free_port());
   Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
   await_listening(server);
-  Background controller("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
+  Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
                             "/out",
                         dir + "/run");
   for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
@@ -148,26 +153,31 @@ TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);
   const std::string log = server.out();
-  std::smatch match;
-  const std::regex brake(R"(watchdog: no valid command for ([0-9.]+) ms \(limit 10 ms\) → brakes engaged \(this tick ([0-9.]+) ms late\))");
-  ASSERT_TRUE(std::regex_search(log, match, brake)) << log;
-  const double silent_ms = std::stod(match[1]);
-  const double late_ms = std::stod(match[2]);
   // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after the
   // last command, which is at most one period later, plus however late that tick woke (the
-  // printed figures are rounded to 0.01 ms).
-  EXPECT_GT(silent_ms, 10.0 - 0.01);
-  EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
-  EXPECT_NE(log.find("1 watchdog brakes"), std::string::npos) << log;
+  // printed figures are rounded to 0.01 ms). Every brake the watchdog made obeys this (a stall of
+  // the VM before the kill may have made one too); the last one is the kill's.
+  const std::regex brake(R"(watchdog: no valid command for ([0-9.]+) ms \(limit 10 ms\) → brakes engaged \(this tick ([0-9.]+) ms late\))");
+  int brakes = 0;
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), brake); it != std::sregex_iterator(); ++it, ++brakes) {
+    const double silent_ms = std::stod((*it)[1]);
+    const double late_ms = std::stod((*it)[2]);
+    EXPECT_GT(silent_ms, 10.0 - 0.01) << log;
+    EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
+  }
+  EXPECT_GE(brakes, 1) << log;
+  const std::size_t last = log.rfind("\nt = ") + 1;
+  const std::string last_line = log.substr(last, log.find('\n', last) - last);
+  EXPECT_EQ(last_line.substr(last_line.size() - 7), ": brake") << "the robot ends braked\n" << log;
 }
 
 TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
   const std::string dir = fresh_dir("live_sigint");
   const std::string exercise = short_exercise(dir, 10);
   const std::string port = std::to_string(free_port());
-  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+  Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer, dir + "/server");
   await_listening(server);
-  Background controller("run --quiet --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
+  Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
                             "/out",
                         dir + "/run");
   for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {

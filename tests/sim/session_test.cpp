@@ -191,5 +191,20 @@ TEST(Session, ADisturbanceBeyondTheActuatorsStopsTheExerciseSafely) {
   EXPECT_NEAR(r.log.records().back().t - r.events.front().t, s.supervisor.hold_time, 2 * s.dt);
 }
 
+TEST(Session, TheTrackingErrorBoundStopsAnArmThatDoesNotFollow) {
+  // CTC tracks this exercise within about 0.3° (docs/results.md): a bound below that must trip,
+  // one well above it must not.
+  SessionSetup tight = setup_for("elbow-flexion-slow", "s1");
+  tight.supervisor.tracking_error_joint = core::deg_to_rad(0.05);
+  const SessionResult stopped = run_session(tight, testing::controller_for(tight, "ctc"));
+  ASSERT_FALSE(stopped.events.empty());
+  EXPECT_EQ(stopped.events.front().kind, control::SafetyEventKind::kTrackingError);
+  EXPECT_GT(stopped.events.front().value, core::deg_to_rad(0.05));
+  EXPECT_GE(stopped.events.front().joint, 0);  // the joint, named (a held one may go first)
+  SessionSetup loose = setup_for("elbow-flexion-slow", "s1");
+  loose.supervisor.tracking_error_joint = core::deg_to_rad(5.0);
+  EXPECT_TRUE(run_session(loose, testing::controller_for(loose, "ctc")).events.empty());
+}
+
 }  // namespace
 }  // namespace exoservo::sim

@@ -59,6 +59,7 @@ class SessionTick {
  private:
   void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
   ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
+  void check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept;
   Vector7 hold_torque(const core::RobotState& s) const noexcept;
   void fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command, const Vector7& sent,
                    TickRecord& r) const noexcept;

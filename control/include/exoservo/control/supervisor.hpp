@@ -29,6 +29,10 @@ struct SupervisorLimits {
   double torque_trip_factor = 3.0;
   double hold_damping = 2.0;  ///< N·m·s/rad while holding
   double hold_time = 1.0;     ///< s of hold before zero torque
+  /// While the law runs, the reference may be this far from where the loop measures the arm:
+  /// beyond it the exercise stops (the arm is not following, whatever the reason), rad / m.
+  double tracking_error_joint = core::deg_to_rad(10.0);
+  double tracking_error_cartesian = 0.05;
 };
 
 enum class SafetyState { kRunning, kHolding, kStopped };
@@ -39,6 +43,7 @@ enum class SafetyEventKind {
   kTorqueLimit,
   kNonFinite,
   kControllerFault,
+  kTrackingError,  ///< the arm is too far from its reference
   kOperatorStop,   ///< the operator asked the session to stop (SIGINT, SIGTERM)
   kCommunication,  ///< the robot's state stopped arriving
 };
@@ -66,7 +71,10 @@ class SafetySupervisor {
 
   /// Stops the exercise from outside the tick (an operator's stop, a lost link) as a violation
   /// does: the hold, then zero torque. Real-time safe; call between ticks on the loop's thread.
-  void request_stop(double t, SafetyEventKind cause) noexcept { trip({t, cause, -1, 0.0, 0.0}); }
+  void request_stop(double t, SafetyEventKind cause, int joint = -1, double value = 0.0, double limit = 0.0) noexcept {
+    trip({t, cause, joint, value, limit});
+  }
+  const SupervisorLimits& limits() const noexcept { return limits_; }
 
   SafetyState state() const noexcept { return state_; }
   bool stopped() const noexcept { return state_ != SafetyState::kRunning; }
