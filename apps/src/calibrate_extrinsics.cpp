@@ -114,9 +114,10 @@ std::string run_calibrate_extrinsics(const ExtrinsicsRequest& request) {
   options.kinematics = request.kinematics;
   const calibration::ExtrinsicsResult r = calibration::calibrate_extrinsics(nominal.model, camera, bundle, frames, options);
 
-  const calibration::CalibrationFile file = calibration::calibration_from(
+  calibration::CalibrationFile file = calibration::calibration_from(
       r, camera, request.intrinsics.empty() ? std::string("the dataset's intrinsics") : intrinsics_path,
       request.dataset, datasets::utc_now());
+  file.robot = nominal.model.name;
   nlohmann::ordered_json j;
   j["schema"] = "exoservo.extrinsics/1";
   j["dataset"] = request.dataset;

@@ -228,6 +228,8 @@ std::string run_replay(const ReplayRequest& request) {
   // nominal model the law and the estimators use).
   const calibration::CalibrationFile calibration =
       calibration::load_calibration_file(request.calibration.empty() ? files.path("calibration") : request.calibration);
+  calibration::check_robot(calibration, robot, request.calibration.empty() ? request.dataset + "/meta.yaml (calibration)"
+                                                                           : request.calibration);
   control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   nominal.model = calibration::apply_corrections(nominal.model, calibration);
   const std::string exercise_path = files.path("exercise");

@@ -173,6 +173,7 @@ RunOutcome run_session(const RunRequest& request) {
   std::optional<calibration::CalibrationFile> calibration;
   if (!request.calibration.empty()) {
     calibration = calibration::load_calibration_file(request.calibration);
+    calibration::check_robot(*calibration, robot, request.calibration);
     nominal.model = calibration::apply_corrections(nominal.model, *calibration);
   }
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);

@@ -98,6 +98,9 @@ std::string calibration_yaml(const CalibrationFile& c) {
   s += std::string("schema: ") + kSchema + "\n";
   s += "created: " + quoted(c.created) + "\n";
   s += "dataset: " + quoted(c.dataset) + "\n";
+  if (!c.robot.empty()) {
+    s += "robot: " + quoted(c.robot) + "\n";
+  }
   s += "intrinsics: " + quoted(c.intrinsics) + "\n";
   if (c.camera) {
     const vision::CameraModel& k = *c.camera;
@@ -130,6 +133,14 @@ std::string calibration_yaml(const CalibrationFile& c) {
   return s;
 }
 
+void check_robot(const CalibrationFile& c, const kinematics::RobotModel& robot, const std::string& path) {
+  if (!c.robot.empty() && c.robot != robot.name) {
+    throw ConfigError(path, 0, "robot", c.robot,
+                      "this calibration was solved for the robot '" + c.robot + "', the session's robot is '" +
+                          robot.name + "' (" + (robot.source.empty() ? robot.name : robot.source) + ")");
+  }
+}
+
 CalibrationFile load_calibration_file(const std::string& path) {
   const core::ConfigNode root = core::ConfigNode::load_file(path);
   CalibrationFile c;
@@ -139,13 +150,17 @@ CalibrationFile load_calibration_file(const std::string& path) {
     return c;
   }
   root.allow_only(
-      {"schema", "created", "dataset", "intrinsics", "camera", "T_base_cam", "T_tool_bundle", "kinematics", "residuals"});
+      {"schema", "created", "dataset", "robot", "intrinsics", "camera", "T_base_cam", "T_tool_bundle", "kinematics",
+       "residuals"});
   const core::ConfigNode schema = root.at("schema");
   if (schema.as_string() != kSchema) {
     schema.fail(std::string("unknown calibration schema (this version reads ") + kSchema + ")");
   }
   c.created = root.at("created").as_string();
   c.dataset = root.at("dataset").as_string();
+  if (const auto robot = root.find("robot")) {
+    c.robot = robot->as_string();
+  }
   c.intrinsics = root.at("intrinsics").as_string();
   if (const auto camera = root.find("camera")) {
     camera->allow_only({"lens", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3", "k4", "rate_hz"});

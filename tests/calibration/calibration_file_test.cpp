@@ -61,6 +61,32 @@ TEST(CalibrationFile, ASolveWrittenAndReadBackPredictsTheTrueBundle) {
   }
 }
 
+TEST(CalibrationFile, ACalibrationForAnotherRobotIsRefused) {
+  CalibrationFile c;
+  c.robot = "ets-marse";
+  c.created = "2026-12-16T15:00:00Z";
+  const std::string path = write("robot.yaml", calibration_yaml(c));
+  const CalibrationFile back = load_calibration_file(path);
+  EXPECT_EQ(back.robot, "ets-marse");
+  kinematics::RobotModel same;
+  same.name = "ets-marse";
+  EXPECT_NO_THROW(check_robot(back, same, path));
+  kinematics::RobotModel other;
+  other.name = "harmony";
+  try {
+    check_robot(back, other, path);
+    FAIL() << "a calibration for another robot was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "robot");
+    EXPECT_NE(std::string(e.what()).find("solved for the robot 'ets-marse', the session's robot is 'harmony'"),
+              std::string::npos)
+        << e.what();
+  }
+  CalibrationFile older;  // written before the key existed: taken as it is
+  EXPECT_NO_THROW(check_robot(load_calibration_file(write("older.yaml", calibration_yaml(older))), other, path));
+}
+
 TEST(CalibrationFile, TheMinimalFormIsACalibrationWithoutCorrections) {
   const CalibrationFile c = load_calibration_file(
       write("minimal.yaml", "T_base_cam: [1, 0, 0, 0.1, 0, 1, 0, 0.2, 0, 0, 1, 0.3, 0, 0, 0, 1]\n"));

@@ -30,6 +30,7 @@ struct CalibrationFile {
   /// track with it unless --intrinsics says otherwise.
   std::optional<vision::CameraModel> camera;
   std::string dataset;            ///< what it was solved from
+  std::string robot;              ///< the robot model's name it was solved for ("" in older files)
   std::string created;            ///< ISO 8601, UTC
   double rms_px = 0.0;
   double holdout_rms_px = 0.0;
@@ -40,6 +41,10 @@ struct CalibrationFile {
 /// The file's contents from a solve.
 CalibrationFile calibration_from(const ExtrinsicsResult& result, const vision::CameraModel& camera,
                                  const std::string& intrinsics, const std::string& dataset, const std::string& created);
+
+/// ConfigError naming `path` when the file was solved for another robot than `robot` (a file
+/// without a `robot:` key, from before it was written, is taken as it is).
+void check_robot(const CalibrationFile& calibration, const kinematics::RobotModel& robot, const std::string& path);
 
 /// The YAML text (every number exact).
 std::string calibration_yaml(const CalibrationFile& calibration);
