@@ -182,13 +182,9 @@ LiveOutcome run_live(const LiveRequest& request) {
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
   const SessionConfig config =
       load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
-  std::optional<calibration::CalibrationFile> calibration;
-  if (!request.calibration.empty()) {
-    calibration = calibration::load_calibration_file(request.calibration);
-    calibration::check_robot(*calibration, robot, request.calibration);
-    nominal.model = calibration::apply_corrections(nominal.model, *calibration);
-  }
+  const CalibratedNominal calibrated = calibrated_nominal(robot, config.nominal, request.calibration);
+  const control::NominalModel& nominal = calibrated.nominal;
+  const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
   if (control::exercise_space(exercise_path) == "cartesian") {
     throw InputError("--exercise " + request.exercise +

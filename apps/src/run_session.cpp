@@ -169,13 +169,9 @@ RunOutcome run_session(const RunRequest& request) {
   }
   config.camera.blackouts.insert(config.camera.blackouts.end(), request.extra_blackouts.begin(),
                                  request.extra_blackouts.end());
-  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
-  std::optional<calibration::CalibrationFile> calibration;
-  if (!request.calibration.empty()) {
-    calibration = calibration::load_calibration_file(request.calibration);
-    calibration::check_robot(*calibration, robot, request.calibration);
-    nominal.model = calibration::apply_corrections(nominal.model, *calibration);
-  }
+  const CalibratedNominal calibrated = calibrated_nominal(robot, config.nominal, request.calibration);
+  const control::NominalModel& nominal = calibrated.nominal;
+  const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
   sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
   if (calibration) {

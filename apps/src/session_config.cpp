@@ -127,4 +127,15 @@ control::NominalModel make_nominal_model(const kinematics::RobotModel& robot, co
   return nominal;
 }
 
+CalibratedNominal calibrated_nominal(const kinematics::RobotModel& robot, const NominalSpec& spec,
+                                     const std::string& path) {
+  CalibratedNominal out{make_nominal_model(robot, spec), std::nullopt};
+  if (!path.empty()) {
+    out.calibration = calibration::load_calibration_file(path);
+    calibration::check_robot(*out.calibration, robot, path);
+    out.nominal.model = calibration::apply_corrections(out.nominal.model, *out.calibration);
+  }
+  return out;
+}
+
 }  // namespace exoservo::apps

@@ -2,8 +2,10 @@
 // controllers' nominal model and the supervisor's limits.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/controller.hpp"
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/adaptive/camera_fusion.hpp"
@@ -49,5 +51,15 @@ SessionConfig load_session_config(const std::string& path);
 /// What the controllers know: the robot file's model, diagonal inertias if so configured, with
 /// the average subject's arm, and the nominal Coulomb friction.
 control::NominalModel make_nominal_model(const kinematics::RobotModel& robot, const NominalSpec& spec);
+
+struct CalibratedNominal {
+  control::NominalModel nominal;
+  std::optional<calibration::CalibrationFile> calibration;  ///< the file's contents, when one was given
+};
+
+/// The nominal model with a calibration file's corrections applied (`path` "": none); a file for
+/// another robot is refused (sim and run: --calibration).
+CalibratedNominal calibrated_nominal(const kinematics::RobotModel& robot, const NominalSpec& spec,
+                                     const std::string& path);
 
 }  // namespace exoservo::apps

@@ -77,6 +77,15 @@ void await_listening(const Background& server) {
   ASSERT_NE(server.out().find("Ctrl-C to stop"), std::string::npos) << server.err();
 }
 
+// Waits until the server applies a controller's torque, then half a second more: mid-session.
+void await_torque(const Background& server) {
+  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_NE(server.out().find(": torque\n"), std::string::npos) << server.out();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
 // A short elbow exercise (a few seconds) starting at the server's default posture.
 std::string short_exercise(const std::string& dir, int repetitions) {
   std::filesystem::create_directories(dir);
@@ -143,10 +152,7 @@ TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
   Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
                             "/out",
                         dir + "/run");
-  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  await_torque(server);
   controller.signal(SIGKILL);
   EXPECT_EQ(controller.wait(), -SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -180,10 +186,7 @@ TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
   Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
                             "/out",
                         dir + "/run");
-  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  await_torque(server);
   controller.signal(SIGINT);
   ASSERT_EQ(controller.wait(), 0) << controller.out() << controller.err();
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
