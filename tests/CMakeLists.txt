@@ -100,6 +100,10 @@ exoservo_add_test(cli_live_test SERIAL
   SOURCES apps/cli_live_test.cpp
   LIBS exoservo::robotlink nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_live_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+if(EXOSERVO_SANITIZERS)
+  # mlockall over AddressSanitizer's shadow memory is not something to ask for in a test.
+  target_compile_definitions(cli_live_test PRIVATE EXOSERVO_SANITIZED=1)
+endif()
 add_dependencies(cli_live_test exoservo)
 
 # `heavy` and left out of the sanitizer stage (CMakePresets.json), where calibration_test and

@@ -100,6 +100,11 @@ std::string short_exercise(const std::string& dir, int repetitions) {
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
 
 const std::string kRelaxedServer = " --watchdog-ms 200";
+#ifdef EXOSERVO_SANITIZED
+const std::string kRt;  // mlockall over the sanitizer's shadow memory: not in a test
+#else
+const std::string kRt = " --rt";
+#endif
 const std::string kRelaxedRun = " --link-timeout-ms 200";
 
 TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
@@ -110,12 +115,12 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   await_listening(server);
   // --rt: its mlockall and priority (or the OS's refusal) come between the robot's first state
   // and the first tick, and must not let the robot's watchdog fire.
-  const CliRun r = run("run --quiet --rt" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+  const CliRun r = run("run --quiet" + kRt + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
                        " --controller ctc --out " + dir + "/out --record " + dir + "/rec");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
   EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
-  EXPECT_TRUE(m["live"]["realtime_requested"].get<bool>());
+  EXPECT_EQ(m["live"]["realtime_requested"].get<bool>(), !kRt.empty());
   EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
   EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
   // Every tick took a state or counted it stale; none was corrupt on loopback.
