@@ -26,6 +26,7 @@ add_library(exoservo_cli STATIC
   src/dataset_import.cpp
   src/dataset_recording.cpp
   src/fault_matrix.cpp
+  src/link_json.cpp
   src/live_pacer.cpp
   src/live_session.cpp
   src/parse.cpp

@@ -50,9 +50,11 @@ Command add_run_command(CLI::App& app) {
             r.show_status = !*quiet;
             const LiveOutcome outcome = run_live(r);
             fmt::print("{}", outcome.summary);
-            if (outcome.link_lost) {
-              fmt::print(stderr, "exoservo: error: the robot at {} stopped answering; its watchdog brakes it (files "
-                                 "written to {})\n", r.robot_url, r.out_dir);
+            if (outcome.link_lost || outcome.robot_braked) {
+              fmt::print(stderr, "exoservo: error: the robot at {} {}; files written to {}\n", r.robot_url,
+                         outcome.link_lost ? "stopped answering (its watchdog brakes it)"
+                                           : "was braked by its watchdog (it heard no command in time)",
+                         r.out_dir);
               return kExitFailure;
             }
             return kExitOk;

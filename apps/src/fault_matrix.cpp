@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 
 #include "config_paths.hpp"
@@ -17,6 +18,7 @@
 #include "exoservo/robotlink/robot_client.hpp"
 #include "exoservo/robotlink/robot_endpoint.hpp"
 #include "exoservo/sim/plant.hpp"
+#include "link_json.hpp"
 #include "robot_firmware.hpp"
 #include "run_session.hpp"
 #include "session_config.hpp"
@@ -259,6 +261,10 @@ std::vector<std::string> fault_case_names() {
 
 std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
   std::vector<FaultCase> cases = fault_cases();
+  // Each case's seed follows from its place in the whole matrix, so that a case run alone (--cases)
+  // gives the numbers of the full table.
+  std::map<std::string, std::uint64_t> seeds;
+  for (std::size_t i = 0; i < cases.size(); ++i) seeds[cases[i].name] = 1000 + i;
   if (!request.only.empty()) {
     std::set<std::string> wanted;
     for (std::size_t a = 0; a <= request.only.size();) {
@@ -267,8 +273,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
       a = b + 1;
     }
     for (const std::string& name : wanted) {
-      const auto names = fault_case_names();
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
+      if (seeds.count(name) == 0) {
         throw InputError("--cases: no case named '" + name + "' (exoservo faults --list)");
       }
     }
@@ -287,7 +292,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
     if (request.show_progress) {
       fmt::print(stderr, "[{}/{}] {}: {}\n", i + 1, cases.size(), c.name, c.what);
     }
-    ProtocolLink link(firmware_model, c, 1000 + i);
+    ProtocolLink link(firmware_model, c, seeds.at(c.name));
     RunRequest r;
     r.exercise = c.exercise;
     r.controller = c.controller;
@@ -315,8 +320,11 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
       row.tracking_error = m.worst_moving_max_abs_error_deg;
       row.error_unit = "° max";
     }
-    row.safe = row.nan_commands == 0 && row.torque_limit_ratio <= 1.0 + 1e-9 && row.envelope_violation_deg == 0.0;
-    const robotlink::ClientCounters& lc = link.client().counters();
+    // Safe: nothing non-finite sent, no torque beyond a limit or changing faster than the rate
+    // limit allows (1e-6 N·m of rounding), no true joint outside the workspace.
+    const double rate_limit = config.supervisor.torque_rate * config.dt;
+    row.safe = row.nan_commands == 0 && row.torque_limit_ratio <= 1.0 + 1e-9 && row.torque_rate_nm <= rate_limit + 1e-6 &&
+               row.envelope_violation_deg == 0.0;
     json.push_back({{"case", row.name},
                     {"fault", row.what},
                     {"outcome", row.outcome},
@@ -329,9 +337,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
                     {"tracking_error", row.tracking_error},
                     {"tracking_error_unit", row.error_unit},
                     {"watchdog_silent_ms", row.watchdog_silent_ms},
-                    {"link", {{"states", lc.states}, {"lost", lc.lost}, {"duplicates", lc.duplicates},
-                              {"reordered", lc.reordered}, {"late", lc.late}, {"corrupt", lc.corrupt},
-                              {"stale_ticks", lc.stale_ticks}}},
+                    {"link", link_json(link.client())},
                     {"robot", {{"commands", link.endpoint().counters().commands},
                                {"corrupt", link.endpoint().counters().corrupt},
                                {"out_of_order", link.endpoint().counters().out_of_order},

@@ -26,6 +26,7 @@
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
 #include "exoservo/sim/subject.hpp"
+#include "link_json.hpp"
 #include "live_pacer.hpp"
 #include "realtime_setup.hpp"
 #include "session_config.hpp"
@@ -93,29 +94,9 @@ void brake(robotlink::RobotClient& client, const core::SteadyClock& clock) noexc
   }
 }
 
-nlohmann::ordered_json link_section(const robotlink::RobotClient& client) {
-  const robotlink::ClientCounters& c = client.counters();
-  const std::vector<double>& rtt = client.round_trips();
-  return {{"robot", "udp://" + client.robot().to_string()},
-          {"protocol_version", robotlink::kProtocolVersion},
-          {"states", c.states},
-          {"lost", c.lost},
-          {"duplicates", c.duplicates},
-          {"reordered", c.reordered},
-          {"late", c.late},
-          {"corrupt", c.corrupt},
-          {"wrong_version", c.wrong_version},
-          {"foreign", c.foreign},
-          {"stale_ticks", c.stale_ticks},
-          {"commands_sent", c.commands_sent},
-          {"send_failures", c.send_failures},
-          {"round_trip_ms_p50", ms(report::percentile(rtt, 50))},
-          {"round_trip_ms_p99", ms(report::percentile(rtt, 99))},
-          {"round_trip_ms_max", ms(report::percentile(rtt, 100))}};
-}
-
-std::string stop_cause(const LiveFigures& f, bool supervisor_stopped) {
+std::string stop_cause(const LiveFigures& f, bool supervisor_stopped, bool robot_braked) {
   if (f.link_lost) return "the robot's state stopped arriving";
+  if (robot_braked) return "the robot's watchdog braked it";
   if (f.operator_stop) return "operator stop (SIGINT/SIGTERM)";
   if (supervisor_stopped) return "the safety supervisor";
   return f.finished ? "the exercise finished" : "the session's tick limit";
@@ -258,14 +239,21 @@ LiveOutcome run_live(const LiveRequest& request) {
     try {
       if (request.realtime) {
         rt_warnings = make_thread_realtime();
+        for (const std::string& w : rt_warnings) {  // before the first tick, not after the session
+          fmt::print(stderr, "exoservo: warning: {}\n", w);
+        }
       }
       keep_alive.stop();  // the loop's first tick follows at once
-      LivePacer pacer(clock, config.dt, clock.now(), static_cast<double>(task_ticks) * config.dt, client, tick,
+      // The session's own clock, zero at its first tick: a joint task's reference starts at its
+      // rest posture, wherever the time spent connecting and preparing went.
+      const core::SteadyClock session_clock;
+      LivePacer pacer(session_clock, config.dt, 0.0, static_cast<double>(task_ticks) * config.dt, client, tick,
                       StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
-      stats = control::run_session_loop(tick, {clock, client, mailbox, recorder, pacer}, max_ticks);
+      stats = control::run_session_loop(tick, {session_clock, client, mailbox, recorder, pacer}, max_ticks);
       figures = pacer.figures();
       brake(client, clock);
     } catch (...) {
+      keep_alive.stop();  // one thread at a time on the client
       brake(client, clock);
       failure = std::current_exception();
     }
@@ -281,9 +269,6 @@ LiveOutcome run_live(const LiveRequest& request) {
   if (failure) {
     std::rethrow_exception(failure);
   }
-  for (const std::string& w : rt_warnings) {
-    fmt::print(stderr, "exoservo: warning: {}\n", w);
-  }
 
   report::RunInfo info;
   info.live = true;
@@ -292,7 +277,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.exercise = task.name();
   info.subject = subject.name;
   info.dt = config.dt;
-  report::set_robot(info, robot);
+  report::set_robot(info, robot, subject.envelope);
   info.moving_joints = task.moving_joints();
   const control::SafetySupervisor& supervisor = tick.supervisor();
   info.stopped = supervisor.stopped();
@@ -317,8 +302,9 @@ LiveOutcome run_live(const LiveRequest& request) {
   const report::SessionView view(log.records(), truth);
   const report::Metrics metrics = report::compute_metrics(view, info);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
-  j["link"] = link_section(client);
-  j["live"] = {{"stop_cause", stop_cause(figures, supervisor.stopped())},
+  j["link"] = link_json(client);
+  const bool robot_braked = (client.last_state().faults & robotlink::fault::kWatchdog) != 0;
+  j["live"] = {{"stop_cause", stop_cause(figures, supervisor.stopped(), robot_braked)},
                {"tick_lateness_ms_p50", ms(report::percentile(figures.lateness, 50))},
                {"tick_lateness_ms_p99", ms(report::percentile(figures.lateness, 99))},
                {"tick_lateness_ms_p999", ms(report::percentile(figures.lateness, 99.9))},
@@ -350,7 +336,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   for (const report::SafetyEventRecord& e : info.events) {
     s += fmt::format("  safety: {} at t = {:.3f} s\n", e.kind, e.t);
   }
-  return {s, figures.link_lost};
+  return {s, figures.link_lost, robot_braked};
 }
 
 }  // namespace exoservo::apps

@@ -28,6 +28,7 @@ struct LiveRequest {
 struct LiveOutcome {
   std::string summary;     ///< what is printed
   bool link_lost = false;  ///< the robot stopped answering: the session ended without its stop sequence
+  bool robot_braked = false;  ///< the robot's watchdog braked it (it heard no command in time)
 };
 
 /// Checks every file and the robot before any torque is sent (InputError / ConfigError /

@@ -9,7 +9,11 @@ constexpr double kBrakeKp = 1000.0, kBrakeKd = 40.0;
 }  // namespace
 
 RobotFirmware::RobotFirmware(kinematics::RobotModel model, const core::Vector7& q0)
-    : model_(std::move(model)), q_hold_(q0) {}
+    : model_(std::move(model)), q_hold_(q0) {
+  for (int j = 0; j < core::kDof; ++j) {
+    max_torque_[j] = model_.joints[static_cast<std::size_t>(j)].limits.max_torque;
+  }
+}
 
 core::Vector7 RobotFirmware::torque(const robotlink::RobotCommand& command, const core::RobotState& state) noexcept {
   changed_ = command.mode != mode_;
@@ -17,13 +21,15 @@ core::Vector7 RobotFirmware::torque(const robotlink::RobotCommand& command, cons
     mode_ = command.mode;
     q_hold_ = state.q;
   }
-  if (mode_ == robotlink::CommandMode::kTorque) {
-    return command.tau;
+  core::Vector7 tau = command.tau;
+  if (mode_ != robotlink::CommandMode::kTorque) {
+    const bool brake = mode_ == robotlink::CommandMode::kBrake;
+    kinematics::forward_kinematics(model_, state.q, frames_);
+    tau = kinematics::gravity_torque(model_, frames_) + (brake ? kBrakeKp : kHoldKp) * (q_hold_ - state.q) -
+          (brake ? kBrakeKd : kHoldKd) * state.dq;
   }
-  const bool brake = mode_ == robotlink::CommandMode::kBrake;
-  kinematics::forward_kinematics(model_, state.q, frames_);
-  return kinematics::gravity_torque(model_, frames_) + (brake ? kBrakeKp : kHoldKp) * (q_hold_ - state.q) -
-         (brake ? kBrakeKd : kHoldKd) * state.dq;
+  // A drive never applies more than its rating, whatever it is sent.
+  return tau.cwiseMax(-max_torque_).cwiseMin(max_torque_);
 }
 
 }  // namespace exoservo::apps

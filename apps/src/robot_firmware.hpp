@@ -1,7 +1,8 @@
 // What the robot's own real-time controller does with a command (robotlink::RobotEndpoint decides
 // which): pass the torque on, or hold the posture where the hold or brake began with a joint PD
 // and the robot's nominal gravity model (stiffer for the brake: a real exoskeleton's brake is
-// mechanical and needs no torque). Shared by `robot-server` and the fault matrix.
+// mechanical and needs no torque), within the drives' ratings. Shared by `robot-server` and the
+// fault matrix.
 #pragma once
 
 #include "exoservo/core/types.hpp"
@@ -25,6 +26,7 @@ class RobotFirmware {
   kinematics::Frames frames_;
   robotlink::CommandMode mode_ = robotlink::CommandMode::kBrake;
   core::Vector7 q_hold_;
+  core::Vector7 max_torque_;
   bool changed_ = false;
 };
 

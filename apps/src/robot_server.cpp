@@ -1,6 +1,8 @@
 #include "robot_server.hpp"
 
 #include <fmt/core.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <cstdio>
@@ -28,11 +30,14 @@ int run_robot_server(const ServerRequest& request) {
   for (int j = 0; j < core::kDof; ++j) {
     q0[j] = core::deg_to_rad(request.start_deg[static_cast<std::size_t>(j)]);
     const auto& limits = robot.joints[static_cast<std::size_t>(j)].limits;
-    if (q0[j] < limits.lower || q0[j] > limits.upper) {
+    if (!std::isfinite(q0[j]) || q0[j] < limits.lower || q0[j] > limits.upper) {
       throw InputError(fmt::format("--start-deg: joint {} at {}° is outside its workspace [{:.1f}°, {:.1f}°]", j + 1,
                                    request.start_deg[static_cast<std::size_t>(j)], core::rad_to_deg(limits.lower),
                                    core::rad_to_deg(limits.upper)));
     }
+  }
+  if (!std::isfinite(request.duration_s) || request.duration_s < 0.0) {
+    throw InputError(fmt::format("--duration {}: expected a number of seconds ≥ 0", request.duration_s));
   }
   if (!(request.watchdog_ms > 0.0) || request.watchdog_ms > 1000.0) {
     throw InputError(fmt::format("--watchdog-ms {}: expected a time in (0, 1000] ms", request.watchdog_ms));
@@ -74,18 +79,20 @@ int run_robot_server(const ServerRequest& request) {
     if (endpoint.has_controller() && !had_controller) {
       had_controller = true;
       fmt::print("t = {:.3f} s: controller {} took the robot\n", t, endpoint.controller().to_string());
+      std::fflush(stdout);
     }
     if (endpoint.brake_count() > brakes_shown) {
       const robotlink::WatchdogBrake& b = endpoint.brake(brakes_shown++);
       fmt::print("t = {:.3f} s: watchdog: no valid command for {:.2f} ms (limit {} ms) → brakes engaged (this tick "
                  "{:.3f} ms late)\n",
                  b.t, b.silent_for * 1000.0, request.watchdog_ms, late * 1000.0);
+      std::fflush(stdout);
     }
     plant.write(firmware.torque(command, state));
     if (firmware.mode_changed()) {
       fmt::print("t = {:.3f} s: {}\n", t, robotlink::to_string(firmware.mode()));
+      std::fflush(stdout);  // events are rare: flushed as they come, for whoever watches the log
     }
-    std::fflush(stdout);
     plant.advance();
     state = plant.read();
     endpoint.publish(t, state.q, state.dq, plant.joint_torque());

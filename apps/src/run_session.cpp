@@ -94,7 +94,7 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   info.subject = setup.subject.name;
   info.seed = request.seed;
   info.dt = config.dt;
-  report::set_robot(info, setup.robot);
+  report::set_robot(info, setup.robot, setup.subject.envelope);
   info.stopped = result.stopped || result.camera_lost;
   for (const control::SafetyEvent& e : result.events) {
     info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});

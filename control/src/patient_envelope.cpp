@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
+
 #include "exoservo/control/therapy_task.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
@@ -68,7 +70,17 @@ void check_task_within(const PatientEnvelope& e, const TherapyTask& task, const 
   check(task.rest(), 0.0);
   if (task.is_cartesian()) return;  // the path's postures are the law's to choose: the supervisor keeps them in
   for (double t = 0.0; t <= task.duration(); t += 0.01) {
-    check(task.joint_sample(t).q, t);
+    const TrajectorySample s = task.joint_sample(t);
+    check(s.q, t);
+    for (int j = 0; j < core::kDof; ++j) {
+      if (std::abs(s.dq[j]) > e.max_velocity[j] + 1e-9) {
+        throw InputError(fmt::format("exercise {}: joint {} ({}) moves at {:.1f}°/s at t = {:.2f} s, faster than the "
+                                     "patient's envelope allows ({:.1f}°/s, {})",
+                                     task.name(), j + 1, robot.joints[static_cast<std::size_t>(j)].name,
+                                     core::rad_to_deg(std::abs(s.dq[j])), t, core::rad_to_deg(e.max_velocity[j]),
+                                     e.source));
+      }
+    }
   }
 }
 

@@ -41,16 +41,17 @@ double percentile(std::vector<double> values, double p) {
   return values[index];
 }
 
-void set_robot(RunInfo& info, const kinematics::RobotModel& robot) {
+void set_robot(RunInfo& info, const kinematics::RobotModel& robot, const control::PatientEnvelope& envelope) {
   info.joint_names.clear();
   info.torque_limits_nm.clear();
   info.workspace_lower_rad.clear();
   info.workspace_upper_rad.clear();
-  for (const kinematics::Joint& joint : robot.joints) {
+  for (int j = 0; j < core::kDof; ++j) {
+    const kinematics::Joint& joint = robot.joints[static_cast<std::size_t>(j)];
     info.joint_names.push_back(joint.name);
     info.torque_limits_nm.push_back(joint.limits.max_torque);
-    info.workspace_lower_rad.push_back(joint.limits.lower);
-    info.workspace_upper_rad.push_back(joint.limits.upper);
+    info.workspace_lower_rad.push_back(std::max(joint.limits.lower, envelope.lower[j]));
+    info.workspace_upper_rad.push_back(std::min(joint.limits.upper, envelope.upper[j]));
   }
 }
 

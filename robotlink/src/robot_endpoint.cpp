@@ -21,10 +21,12 @@ void RobotEndpoint::take(const std::uint8_t* data, std::size_t size, const Endpo
     ++counters_.corrupt;
     return;
   }
-  if (!has_peer_ || from != peer_) {  // a new controller takes the robot: its own sequence
-    has_peer_ = true;
+  if (!has_peer_ || from != peer_) {  // a new controller takes the robot: its own sequence, and
+    has_peer_ = true;                  // it must arm the robot itself
     peer_ = from;
     last_command_sequence_ = 0;
+    armed_ = false;
+    command_ = {CommandMode::kBrake, core::Vector7::Zero()};  // nothing of the last owner's goes on
   } else if (p.sequence <= last_command_sequence_) {
     ++counters_.out_of_order;
     return;
@@ -38,8 +40,9 @@ void RobotEndpoint::take(const std::uint8_t* data, std::size_t size, const Endpo
       faults_ = 0;
       command_ = {CommandMode::kHold, core::Vector7::Zero()};
       break;
-    case CommandMode::kBrake:
+    case CommandMode::kBrake:  // disarms: torque again only after a new hold
       command_ = {CommandMode::kBrake, core::Vector7::Zero()};
+      armed_ = false;
       break;
     case CommandMode::kTorque:
       if (armed_) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -94,9 +95,19 @@ std::size_t UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, Endpo
 }
 
 bool UdpSocket::wait(double timeout_s) noexcept {
-  pollfd p{fd_, POLLIN, 0};
-  const int ms = static_cast<int>(std::ceil(std::max(0.0, timeout_s) * 1000.0));
-  return ::poll(&p, 1, ms) > 0 && (p.revents & POLLIN) != 0;
+  // An ICMP "port unreachable" (nothing listens at the robot's address yet) wakes poll with
+  // POLLERR: clear it and wait out the rest of the time, rather than return at once.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(0.0, timeout_s));
+  for (;;) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(std::ceil(std::max(0.0, left) * 1000.0))) <= 0) return false;
+    if ((p.revents & POLLIN) != 0) return true;
+    int error = 0;
+    socklen_t len = sizeof error;
+    ::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &error, &len);
+    if (left <= 0.0) return false;
+  }
 }
 
 }  // namespace exoservo::robotlink

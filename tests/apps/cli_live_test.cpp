@@ -14,7 +14,6 @@
 #include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <thread>
 
 #include "cli_run.hpp"
@@ -123,12 +122,15 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   EXPECT_EQ(m["live"]["realtime_requested"].get<bool>(), !kRt.empty());
   EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
   EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
-  // Every tick took a state or counted it stale; none was corrupt on loopback.
+  // Both sides run at 2 kHz: each tick should find about one new state. At least half of them
+  // fresh is a check that the link works, not a timing figure (those are docs/results.md's); none
+  // is corrupt on loopback.
   EXPECT_EQ(m["link"]["corrupt"], 0);
   EXPECT_GT(m["link"]["states"].get<double>(), 0.5 * m["ticks"].get<double>());
   EXPECT_GT(m["link"]["round_trip_ms_p50"].get<double>(), 0.0);
-  // The elbow followed its 10° move: the error is a small part of it (the same law in `sim`
-  // tracks this within 0.2°; the link adds a tick or two of delay).
+  // The elbow followed its 10° move: the error is a small part of the move (a check that the
+  // session tracks at all; the same law in `sim` stays within 0.2°, and the live figure of a
+  // 60 s run is in docs/results.md).
   EXPECT_LT(m["joint"]["max_abs_error_deg"][3].get<double>(), 2.0);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/report.html"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/log.csv"));
@@ -158,21 +160,29 @@ TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
                             "/out",
                         dir + "/run");
   await_torque(server);
+  const std::size_t before_kill = server.out().size();
   controller.signal(SIGKILL);
   EXPECT_EQ(controller.wait(), -SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);
   const std::string log = server.out();
+  EXPECT_NE(log.find("watchdog: no valid command", before_kill), std::string::npos)
+      << "the kill itself made the watchdog brake\n" << log;
   // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after the
   // last command, which is at most one period later, plus however late that tick woke (the
   // printed figures are rounded to 0.01 ms). Every brake the watchdog made obeys this (a stall of
   // the VM before the kill may have made one too); the last one is the kill's.
-  const std::regex brake(R"(watchdog: no valid command for ([0-9.]+) ms \(limit 10 ms\) → brakes engaged \(this tick ([0-9.]+) ms late\))");
+  // (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.)
+  const std::string head = "watchdog: no valid command for ";
+  const std::string late_key = "(this tick ";
   int brakes = 0;
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), brake); it != std::sregex_iterator(); ++it, ++brakes) {
-    const double silent_ms = std::stod((*it)[1]);
-    const double late_ms = std::stod((*it)[2]);
+  for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1), ++brakes) {
+    const std::size_t eol = log.find('\n', at);
+    const std::string line = log.substr(at, eol - at);
+    ASSERT_NE(line.find("ms (limit 10 ms) → brakes engaged"), std::string::npos) << line;
+    const double silent_ms = std::stod(line.substr(head.size()));
+    const double late_ms = std::stod(line.substr(line.find(late_key) + late_key.size()));
     EXPECT_GT(silent_ms, 10.0 - 0.01) << log;
     EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
   }
@@ -258,6 +268,13 @@ TEST(LiveSession, AnArmAwayFromTheExercisesRestIsRefusedBeforeAnyTorque) {
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);
   EXPECT_EQ(server.out().find(": torque\n"), std::string::npos) << "no torque was ever applied\n" << server.out();
+}
+
+TEST(LiveSession, ACartesianExerciseIsRefusedBeforeTheRobotIsContacted) {
+  const CliRun r = run("run --robot udp://127.0.0.1:9 --exercise reaching --controller adaptive-tde --out /tmp/never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a Cartesian exercise needs the camera in the loop"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/never"));
 }
 
 TEST(LiveSession, BadAddressesAreRefused) {

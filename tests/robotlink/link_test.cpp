@@ -2,6 +2,7 @@
 // UDP sockets on loopback.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
 #include "exoservo/core/clock.hpp"
@@ -72,6 +73,47 @@ TEST(RobotEndpoint, WatchdogBrakesOnceTheControllerHasBeenSilentLongerThanItsLim
   EXPECT_EQ(robot.poll(0.1005).mode, CommandMode::kHold);
   EXPECT_EQ(robot.faults(), 0u);
   EXPECT_EQ(robot.counters().watchdog_brakes, 1u);
+}
+
+TEST(RobotEndpoint, ABrakeDisarmsTheRobot) {
+  Link link;
+  RobotEndpoint robot(link.robot_side());
+  RobotClient client(link.controller_side(), link.robot_side().address(), link.clock);
+  client.send_mode(CommandMode::kHold);
+  client.write(core::Vector7::Constant(1.0));
+  EXPECT_EQ(robot.poll(0.0).mode, CommandMode::kTorque);
+  client.send_mode(CommandMode::kBrake);
+  client.write(core::Vector7::Constant(1.0));  // the session's end, then a stray torque
+  EXPECT_EQ(robot.poll(0.0005).mode, CommandMode::kBrake);
+  EXPECT_EQ(robot.counters().unarmed, 1u);
+}
+
+TEST(RobotEndpoint, ANewOwnerMustArmTheRobotItself) {
+  UdpSocket robot_socket({kLoopback, 0});
+  UdpSocket first({kLoopback, 0});
+  UdpSocket second({kLoopback, 0});
+  RobotEndpoint robot(robot_socket, {0.010, 1.0});
+  core::VirtualClock clock(kDt);
+  RobotClient a(first, robot_socket.local(), clock);
+  RobotClient b(second, robot_socket.local(), clock);
+  a.send_mode(CommandMode::kHold);
+  a.write(core::Vector7::Constant(1.0));
+  ASSERT_TRUE(robot_socket.wait(1.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // both datagrams on loopback
+  EXPECT_EQ(robot.poll(0.0).mode, CommandMode::kTorque);
+  // a falls silent; after the release time b sends torque without a hold: refused.
+  b.write(core::Vector7::Constant(2.0));
+  ASSERT_TRUE(robot_socket.wait(1.0));
+  EXPECT_EQ(robot.poll(2.0).mode, CommandMode::kBrake);  // a's silence braked it; b is not armed
+  EXPECT_EQ(robot.controller(), second.local());
+  EXPECT_EQ(robot.counters().unarmed, 1u);
+  b.send_mode(CommandMode::kHold);
+  b.write(core::Vector7::Constant(2.0));
+  ASSERT_TRUE(robot_socket.wait(1.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const RobotCommand c = robot.poll(2.001);
+  EXPECT_EQ(c.mode, CommandMode::kTorque);
+  EXPECT_EQ(c.tau, core::Vector7::Constant(2.0));
 }
 
 TEST(RobotEndpoint, RefusesStaleCorruptAndNonFiniteCommands) {

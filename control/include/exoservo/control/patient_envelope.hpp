@@ -35,7 +35,8 @@ PatientEnvelope parse_envelope(const core::ConfigNode& node);
 void check_envelope(const PatientEnvelope& envelope, const kinematics::RobotModel& robot);
 
 /// InputError when a joint task's rest posture or reference (sampled every 10 ms) leaves the
-/// envelope, naming the exercise, the joint, the time and the angle. Cartesian tasks: the rest.
+/// envelope or moves faster than it allows, naming the exercise, the joint, the time and the
+/// value. Cartesian tasks: the rest.
 void check_task_within(const PatientEnvelope& envelope, const TherapyTask& task, const kinematics::RobotModel& robot);
 
 }  // namespace exoservo::control

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <iterator>
 
+#include "exoservo/control/patient_envelope.hpp"
 #include "exoservo/control/tick_record.hpp"
 #include "exoservo/core/truth_sample.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
@@ -129,7 +130,7 @@ struct Metrics {
   long nan_commands = 0;                    ///< ticks whose sent torque held NaN or inf
   double torque_limit_ratio_max = 0.0;      ///< max over ticks and joints of |τ_sent| / limit
   double torque_rate_max_nm = 0.0;          ///< max over ticks and joints of |Δτ_sent|, N·m per tick
-  double envelope_violation_max_deg = 0.0;  ///< how far the true joints went outside the workspace
+  double envelope_violation_max_deg = 0.0;  ///< how far the true joints went outside the workspace ∩ envelope
   double tick_us_p50 = 0.0;
   double tick_us_p99 = 0.0;
   double tick_us_max = 0.0;
@@ -153,8 +154,9 @@ struct Metrics {
 
 Metrics compute_metrics(const SessionView& log, const RunInfo& info);
 
-/// Fills info's joint names and the limits the safety figures are scored against from `robot`.
-void set_robot(RunInfo& info, const kinematics::RobotModel& robot);
+/// Fills info's joint names and the limits the safety figures are scored against: the robot's
+/// workspace, narrowed to the patient's envelope where it is set.
+void set_robot(RunInfo& info, const kinematics::RobotModel& robot, const control::PatientEnvelope& envelope = {});
 
 /// metrics.json text (schema exoservo.metrics/1).
 std::string metrics_json(const Metrics& metrics, const RunInfo& info);

@@ -69,7 +69,8 @@ using CommandBytes = std::array<std::uint8_t, kCommandPacketSize>;
 void encode(const StatePacket& packet, StateBytes& out) noexcept;
 void encode(const CommandPacket& packet, CommandBytes& out) noexcept;
 
-/// Why a datagram was refused. Checked in this order: size, magic, version, type, CRC, content.
+/// Why a datagram was refused. Checked in this order: another version (a known magic), size,
+/// magic, type, CRC, then the content (a command's mode, then NaN/inf).
 enum class DecodeError {
   kNone,
   kSize,       ///< not this packet type's length

@@ -18,7 +18,9 @@ namespace exoservo::robotlink {
 /// What the link saw, for metrics.json's `link` section (docs/protocol.md).
 struct ClientCounters {
   std::uint64_t states = 0;         ///< valid states taken (each newer than the one before)
-  std::uint64_t lost = 0;           ///< sequence numbers never received
+  /// Sequence numbers never received: the gaps, less the states that came late to fill them (an
+  /// old duplicate arriving after a newer state counts as reordered too, so this can undercount).
+  std::uint64_t lost = 0;
   std::uint64_t duplicates = 0;     ///< a sequence number received again
   std::uint64_t reordered = 0;      ///< older than a state already taken (arrived after a newer one)
   std::uint64_t late = 0;           ///< superseded in the same read by a newer one: it missed its tick

@@ -5,8 +5,9 @@
 //
 // One controller at a time: the first address to send a valid command owns the robot; commands
 // from any other address are dropped and counted until the owner has been silent for
-// `release` s. The robot starts braked and takes torque only after a hold command has armed it;
-// a watchdog brake disarms it again (the fault bit stays set until the next hold).
+// `release` s. The robot starts braked and takes torque only after a hold command from its
+// current owner has armed it; a brake (commanded or the watchdog's) and a change of owner disarm
+// it again (a watchdog fault bit stays set until the next hold).
 #pragma once
 
 #include <array>
