@@ -2,6 +2,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian builds it as a library
 
 # The command line. Subcommands live in one file each (command_<name>.cpp); everything but main()
 # is a library, so that the benchmarks time a replay or a session exactly as the command runs it.
@@ -27,8 +29,10 @@ add_library(exoservo_cli STATIC
   src/dataset_recording.cpp
   src/fault_matrix.cpp
   src/link_json.cpp
+  src/live_camera.cpp
   src/live_pacer.cpp
   src/live_session.cpp
+  src/mjpeg_stream.cpp
   src/parse.cpp
   src/progress_bar.cpp
   src/realtime_setup.cpp
@@ -39,11 +43,12 @@ add_library(exoservo_cli STATIC
   src/robot_firmware.cpp
   src/robot_server.cpp
   src/run_session.cpp
+  src/server_camera.cpp
   src/session_config.cpp
   src/stop_signals.cpp)
 target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report exoservo::robotlink
-                                   PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+                                   PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp PkgConfig::HTTPLIB)
 target_compile_definitions(exoservo_cli PRIVATE
   EXOSERVO_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 exoservo_warnings(exoservo_cli)
@@ -55,3 +60,5 @@ install(TARGETS exoservo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # includes it, and every subcommand does: two unity batches parse it twice instead of eight times
 # (this target's build 57 s → 21 s on two cores). The sources stay one file per subcommand.
 set_target_properties(exoservo_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+# cpp-httplib's header is large and defines much at namespace scope: its one user is built alone.
+set_source_files_properties(src/mjpeg_stream.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

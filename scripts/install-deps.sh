@@ -8,8 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # core / kinematics (Boost: header-only lockfree::spsc_queue for the loop's mailbox)
   libeigen3-dev libyaml-cpp-dev libboost-dev
-  # apps
-  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  # apps (cpp-httplib: robot-server's MJPEG camera stream)
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libcpp-httplib-dev
   # vision
   libopencv-dev libvisp-dev libapriltag-dev libfreenect-dev
   # sim

@@ -106,6 +106,12 @@ if(EXOSERVO_SANITIZERS)
 endif()
 add_dependencies(cli_live_test exoservo)
 
+# The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
+exoservo_add_test(apps_test
+  SOURCES apps/live_camera_test.cpp
+  LIBS exoservo_cli exoservo_test_support ${OpenCV_LIBS})
+target_include_directories(apps_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 # `heavy` and left out of the sanitizer stage (CMakePresets.json), where calibration_test and
 # cli_test cover the same code.
 exoservo_add_test(calibration_end_to_end_test

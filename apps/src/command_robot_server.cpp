@@ -28,6 +28,10 @@ Command add_robot_server_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", request->duration_s, "Stop after this many seconds (default: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--camera-stream", request->camera_stream,
+                  "Publish the rendered camera as MJPEG over HTTP on this port of --listen (0: any free port), "
+                  "for run --camera http://HOST:PORT/camera.mjpg")
+      ->check(CLI::Range(0, 65535));
   sub->add_flag("--quiet", request->quiet, "No status line");
   return {sub, [request]() { return run_robot_server(*request); }};
 }

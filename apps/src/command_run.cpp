@@ -18,7 +18,7 @@ Command add_run_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--robot", request->robot_url, "The robot's controller: udp://HOST:PORT (e.g. udp://127.0.0.1:47000)")
       ->required();
-  sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file; joint-space for now")
+  sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file, joint-space or Cartesian (which needs --camera)")
       ->required();
   sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
       ->capture_default_str();
@@ -28,6 +28,18 @@ Command add_run_command(CLI::App& app) {
                   "Session file: loop rate, nominal model, supervisor (default: the shipped sim/default.yaml)");
   sub->add_option("--calibration", request->calibration,
                   "Calibration file (exoservo calibrate extrinsics): its corrections applied to the nominal model");
+  sub->add_option("--camera", request->camera,
+                  "Camera: http://HOST:PORT/PATH or rtsp://... (a stream), v4l2:/dev/videoN, kinect, a video file or a "
+                  "folder of images; needed for Cartesian exercises (e.g. http://127.0.0.1:47001/camera.mjpg from "
+                  "robot-server --camera-stream 47001)");
+  sub->add_option("--intrinsics", request->intrinsics,
+                  "The camera's intrinsics, name (config/cameras) or file (default: the calibration's, else the "
+                  "session file's)");
+  sub->add_option("--camera-latency-ms", request->camera_latency_ms,
+                  "The camera's known capture-to-delivery delay, subtracted from each frame's arrival to stamp its "
+                  "capture (a stream carries no capture time)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   sub->add_option("--record", request->record_dir, "Record the session as a dataset into this folder, new or empty");
   sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
   sub->add_flag("--rt", request->realtime,

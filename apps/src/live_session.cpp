@@ -26,9 +26,13 @@
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
 #include "exoservo/sim/subject.hpp"
+#include "exoservo/vision/camera_file.hpp"
+#include "exoservo/vision/frame_source.hpp"
 #include "link_json.hpp"
+#include "live_camera.hpp"
 #include "live_pacer.hpp"
 #include "realtime_setup.hpp"
+#include "run_session.hpp"
 #include "session_config.hpp"
 #include "stop_signals.hpp"
 
@@ -61,9 +65,11 @@ void check_start(const core::RobotState& s, const control::TherapyTask& task, co
 }
 
 // A live run has no truth: the report's "true" columns are what the encoders say, through the
-// nominal model (RunInfo::scored_against says so in metrics.json and report.html).
+// nominal model (RunInfo::scored_against says so in metrics.json and report.html); a Cartesian
+// task's in the camera frame the loop believes (its calibration).
 std::vector<core::TruthSample> encoder_truth(const std::vector<control::TickRecord>& records,
-                                             const kinematics::RobotModel& model) {
+                                             const kinematics::RobotModel& model, bool cartesian,
+                                             const core::Isometry3& T_cam_base) {
   std::vector<core::TruthSample> out;
   out.reserve(records.size());
   kinematics::Frames frames;
@@ -73,14 +79,35 @@ std::vector<core::TruthSample> encoder_truth(const std::vector<control::TickReco
     s.q = r.q;
     s.dq = r.dq;
     s.tau_joint = r.tau_sent;
-    kinematics::forward_kinematics(model, r.q_ref, frames);
-    s.x_ref = frames.T_base_tool.translation();
+    if (!cartesian) {
+      kinematics::forward_kinematics(model, r.q_ref, frames);
+      s.x_ref = frames.T_base_tool.translation();
+    }
     kinematics::forward_kinematics(model, r.q, frames);
     s.x = frames.T_base_tool.translation();
     s.swivel_rad = kinematics::swivel_angle(frames, model.gravity);
+    if (cartesian) {
+      s.T_cam_tool = T_cam_base * frames.T_base_tool;
+      s.x = s.T_cam_tool.translation();
+      s.x_ref = r.x_ref;
+      s.orientation_error_rad = Eigen::AngleAxisd(s.T_cam_tool.linear() * r.R_ref.transpose()).angle();
+    }
     out.push_back(s);
   }
   return out;
+}
+
+// The tracker's lens, as `sim` chooses it: --intrinsics, else the calibration's, else the session
+// file's.
+vision::CameraModel tracker_lens(const LiveRequest& request, const SessionConfig& config,
+                                 const std::optional<calibration::CalibrationFile>& calibration) {
+  if (!request.intrinsics.empty()) {
+    return vision::load_camera(resolve_config_file("cameras", request.intrinsics));
+  }
+  if (calibration && calibration->camera) {
+    return *calibration->camera;
+  }
+  return config.camera.camera;
 }
 
 double ms(double s) { return s * 1000.0; }
@@ -134,15 +161,21 @@ class KeepAlive {
 class StatusLine {
  public:
   explicit StatusLine(bool enabled) : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
-  void draw(LiveStatus& s, bool cartesian) {
+  /// `frames`: the camera's frames so far (its rate is taken between two lines).
+  void draw(LiveStatus& s, bool cartesian, std::uint64_t frames) {
+    const double t = s.t.load();
+    const double fps = t > last_t_ ? static_cast<double>(frames - last_frames_) / (t - last_t_) : 0.0;
+    last_t_ = t;
+    last_frames_ = frames;
     if (!enabled_ || (!terminal_ && ++calls_ % 8 != 0)) return;
     const double late = s.lateness_max.exchange(0.0);
     const std::string error =
         cartesian ? fmt::format("{:.2f} mm", s.error.load() * 1000.0) : fmt::format("{:.2f}°", core::rad_to_deg(s.error.load()));
-    std::fprintf(stderr, "%st %6.2f s · %-10s · %-8s · error %s · ‖τ‖ %6.2f N·m · late max %.3f ms · stale %llu%s",
-                 terminal_ ? "\r" : "", s.t.load(), control::to_string(static_cast<control::SessionPhase>(s.phase.load())),
+    std::fprintf(stderr,
+                 "%st %6.2f s · %-10s · %-8s · error %s · ‖τ‖ %6.2f N·m · camera %4.1f Hz · late max %.3f ms · stale %llu%s",
+                 terminal_ ? "\r" : "", t, control::to_string(static_cast<control::SessionPhase>(s.phase.load())),
                  control::to_string(static_cast<control::SafetyState>(s.safety.load())), error.c_str(), s.torque.load(),
-                 late * 1000.0, static_cast<unsigned long long>(s.stale.load()), terminal_ ? "   " : "\n");
+                 fps, late * 1000.0, static_cast<unsigned long long>(s.stale.load()), terminal_ ? "   " : "\n");
     std::fflush(stderr);
   }
   void finish() {
@@ -153,6 +186,8 @@ class StatusLine {
   bool enabled_;
   bool terminal_;
   int calls_ = 0;
+  double last_t_ = 0.0;
+  std::uint64_t last_frames_ = 0;
 };
 
 }  // namespace
@@ -167,12 +202,18 @@ LiveOutcome run_live(const LiveRequest& request) {
   const control::NominalModel& nominal = calibrated.nominal;
   const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;
   const std::string exercise_path = resolve_config_file("exercises", request.exercise);
-  if (control::exercise_space(exercise_path) == "cartesian") {
+  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
+  if (cartesian && request.camera.empty()) {
     throw InputError("--exercise " + request.exercise +
-                     ": a Cartesian exercise needs the camera in the loop, which `run` does not read yet; run a "
-                     "joint-space exercise (exoservo exercises), or this one in `exoservo sim`");
+                     ": a Cartesian exercise needs the camera in the loop: --camera SOURCE (e.g. "
+                     "http://127.0.0.1:47001/camera.mjpg from robot-server --camera-stream 47001)");
   }
-  const control::TherapyTask task = control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  if (!std::isfinite(request.camera_latency_ms) || request.camera_latency_ms < 0.0 || request.camera_latency_ms > 1000.0) {
+    throw InputError(fmt::format("--camera-latency-ms {}: expected a delay in [0, 1000] ms", request.camera_latency_ms));
+  }
+  const control::TherapyTask task =
+      cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
+                : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
   const std::string subject_path = resolve_config_file("subjects", request.subject);
   const sim::Subject subject = sim::load_subject(subject_path);
   control::check_envelope(subject.envelope, robot);
@@ -186,6 +227,18 @@ LiveOutcome run_live(const LiveRequest& request) {
     report::check_new_or_empty(request.record_dir, "--record");
   }
   const core::Isometry3 T_base_cam = calibration ? calibration->T_base_cam : config.camera.T_base_cam;
+  const vision::CameraModel lens = tracker_lens(request, config, calibration);
+
+  // The camera before the robot: one that does not open, or gives another camera's frames, is
+  // refused before the robot is contacted.
+  core::MeasurementMailbox mailbox;
+  std::unique_ptr<LiveCamera> camera;
+  if (!request.camera.empty()) {
+    camera = std::make_unique<LiveCamera>(
+        vision::open_frame_source(request.camera, lens.rate_hz), request.camera,
+        LiveCameraConfig{lens, config.camera.bundle, config.camera.detector, request.camera_latency_ms / 1000.0},
+        mailbox);
+  }
 
   // The robot: a remote one only by its explicit address; this side binds loopback for a local one.
   robotlink::UdpSocket socket({robot_address.is_loopback() ? robotlink::kLoopback : 0u, 0});
@@ -210,6 +263,13 @@ LiveOutcome run_live(const LiveRequest& request) {
                     {"controller", controller_path},
                     {"subject", subject_path},
                     {"session", config.source}};
+    if (camera) {  // what a replay of the images needs: the tracker, its lens, the bundle
+      source.files.emplace_back("bundle", config.bundle_file);
+      source.files.emplace_back("tracker", config.detector_file);
+      source.texts.emplace_back("intrinsics", vision::camera_file_text(lens, vision::CameraFileFormat::kOpenCv));
+      source.images = true;
+      source.camera = request.camera;
+    }
     calibration::CalibrationFile placement;
     placement.T_base_cam = T_base_cam;
     source.calibration_yaml = calibration::calibration_yaml(calibration ? *calibration : placement);
@@ -222,7 +282,9 @@ LiveOutcome run_live(const LiveRequest& request) {
   control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor, subject.envelope),
                             adaptive::CameraFusion(config.fusion),
                             adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
-  core::MeasurementMailbox mailbox;  // joint exercises: no camera posts into it
+  if (camera && recording) {
+    camera->set_frame_sink(recording->taps().frames);
+  }
   control::SessionLog log;
   log.reserve(static_cast<std::size_t>(max_ticks));
   control::TeeRecorder recorder(log, recording ? recording->taps().recorder : nullptr);
@@ -235,6 +297,9 @@ LiveOutcome run_live(const LiveRequest& request) {
   std::exception_ptr failure;
   control::LoopStats stats;
   LiveFigures figures;
+  // The session's own clock, zero at its first tick (a joint task's reference starts at its rest
+  // posture, wherever the time spent connecting and preparing went); the camera stamps on it.
+  std::optional<core::SteadyClock> session_clock;
   std::thread control_thread([&] {
     try {
       if (request.realtime) {
@@ -244,12 +309,13 @@ LiveOutcome run_live(const LiveRequest& request) {
         }
       }
       keep_alive.stop();  // the loop's first tick follows at once
-      // The session's own clock, zero at its first tick: a joint task's reference starts at its
-      // rest posture, wherever the time spent connecting and preparing went.
-      const core::SteadyClock session_clock;
-      LivePacer pacer(session_clock, config.dt, 0.0, static_cast<double>(task_ticks) * config.dt, client, tick,
+      const core::SteadyClock& now = session_clock.emplace();
+      if (camera) {
+        camera->begin(now);
+      }
+      LivePacer pacer(now, config.dt, 0.0, static_cast<double>(task_ticks) * config.dt, client, tick,
                       StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
-      stats = control::run_session_loop(tick, {session_clock, client, mailbox, recorder, pacer}, max_ticks);
+      stats = control::run_session_loop(tick, {now, client, mailbox, recorder, pacer}, max_ticks);
       figures = pacer.figures();
       brake(client, clock);
     } catch (...) {
@@ -262,10 +328,13 @@ LiveOutcome run_live(const LiveRequest& request) {
   StatusLine line(request.show_status);
   while (!done.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    line.draw(status, false);
+    line.draw(status, cartesian, camera ? camera->frames() : 0);
   }
   control_thread.join();
   line.finish();
+  if (camera) {
+    camera->stop();  // before the session's clock goes, and before the recording closes
+  }
   if (failure) {
     std::rethrow_exception(failure);
   }
@@ -279,6 +348,40 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.dt = config.dt;
   report::set_robot(info, robot, subject.envelope);
   info.moving_joints = task.moving_joints();
+  const control::PhaseMachine& phases = tick.phases();
+  const bool path_finished = cartesian && phases.phase() == control::SessionPhase::kExercising &&
+                             tick.finished(stats.end_time);
+  figures.finished = figures.finished || path_finished;
+  if (cartesian) {
+    info.cartesian = true;
+    info.task = task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
+    info.measured_source = "camera (fused with the encoders)";
+    if (phases.exercise_start() >= 0.0) {
+      for (const auto& [a, b] : task.moves()) {
+        info.moves.emplace_back(phases.exercise_start() + a, phases.exercise_start() + b);
+      }
+    }
+    std::vector<adaptive::FusionEvent> fusion_events;
+    for (std::size_t i = 0; i < tick.fusion().event_count(); ++i) {
+      fusion_events.push_back(tick.fusion().event(i));
+    }
+    info.notes = session_notes(fusion_events, phases.exercise_start(), path_finished,
+                               phases.phase() == control::SessionPhase::kHolding);
+  } else if (camera) {
+    info.measured_source = "camera (fused with the encoders)";
+  }
+  if (camera) {
+    const LiveCameraFigures& f = camera->figures();
+    info.camera_frames = static_cast<int>(f.frames);
+    info.camera_detections = static_cast<int>(f.detections);
+    info.camera_latency_ms = f.delay_ms;
+    for (std::size_t i = 0; i < f.status_counts.size(); ++i) {
+      if (f.status_counts[i] > 0) {
+        info.camera_statuses.emplace_back(core::to_string(static_cast<core::MeasurementStatus>(i)), f.status_counts[i]);
+      }
+    }
+  }
+  info.mailbox_dropped = mailbox.dropped();
   const control::SafetySupervisor& supervisor = tick.supervisor();
   info.stopped = supervisor.stopped();
   for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
@@ -298,7 +401,7 @@ LiveOutcome run_live(const LiveRequest& request) {
                                                            w.events_dropped + w.estimates_dropped)},
                       {"megabytes", static_cast<double>(w.bytes) / 1e6}};
   }
-  const std::vector<core::TruthSample> truth = encoder_truth(log.records(), nominal.model);
+  const std::vector<core::TruthSample> truth = encoder_truth(log.records(), nominal.model, cartesian, T_base_cam.inverse());
   const report::SessionView view(log.records(), truth);
   const report::Metrics metrics = report::compute_metrics(view, info);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
@@ -313,6 +416,22 @@ LiveOutcome run_live(const LiveRequest& request) {
                {"log_rows_dropped", log.dropped()},
                {"realtime_requested", request.realtime},
                {"realtime_warnings", rt_warnings}};
+  if (camera) {
+    const LiveCameraFigures& f = camera->figures();
+    const double span = f.last_s - f.first_s;
+    j["live"]["camera"] = {{"source", request.camera},
+                           {"frames", f.frames},
+                           {"rate_hz", f.frames > 1 && span > 0.0 ? static_cast<double>(f.frames - 1) / span : 0.0},
+                           {"measured", f.measured},
+                           {"detections", f.detections},
+                           {"skipped", f.skipped},
+                           {"before_start", f.before_start},
+                           {"latency_compensation_ms", request.camera_latency_ms},
+                           {"delay_ms_p50", report::percentile(f.delay_ms, 50)},
+                           {"delay_ms_p99", report::percentile(f.delay_ms, 99)},
+                           {"delay_ms_max", report::percentile(f.delay_ms, 100)},
+                           {"ended", f.ended}};
+  }
   const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
   report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(view, stride));
   report::write_file_atomically(request.out_dir + "/report.html", report::html_report(view, info, metrics));
@@ -323,10 +442,24 @@ LiveOutcome run_live(const LiveRequest& request) {
   std::string s = fmt::format("{} · {} · {} on {} → {}\n", info.exercise, info.controller, info.subject,
                               request.robot_url, request.out_dir);
   s += fmt::format("  {:.2f} s live, ended by {}\n", metrics.duration_s, live["stop_cause"].get<std::string>());
-  for (int joint : info.moving_joints) {
-    s += fmt::format("  joint {} {}: RMS error {:.3f}° (max {:.3f}°) against the encoders\n", joint + 1,
-                     info.joint_names[static_cast<std::size_t>(joint)], metrics.rms_error_deg[joint],
-                     metrics.max_abs_error_deg[joint]);
+  if (cartesian) {
+    s += fmt::format("  hand: RMS error {:.2f} mm (max {:.2f} mm) against the encoders, {:.2f} mm as the camera "
+                     "measures it\n",
+                     metrics.cartesian_rms_m * 1000, metrics.cartesian_max_m * 1000,
+                     metrics.cartesian_rms_measured_m * 1000);
+  } else {
+    for (int joint : info.moving_joints) {
+      s += fmt::format("  joint {} {}: RMS error {:.3f}° (max {:.3f}°) against the encoders\n", joint + 1,
+                       info.joint_names[static_cast<std::size_t>(joint)], metrics.rms_error_deg[joint],
+                       metrics.max_abs_error_deg[joint]);
+    }
+  }
+  if (camera) {
+    const auto& cam = j["live"]["camera"];
+    s += fmt::format("  camera: {} frames at {:.1f} Hz, {} poses, {} skipped; frame to mailbox p50 {:.1f} ms, p99 {:.1f} ms{}\n",
+                     cam["frames"].get<std::uint64_t>(), cam["rate_hz"].get<double>(), cam["detections"].get<std::uint64_t>(),
+                     cam["skipped"].get<std::uint64_t>(), cam["delay_ms_p50"].get<double>(), cam["delay_ms_p99"].get<double>(),
+                     cam["ended"].get<std::string>().empty() ? "" : "; " + cam["ended"].get<std::string>());
   }
   s += fmt::format("  tick lateness p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms; {} overruns; tick body {:.1f} µs median\n",
                    live["tick_lateness_ms_p50"].get<double>(), live["tick_lateness_ms_p99"].get<double>(),

@@ -1,7 +1,7 @@
 // `exoservo run`: a live session against a robot over the driver protocol (docs/protocol.md) on
 // the wall clock. The same tick, supervisor and loop as `sim`; a RobotClient as the driver, a
-// LivePacer on absolute 2 kHz deadlines, the loop on its own thread and a status line on the
-// main one. Writes metrics.json, log.csv and report.html as `sim` does (scored against the
+// LivePacer on absolute 2 kHz deadlines, the loop on its own thread, the camera's capture and
+// tracker threads feeding its mailbox (live_camera.hpp), and a status line on the main one. Writes metrics.json, log.csv and report.html as `sim` does (scored against the
 // encoders: a live run has no truth), and with --record the session as a dataset.
 #pragma once
 
@@ -17,6 +17,12 @@ struct LiveRequest {
   std::string robot = "ets-marse";
   std::string config;       ///< session file; empty: the shipped sim/default.yaml (loop, nominal, supervisor)
   std::string calibration;  ///< a calibration file: its corrections applied to the nominal model
+  /// The camera (vision::open_frame_source: http://…, rtsp://…, v4l2:/dev/videoN, kinect, a video
+  /// file, a folder of images); needed for Cartesian exercises, optional (measured and recorded)
+  /// for joint ones.
+  std::string camera;
+  std::string intrinsics;         ///< the tracker's lens; empty: the calibration's, else the session file's
+  double camera_latency_ms = 0.0; ///< the source's capture-to-delivery delay (live_camera.hpp)
   std::string record_dir;
   std::string out_dir;
   bool realtime = false;         ///< --rt

@@ -16,6 +16,7 @@
 #include "exoservo/sim/plant.hpp"
 #include "exoservo/sim/uncertainty.hpp"
 #include "robot_firmware.hpp"
+#include "server_camera.hpp"
 #include "session_config.hpp"
 #include "stop_signals.hpp"
 
@@ -50,12 +51,34 @@ int run_robot_server(const ServerRequest& request) {
   const double dt = config.dt;
   sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
   robotlink::UdpSocket socket(listen);
+  std::unique_ptr<ServerCamera> camera;
+  if (request.camera_stream) {
+    // The camera as it really is: where the shipped placement (what `run` believes without a
+    // calibration) says, off by the calibration error `sim` draws, and its focal length off by
+    // the intrinsics' error, both per seed.
+    ServerCameraConfig c;
+    c.true_model = true_model;
+    c.camera = config.camera.camera;
+    c.camera.fx *= 1.0 + config.uncertainty.camera_scale;
+    c.camera.fy *= 1.0 + config.uncertainty.camera_scale;
+    c.bundle = config.camera.bundle;
+    c.simulated = config.camera.simulated;
+    c.T_base_cam = sim::miscalibrate(config.camera.T_base_cam, config.uncertainty, request.seed);
+    c.host = request.listen;
+    c.port = *request.camera_stream;
+    c.seed = request.seed;
+    camera = std::make_unique<ServerCamera>(std::move(c));
+  }
   robotlink::RobotEndpoint endpoint(socket, {request.watchdog_ms / 1000.0, 1.0});
   const StopSignals signals;
 
   fmt::print("robot-server: the simulated {} with subject {} (seed {}) on udp://{} at {:.0f} Hz; watchdog {} ms; "
              "Ctrl-C to stop\n",
              robot.name, subject.name, request.seed, socket.local().to_string(), 1.0 / dt, request.watchdog_ms);
+  if (camera) {
+    fmt::print("robot-server: camera at {} ({:.0f} Hz, {}×{})\n", camera->url(), config.camera.camera.rate_hz,
+               config.camera.camera.width, config.camera.camera.height);
+  }
   std::fflush(stdout);
 
   core::SteadyClock clock;
@@ -96,6 +119,9 @@ int run_robot_server(const ServerRequest& request) {
     plant.advance();
     state = plant.read();
     endpoint.publish(t, state.q, state.dq, plant.joint_torque());
+    if (camera) {
+      camera->tick(t, plant.true_position());
+    }
     if (!request.quiet && t >= next_status) {
       next_status += terminal ? 0.5 : 5.0;
       std::fprintf(stderr, "%srobot-server t %7.1f s · %-6s · commands %llu · late max %.3f ms%s", terminal ? "\r" : "", t,
@@ -109,6 +135,12 @@ int run_robot_server(const ServerRequest& request) {
   fmt::print("robot-server: stopped; {} commands, {} corrupt, {} other version, {} from another address, {} out of "
              "order, {} refused unarmed, {} watchdog brakes\n",
              c.commands, c.corrupt, c.wrong_version, c.foreign, c.out_of_order, c.unarmed, c.watchdog_brakes);
+  if (camera) {
+    const ServerCameraFigures f = camera->figures();
+    fmt::print("robot-server: camera: {} frames exposed, {} published, {} sent, {} skipped (render busy); render and "
+               "encode at most {:.1f} ms\n",
+               f.exposed, f.published, f.sent, f.skipped, f.render_ms_max);
+  }
   return 0;
 }
 

@@ -1,12 +1,14 @@
 // `exoservo robot-server`: the simulated ETS-MARSE and subject (the MuJoCo plant of `sim`) behind
 // the driver protocol on the wall clock, standing in for the exoskeleton's real-time controller.
 // Each 0.5 ms: take the controller's commands (robotlink::RobotEndpoint: one owner, arming, the
-// watchdog), apply torque, hold or brake, step the plant, publish the encoders. The plant's truth
-// never leaves the server.
+// watchdog), apply torque, hold or brake, step the plant, publish the encoders; with a camera
+// stream, expose a frame of the true hand at the camera's rate (server_camera.hpp). The plant's
+// truth never leaves the server but as an image.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace exoservo::apps {
@@ -21,6 +23,9 @@ struct ServerRequest {
   std::array<double, 7> start_deg{30, 20, 0, 90, 0, -5, 0};
   double watchdog_ms = 10.0;
   double duration_s = 0.0;  ///< 0: until SIGINT / SIGTERM
+  /// Publish the rendered camera as MJPEG over HTTP on this port of `listen` (0: one the OS picks;
+  /// the banner names the URL); unset: no camera.
+  std::optional<std::uint16_t> camera_stream;
   bool quiet = false;
 };
 

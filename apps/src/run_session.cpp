@@ -64,26 +64,30 @@ void record_camera(const sim::SessionResult& result, report::RunInfo& info) {
   }
 }
 
-// The fusion's changes of state and the path's start, in time order, as the report's notes.
-std::vector<std::string> session_notes(const sim::SessionResult& result) {
+}  // namespace
+
+std::vector<std::string> session_notes(const std::vector<adaptive::FusionEvent>& fusion_events, double exercise_start,
+                                       bool finished, bool camera_lost) {
   std::vector<std::pair<double, std::string>> notes;
-  for (const adaptive::FusionEvent& e : result.fusion_events) {
+  for (const adaptive::FusionEvent& e : fusion_events) {
     notes.emplace_back(
         e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
   }
-  if (result.exercise_start >= 0.0) {
-    notes.emplace_back(result.exercise_start, fmt::format("t = {:.3f} s: the path starts", result.exercise_start));
+  if (exercise_start >= 0.0) {
+    notes.emplace_back(exercise_start, fmt::format("t = {:.3f} s: the path starts", exercise_start));
   }
   std::stable_sort(notes.begin(), notes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::string> out;
   for (auto& [t, text] : notes) {
     out.push_back(std::move(text));
   }
-  if (!result.finished) {
-    out.push_back(result.camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
+  if (!finished) {
+    out.push_back(camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
   }
   return out;
 }
+
+namespace {
 
 // What the run tells the report: names, the task, the events, the timing, the camera.
 report::RunInfo run_info(const RunRequest& request, const SessionConfig& config, const sim::SessionSetup& setup,
@@ -115,7 +119,7 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
   info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
   info.camera_scale = setup.uncertainty.camera_scale;
-  info.notes = session_notes(result);
+  info.notes = session_notes(result.fusion_events, result.exercise_start, result.finished, result.camera_lost);
   info.measured_source = "camera (fused with the encoders)";
   return info;
 }

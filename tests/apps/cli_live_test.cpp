@@ -270,11 +270,88 @@ TEST(LiveSession, AnArmAwayFromTheExercisesRestIsRefusedBeforeAnyTorque) {
   EXPECT_EQ(server.out().find(": torque\n"), std::string::npos) << "no torque was ever applied\n" << server.out();
 }
 
-TEST(LiveSession, ACartesianExerciseIsRefusedBeforeTheRobotIsContacted) {
+// A short reach (5 cm forward and back) from the reaching exercise's rest posture.
+std::string short_reach(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/short-reach.yaml";
+  std::ofstream(path) << "name: short-reach\ndescription: \"5 cm forward and back, for the live tests\"\n"
+                         "space: cartesian\ntask: position\nrest_deg: [30, 30, 0, 90, 0, -5, 0]\n"
+                         "max_speed_m_s: 0.08\ndwell_s: 0.3\nrepetitions: 1\ntargets:\n"
+                         "  - {name: A, offset_m: [0.05, 0.0, 0.0]}\n";
+  return path;
+}
+
+// The URL of the server's camera, from its banner.
+std::string camera_url(const Background& server) {
+  const std::string out = server.out();
+  const std::size_t at = out.find("camera at ");
+  if (at == std::string::npos) return "";
+  const std::size_t end = out.find(' ', at + 10);
+  return out.substr(at + 10, end - at - 10);
+}
+
+TEST(LiveSession, ACartesianSessionClosesTheLoopThroughTheServersCamera) {
+  const std::string dir = fresh_dir("live_cartesian");
+  const std::string exercise = short_reach(dir);
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 90 --camera-stream 0 --start-deg 30,30,0,90,0,-5,0 --port " +
+                        port + kRelaxedServer,
+                    dir + "/server");
+  await_listening(server);
+  const std::string url = camera_url(server);
+  ASSERT_EQ(url.rfind("http://127.0.0.1:", 0), 0u) << server.out();
+  const CliRun r = run("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --camera " + url +
+                       " --exercise " + exercise + " --controller adaptive-tde --out " + dir + "/out --record " + dir +
+                       "/rec");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json m = read_json(dir + "/out/metrics.json");
+  EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
+  EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
+  EXPECT_TRUE(m["cartesian"].is_object()) << m.dump(1);
+  // The camera ran at its rate and the tracker kept up: nearly every frame measured and a pose
+  // (the hand faces the camera on this path, as in `sim`).
+  const nlohmann::json& camera = m["live"]["camera"];
+  EXPECT_GT(camera["frames"].get<double>(), 50.0);
+  EXPECT_GE(camera["detections"].get<double>(), 0.9 * camera["frames"].get<double>());
+  EXPECT_TRUE(camera["ended"].get<std::string>().empty());
+  // The loop closed on the camera: the measured hand stayed near its reference (the session's
+  // tracking-error bound of 50 mm never stopped it; `sim` holds reaching to about a millimetre as
+  // measured, docs/results.md): a fifth of that bound, RMS, is a check that it tracks at all.
+  EXPECT_LT(m["cartesian"]["rms_error_measured_m"].get<double>(), 0.010) << m["cartesian"].dump(1);
+
+  const CliRun check = run("dataset check " + dir + "/rec");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  std::size_t images = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/rec/cam0/data")) {
+    images += e.path().extension() == ".png" ? 1 : 0;
+  }
+  EXPECT_GT(images, 50u);
+  const CliRun replay = run("replay " + dir + "/rec --quiet --out " + dir + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  const nlohmann::json rm = read_json(dir + "/replay/metrics.json");
+  EXPECT_GE(rm["replay"]["detection_rate"].get<double>(), 0.9) << rm["replay"].dump(1);
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+}
+
+TEST(LiveSession, ACartesianExerciseWithoutACameraIsRefusedBeforeTheRobotIsContacted) {
   const CliRun r = run("run --robot udp://127.0.0.1:9 --exercise reaching --controller adaptive-tde --out /tmp/never");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("a Cartesian exercise needs the camera in the loop"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a Cartesian exercise needs the camera in the loop: --camera SOURCE"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists("/tmp/never"));
+}
+
+TEST(LiveSession, ACameraThatDoesNotOpenIsRefusedBeforeTheRobotIsContacted) {
+  const std::string dir = fresh_dir("live_nocamera");
+  const std::string robot = " --robot udp://127.0.0.1:9 --exercise reaching --controller adaptive-tde --out " + dir + "/out";
+  const CliRun missing = run("run --camera " + dir + "/no-such-video.avi" + robot);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no-such-video.avi: no such file or folder"), std::string::npos) << missing.err;
+  // Nothing listens on this port: the stream cannot be opened.
+  const CliRun silent = run("run --camera http://127.0.0.1:" + std::to_string(free_port()) + "/camera.mjpg" + robot);
+  EXPECT_EQ(silent.exit_code, 2);
+  EXPECT_NE(silent.err.find("cannot open it as a camera, video file or stream"), std::string::npos) << silent.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 TEST(LiveSession, BadAddressesAreRefused) {

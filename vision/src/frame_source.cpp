@@ -145,8 +145,16 @@ class VideoSource final : public FrameSource {
  public:
   VideoSource(const std::string& spec, const std::string& target, bool is_device, int index)
       : spec_(spec), is_device_(is_device) {
+    // A network stream through FFmpeg with timeouts: a camera or server that stops sending must
+    // end the stream (read() fails, next() returns nullopt), not block its reader for FFmpeg's
+    // default of 30 s.
+    const bool network = target.find("://") != std::string::npos;
     const bool opened =
-        is_device && index >= 0 ? capture_.open(index, cv::CAP_ANY) : capture_.open(target, cv::CAP_ANY);
+        is_device && index >= 0 ? capture_.open(index, cv::CAP_ANY)
+        : network ? capture_.open(target, cv::CAP_FFMPEG,
+                                  {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, kOpenTimeoutMs, cv::CAP_PROP_READ_TIMEOUT_MSEC,
+                                   kReadTimeoutMs})
+                  : capture_.open(target, cv::CAP_ANY);
     if (!opened || !capture_.isOpened()) {
       throw InputError(spec + ": cannot open it as a camera, video file or stream" +
                        (is_device ? " (is the device attached, and readable by this user?)" : ""));
@@ -174,6 +182,8 @@ class VideoSource final : public FrameSource {
   std::string describe() const override { return "video " + spec_; }
 
  private:
+  static constexpr int kOpenTimeoutMs = 5000;
+  static constexpr int kReadTimeoutMs = 1000;
   std::string spec_;
   bool is_device_;
   cv::VideoCapture capture_;

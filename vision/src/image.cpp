@@ -54,6 +54,21 @@ Image load_image(const std::string& path) {
   return from_mat(mat);
 }
 
+std::vector<std::uint8_t> encode_jpeg(const Image& image, int quality) {
+  const std::string problem = image.problem();
+  if (!problem.empty()) {
+    throw InputError("JPEG encoding: " + problem);
+  }
+  if (quality < 1 || quality > 100) {
+    throw InputError("JPEG encoding: quality " + std::to_string(quality) + " is outside 1–100");
+  }
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".jpg", as_mat(image), bytes, {cv::IMWRITE_JPEG_QUALITY, quality})) {
+    throw InputError("JPEG encoding failed");
+  }
+  return bytes;
+}
+
 void save_image(const std::string& path, const Image& image) {
   const std::string problem = image.problem();
   if (!problem.empty()) {

@@ -42,6 +42,10 @@ Image load_image(const std::string& path);
 /// Writes an image (format from the extension). Throws InputError on failure.
 void save_image(const std::string& path, const Image& image);
 
+/// The image as a JPEG file's bytes (quality 1–100), as a camera streaming MJPEG sends each frame.
+/// Throws InputError on a malformed image or a quality outside 1–100.
+std::vector<std::uint8_t> encode_jpeg(const Image& image, int quality = 90);
+
 /// Gray copy of an image (1 channel as is; BGR and BGRA converted). Throws InputError on a
 /// malformed image.
 Image to_gray(const Image& image);
