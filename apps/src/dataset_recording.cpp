@@ -14,6 +14,8 @@ datasets::SupervisorState supervisor_state(control::SafetyState s) noexcept {
       return datasets::SupervisorState::kRunning;
     case control::SafetyState::kHolding:
       return datasets::SupervisorState::kHolding;
+    case control::SafetyState::kBraking:
+      return datasets::SupervisorState::kBraking;
     case control::SafetyState::kStopped:
       return datasets::SupervisorState::kStopped;
   }

@@ -83,6 +83,7 @@ class ProtocolLink final : public sim::PlantLink {
   void before_step(double t) noexcept override {
     const robotlink::RobotCommand command = endpoint_->poll(t);
     plant_->write(firmware_->torque(command, plant_->read()));
+    plant_->set_brake(firmware_->brake_engaged());
   }
 
   void after_step(double t) noexcept override {

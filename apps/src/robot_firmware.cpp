@@ -4,8 +4,7 @@
 
 namespace exoservo::apps {
 namespace {
-constexpr double kHoldKp = 200.0, kHoldKd = 20.0;    // N·m/rad, N·m·s/rad: as the loop's own joint hold
-constexpr double kBrakeKp = 1000.0, kBrakeKd = 40.0;
+constexpr double kHoldKp = 200.0, kHoldKd = 20.0;  // N·m/rad, N·m·s/rad: as the loop's own joint hold
 }  // namespace
 
 RobotFirmware::RobotFirmware(kinematics::RobotModel model, const core::Vector7& q0)
@@ -22,11 +21,11 @@ core::Vector7 RobotFirmware::torque(const robotlink::RobotCommand& command, cons
     q_hold_ = state.q;
   }
   core::Vector7 tau = command.tau;
-  if (mode_ != robotlink::CommandMode::kTorque) {
-    const bool brake = mode_ == robotlink::CommandMode::kBrake;
+  if (mode_ == robotlink::CommandMode::kHold) {
     kinematics::forward_kinematics(model_, state.q, frames_);
-    tau = kinematics::gravity_torque(model_, frames_) + (brake ? kBrakeKp : kHoldKp) * (q_hold_ - state.q) -
-          (brake ? kBrakeKd : kHoldKd) * state.dq;
+    tau = kinematics::gravity_torque(model_, frames_) + kHoldKp * (q_hold_ - state.q) - kHoldKd * state.dq;
+  } else if (mode_ == robotlink::CommandMode::kBrake) {
+    tau.setZero();  // the brakes hold the arm (brake_engaged())
   }
   // A drive never applies more than its rating, whatever it is sent.
   return tau.cwiseMax(-max_torque_).cwiseMin(max_torque_);

@@ -1,8 +1,8 @@
 // What the robot's own real-time controller does with a command (robotlink::RobotEndpoint decides
-// which): pass the torque on, or hold the posture where the hold or brake began with a joint PD
-// and the robot's nominal gravity model (stiffer for the brake: a real exoskeleton's brake is
-// mechanical and needs no torque), within the drives' ratings. Shared by `robot-server` and the
-// fault matrix.
+// which): pass the torque on; hold the posture where the hold began with a joint PD and the
+// robot's nominal gravity model; or brake: no motor torque and the joints' mechanical brakes
+// engaged (brake_engaged(); they need no sensor, so a faulty encoder cannot mislead them). Within
+// the drives' ratings. Shared by `robot-server` and the fault matrix.
 #pragma once
 
 #include "exoservo/core/types.hpp"
@@ -20,6 +20,8 @@ class RobotFirmware {
   /// True when the mode changed at the last call.
   bool mode_changed() const noexcept { return changed_; }
   robotlink::CommandMode mode() const noexcept { return mode_; }
+  /// Whether the brakes are to be engaged (the plant's SimulatedExoskeleton::set_brake).
+  bool brake_engaged() const noexcept { return mode_ == robotlink::CommandMode::kBrake; }
 
  private:
   kinematics::RobotModel model_;

@@ -50,6 +50,7 @@ int run_robot_server(const ServerRequest& request) {
       sim::make_true_model(robot, subject, config.plant, request.seed), config.uncertainty, request.seed);
   const double dt = config.dt;
   sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
+  plant.set_brake(true, true);  // a robot powers up braked, and stays so until a hold arms it
   robotlink::UdpSocket socket(listen);
   std::unique_ptr<ServerCamera> camera;
   if (request.camera_stream) {
@@ -112,6 +113,7 @@ int run_robot_server(const ServerRequest& request) {
       std::fflush(stdout);
     }
     plant.write(firmware.torque(command, state));
+    plant.set_brake(firmware.brake_engaged());
     if (firmware.mode_changed()) {
       fmt::print("t = {:.3f} s: {}\n", t, robotlink::to_string(firmware.mode()));
       std::fflush(stdout);  // events are rare: flushed as they come, for whoever watches the log

@@ -60,6 +60,7 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   }
   if (phases_.law_active() && supervisor_.state() == SafetyState::kRunning) {
     check_tracking(t, in, T_hat);
+    check_encoders(t, in);
   }
 
   Vector7 command = Vector7::Zero();
@@ -70,6 +71,9 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
     command = hold_torque(state);
   }
   const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk && !adaptation_fault_);
+  if (supervisor_.state() == SafetyState::kBraking) {
+    driver.engage_brakes();  // a sensor fault: no hold on a reading that cannot be trusted
+  }
   driver.write(sent);
 
   Vector5 gamma = model_.gamma();
@@ -97,6 +101,30 @@ void SessionTick::check_tracking(double t, const ControlInput& in, const Isometr
   const double e = (in.joint_reference.q - in.state.q).cwiseAbs().maxCoeff(&joint);
   if (e > limits.tracking_error_joint) {
     supervisor_.request_stop(t, SafetyEventKind::kTrackingError, joint, e, limits.tracking_error_joint);
+  }
+}
+
+// Encoder plausibility: a joint whose reading has not changed by a single count while its
+// reference moved `stall_reference` is not being measured (a stuck encoder, whose law would push
+// the real joint on to close an error it cannot see) or cannot move (blocked): either way the
+// stop must not rely on that reading, so it brakes. Joint tasks, whose reference is per joint.
+void SessionTick::check_encoders(double t, const ControlInput& in) noexcept {
+  if (task_.is_cartesian()) {
+    return;
+  }
+  const Vector7& limit = supervisor_.limits().stall_reference;
+  for (int j = 0; j < core::kDof; ++j) {
+    const double q = in.state.q[j];
+    if (q != last_reading_[j]) {  // a new count (or the first reading): NaN never equals
+      last_reading_[j] = q;
+      reference_at_reading_[j] = in.joint_reference.q[j];
+      continue;
+    }
+    const double moved = std::abs(in.joint_reference.q[j] - reference_at_reading_[j]);
+    if (moved > limit[j]) {
+      supervisor_.request_stop(t, SafetyEventKind::kSensorFault, j, moved, limit[j]);
+      return;
+    }
   }
 }
 

@@ -25,6 +25,8 @@ const char* to_string(SafetyEventKind kind) noexcept {
       return "operator_stop";
     case SafetyEventKind::kCommunication:
       return "communication";
+    case SafetyEventKind::kSensorFault:
+      return "sensor_fault";
   }
   return "unknown";
 }
@@ -35,6 +37,8 @@ const char* to_string(SafetyState state) noexcept {
       return "running";
     case SafetyState::kHolding:
       return "holding";
+    case SafetyState::kBraking:
+      return "braking";
     case SafetyState::kStopped:
       return "stopped";
   }
@@ -60,8 +64,9 @@ void SafetySupervisor::trip(const SafetyEvent& event) noexcept {
   } else {
     ++events_dropped_;
   }
-  if (state_ == SafetyState::kRunning) {
-    state_ = SafetyState::kHolding;
+  const bool brake = event.kind == SafetyEventKind::kSensorFault;
+  if (state_ == SafetyState::kRunning || (brake && state_ == SafetyState::kHolding)) {
+    state_ = brake ? SafetyState::kBraking : SafetyState::kHolding;
     hold_started_ = event.t;
   }
 }
@@ -123,6 +128,8 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
       state_ = SafetyState::kStopped;
       wanted.setZero();
     }
+  } else if (state_ == SafetyState::kBraking && s.t - hold_started_ >= limits_.hold_time) {
+    state_ = SafetyState::kStopped;  // braking: zero torque (rate-limited below) for hold_time
   }
   if (!wanted.allFinite()) {
     wanted.setZero();

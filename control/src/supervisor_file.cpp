@@ -6,7 +6,7 @@ namespace exoservo::control {
 SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node) {
   node.allow_only({"workspace_margin_deg", "velocity_fraction", "torque_rate_nm_s", "torque_trip_factor",
                    "torque_trip_s", "hold_damping_nms_per_rad", "hold_s", "tracking_error_deg",
-                   "tracking_error_m"});
+                   "tracking_error_m", "stall_reference_deg"});
   SupervisorLimits l;
   l.workspace_margin = core::deg_to_rad(node.at("workspace_margin_deg").as_double_in(0.0, 20.0));
   l.velocity_fraction = node.at("velocity_fraction").as_double_in(0.05, 1.0);
@@ -20,6 +20,9 @@ SupervisorLimits parse_supervisor_limits(const core::ConfigNode& node) {
   }
   if (const auto e = node.find("tracking_error_m")) {
     l.tracking_error_cartesian = e->as_double_in(0.005, 0.5);
+  }
+  if (const auto e = node.find("stall_reference_deg")) {
+    l.stall_reference = e->as_vector7_in(0.2, 90.0) * (core::kPi / 180.0);
   }
   return l;
 }

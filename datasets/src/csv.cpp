@@ -217,14 +217,15 @@ JointRow parse_joint(const Reader& r) {
   row.tau_sent = read7(r, 22);
   const std::string_view s = r.text(29);
   bool known = false;
-  for (SupervisorState state : {SupervisorState::kRunning, SupervisorState::kHolding, SupervisorState::kStopped}) {
+  for (SupervisorState state : {SupervisorState::kRunning, SupervisorState::kHolding, SupervisorState::kBraking,
+                               SupervisorState::kStopped}) {
     if (s == to_string(state)) {
       row.supervisor = state;
       known = true;
     }
   }
   if (!known) {
-    r.fail(29, "'" + std::string(s) + "' is not a supervisor state (running, holding, stopped)");
+    r.fail(29, "'" + std::string(s) + "' is not a supervisor state (running, holding, braking, stopped)");
   }
   return row;
 }

@@ -35,6 +35,8 @@ const char* to_string(SupervisorState s) noexcept {
       return "running";
     case SupervisorState::kHolding:
       return "holding";
+    case SupervisorState::kBraking:
+      return "braking";
     case SupervisorState::kStopped:
       return "stopped";
   }

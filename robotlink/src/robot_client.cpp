@@ -114,7 +114,7 @@ void RobotClient::write(const core::Vector7& tau) noexcept {
   p.sequence = ++command_sequence_;
   p.state_sequence = last_.sequence;
   p.tau = tau;
-  p.mode = CommandMode::kTorque;
+  p.mode = braking_ ? CommandMode::kBrake : CommandMode::kTorque;
   send(p);
 }
 

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -42,6 +43,12 @@ struct SimulatedExoskeleton::Impl {
   double disturbance_scale = 0.0;
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
+  // The brakes: requested at brake_requested (s; < 0: released), holding once engaged.
+  double brake_requested = -1.0;
+  bool brake_holding = false;
+  Vector7 frictionloss = Vector7::Zero();  // the joints' own Coulomb friction, restored on release
+  std::array<mjtNum, mjNREF * core::kDof> solref{};
+  std::array<mjtNum, mjNIMP * core::kDof> solimp{};
 
   ~Impl() {
     if (d != nullptr) {
@@ -123,6 +130,9 @@ SimulatedExoskeleton::SimulatedExoskeleton(const kinematics::RobotModel& true_mo
   // Input scaled so the filtered noise has the configured standard deviation: for
   // y ← (1−β) y + β x, var y = β / (2 − β) var x.
   s.disturbance_scale = std::sqrt((2.0 - s.disturbance_beta) / s.disturbance_beta);
+  s.frictionloss = Eigen::Map<const Vector7>(s.m->dof_frictionloss);
+  std::copy(s.m->dof_solref, s.m->dof_solref + mjNREF * core::kDof, s.solref.begin());
+  std::copy(s.m->dof_solimp, s.m->dof_solimp + mjNIMP * core::kDof, s.solimp.begin());
   set_state(q0, Vector7::Zero());
 }
 
@@ -175,6 +185,20 @@ void SimulatedExoskeleton::advance() noexcept {
     external += s.disturbance;
   }
   Eigen::Map<Vector7>(s.d->qfrc_applied) = s.joint_torque + external;
+  if (s.brake_requested >= 0.0 && !s.brake_holding && s.d->time >= s.brake_requested + s.config.brake_engage_s) {
+    // MuJoCo's friction loss is a constraint: it stops the joint and holds it against up to this
+    // torque, as a friction brake does.
+    s.brake_holding = true;
+    Eigen::Map<Vector7>(s.m->dof_frictionloss) = s.config.brake_holding_factor * s.max_torque;
+    // A brake does not creep: MuJoCo's default soft friction constraint (20 ms, impedance 0.9–0.95)
+    // lets a loaded joint slip at a steady rate; this one is as hard as the time step allows.
+    for (int j = 0; j < core::kDof; ++j) {
+      s.m->dof_solref[mjNREF * j] = 2.0 * s.dt;
+      s.m->dof_solref[mjNREF * j + 1] = 1.0;
+      s.m->dof_solimp[mjNIMP * j] = 0.9999;
+      s.m->dof_solimp[mjNIMP * j + 1] = 0.9999;
+    }
+  }
   mj_step(s.m, s.d);
 
   const Vector7 q_new = s.quantize(s.qpos());
@@ -185,6 +209,21 @@ void SimulatedExoskeleton::advance() noexcept {
   }
   s.q_measured = q_new;
 }
+
+void SimulatedExoskeleton::set_brake(bool engaged, bool at_once) noexcept {
+  Impl& s = *impl_;
+  if (engaged && s.brake_requested < 0.0) {
+    s.brake_requested = at_once ? s.d->time - s.config.brake_engage_s : s.d->time;
+  } else if (!engaged && s.brake_requested >= 0.0) {
+    s.brake_requested = -1.0;
+    s.brake_holding = false;
+    Eigen::Map<Vector7>(s.m->dof_frictionloss) = s.frictionloss;
+    std::copy(s.solref.begin(), s.solref.end(), s.m->dof_solref);
+    std::copy(s.solimp.begin(), s.solimp.end(), s.m->dof_solimp);
+  }
+}
+
+bool SimulatedExoskeleton::brake_engaged() const noexcept { return impl_->brake_holding; }
 
 double SimulatedExoskeleton::time() const noexcept { return impl_->d->time; }
 Vector7 SimulatedExoskeleton::true_position() const noexcept { return impl_->qpos(); }

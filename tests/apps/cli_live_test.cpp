@@ -261,9 +261,9 @@ TEST(LiveSession, AnArmAwayFromTheExercisesRestIsRefusedBeforeAnyTorque) {
   const CliRun r =
       run("run --quiet --robot udp://127.0.0.1:" + port + " --exercise elbow-flexion-slow --out " + dir + "/out");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("joint 4 (elbow) is at 60.0°, the exercise elbow-flexion-slow starts at 90.0°"),
-            std::string::npos)
-      << r.err;
+  // The arm rests on its brakes, which give a fraction of a degree under its weight (59.8°).
+  EXPECT_NE(r.err.find("joint 4 (elbow) is at 59."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("°, the exercise elbow-flexion-slow starts at 90.0°"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);

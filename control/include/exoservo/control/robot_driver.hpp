@@ -16,6 +16,10 @@ class RobotDriver {
   /// False once the driver has lost the robot (no new state within its timeout): the tick then
   /// stops the exercise (SafetyEventKind::kCommunication). Real-time safe.
   virtual bool link_ok() const noexcept { return true; }
+  /// Engages the robot's brakes (the supervisor's answer to a sensor it cannot trust: a hold would
+  /// act on the faulty reading). Sticky for the rest of the session; the torque written after it
+  /// still ramps to zero, and a robot whose brake holds the joints may ignore it. Real-time safe.
+  virtual void engage_brakes() noexcept {}
 };
 
 }  // namespace exoservo::control

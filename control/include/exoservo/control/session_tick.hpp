@@ -13,6 +13,8 @@
 // Real-time safe: noexcept, no allocation, no lock, no I/O.
 #pragma once
 
+#include <limits>
+
 #include <memory>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
@@ -60,6 +62,7 @@ class SessionTick {
   void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
   ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
   void check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept;
+  void check_encoders(double t, const ControlInput& in) noexcept;
   Vector7 hold_torque(const core::RobotState& s) const noexcept;
   void fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command, const Vector7& sent,
                    TickRecord& r) const noexcept;
@@ -75,6 +78,10 @@ class SessionTick {
   Matrix3 R0_ = Matrix3::Identity();
   Vector7 q_hold_ = Vector7::Zero();
   bool adaptation_fault_ = false;  // a non-finite γ̂: the supervisor stops the exercise next tick
+  // Encoder plausibility (joint tasks): each joint's last reading and its reference when that
+  // reading first appeared. NaN: not yet seen.
+  Vector7 last_reading_ = Vector7::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vector7 reference_at_reading_ = Vector7::Zero();
 };
 
 }  // namespace exoservo::control

@@ -33,9 +33,18 @@ struct SupervisorLimits {
   /// beyond it the exercise stops (the arm is not following, whatever the reason), rad / m.
   double tracking_error_joint = core::deg_to_rad(10.0);
   double tracking_error_cartesian = 0.05;
+  /// Encoder plausibility: while the law runs, a joint whose reading has not changed at all while
+  /// its reference moved this far has a stuck sensor, or is blocked (rad, per joint). Far above
+  /// any encoder's resolution (the ETS-MARSE's Hall counts: 0.04–0.12°) and above the stick-slip
+  /// lag friction gives a joint that is measured (the shipped exercises under pid, ctc and smc:
+  /// at most 0.8° on joints 1–4, 2.6° on the light, friction-dominated wrist and forearm joints
+  /// 5–7; docs/safety.md); far below the tracking-error bound.
+  Vector7 stall_reference = (Vector7() << 2, 2, 2, 2, 5, 5, 5).finished() * (core::kPi / 180.0);
 };
 
-enum class SafetyState { kRunning, kHolding, kStopped };
+/// kBraking: the stop for a sensor that cannot be trusted (a hold would act on its reading): the
+/// torque ramps to zero at the rate limit with the robot's brakes engaged, for hold_time.
+enum class SafetyState { kRunning, kHolding, kBraking, kStopped };
 
 enum class SafetyEventKind {
   kWorkspace,
@@ -46,6 +55,7 @@ enum class SafetyEventKind {
   kTrackingError,  ///< the arm is too far from its reference
   kOperatorStop,   ///< the operator asked the session to stop (SIGINT, SIGTERM)
   kCommunication,  ///< the robot's state stopped arriving
+  kSensorFault,    ///< a joint's reading does not change while its reference moves (stuck or blocked): brake
 };
 
 struct SafetyEvent {

@@ -31,7 +31,7 @@ std::int64_t to_ns(double t) noexcept;
 double from_ns(std::int64_t ns) noexcept;
 
 /// The supervisor's state as the format writes it (its own words, not a module's enum).
-enum class SupervisorState : std::uint8_t { kRunning, kHolding, kStopped };
+enum class SupervisorState : std::uint8_t { kRunning, kHolding, kBraking, kStopped };
 const char* to_string(SupervisorState s) noexcept;
 
 /// A tracker status as the format writes it (`valid`, `no_tags`, `ambiguous`, ...).

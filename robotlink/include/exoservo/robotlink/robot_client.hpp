@@ -51,7 +51,9 @@ class RobotClient final : public control::RobotDriver {
 
   core::RobotState read() noexcept override;
   /// A torque command answering the newest state.
+  /// A torque command, or once engage_brakes() was called a brake command.
   void write(const core::Vector7& tau) noexcept override;
+  void engage_brakes() noexcept override { braking_ = true; }
   /// A hold or brake command (no torque).
   void send_mode(CommandMode mode) noexcept;
 
@@ -77,6 +79,7 @@ class RobotClient final : public control::RobotDriver {
   bool have_state_ = false;
   double last_state_time_ = 0.0;
   std::uint64_t command_sequence_ = 0;
+  bool braking_ = false;
   std::uint64_t gaps_ = 0;
   std::uint64_t echoed_ = 0;  // the newest command sequence the robot has echoed
   static constexpr std::size_t kSendRing = 256;

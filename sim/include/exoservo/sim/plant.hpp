@@ -40,6 +40,13 @@ class SimulatedExoskeleton final : public control::RobotDriver {
   void write(const Vector7& tau) noexcept override;
   /// Integrates one tick (dt). Real-time safe.
   void advance() noexcept;
+  /// The brakes: engaged (from PlantConfig::brake_engage_s after the first request, or at once:
+  /// a robot that powers up braked) or released (at once). The motors still apply what is
+  /// written. Real-time safe.
+  void set_brake(bool engaged, bool at_once = false) noexcept;
+  /// control::RobotDriver: the loop's brake request (a sensor fault).
+  void engage_brakes() noexcept override { set_brake(true); }
+  bool brake_engaged() const noexcept;
 
   double time() const noexcept;
   Vector7 true_position() const noexcept;

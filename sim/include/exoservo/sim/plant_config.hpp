@@ -47,6 +47,11 @@ struct PlantConfig {
   double disturbance_bandwidth_hz = 2.0;
   /// Mechanical end stops this far beyond Table 2, rad.
   double end_stop_margin = core::deg_to_rad(5.0);
+  /// The joints' brakes (spring-applied, released by current, as exoskeleton drives have): once
+  /// engaged they hold up to this multiple of each joint's max_torque, by friction on the joint
+  /// (no sensor involved), after this engagement delay (typical of such brakes: 10–40 ms).
+  double brake_holding_factor = 2.0;
+  double brake_engage_s = 0.02;
 };
 
 /// Reads the `plant:` section of a session file; unknown keys and out-of-range values are errors.
