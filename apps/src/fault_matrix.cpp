@@ -49,6 +49,13 @@ struct FaultCase {
   LinkFaults to_controller;
   SensorFault sensor;
   std::vector<std::pair<double, double>> blackouts;
+  sim::CameraFaults camera_faults;
+  /// A drive that gives less than its rating (a current limit, a failing amplifier) in a window.
+  struct {
+    int joint = 3;
+    double start = 0.0, end = 0.0;
+    double max_torque = 0.0;
+  } drive;
 };
 
 constexpr double kDt = 0.0005;
@@ -82,7 +89,12 @@ class ProtocolLink final : public sim::PlantLink {
 
   void before_step(double t) noexcept override {
     const robotlink::RobotCommand command = endpoint_->poll(t);
-    plant_->write(firmware_->torque(command, plant_->read()));
+    core::Vector7 tau = firmware_->torque(command, plant_->read());
+    const auto& d = case_.drive;
+    if (t >= d.start && t < d.end) {
+      tau[d.joint] = std::clamp(tau[d.joint], -d.max_torque, d.max_torque);
+    }
+    plant_->write(tau);
     plant_->set_brake(firmware_->brake_engaged());
   }
 
@@ -232,6 +244,34 @@ std::vector<FaultCase> fault_cases() {
     c.camera = "ideal";
     c.blackouts = {{8.0, 8.0 + seconds}};
   }
+  {
+    FaultCase& c = add("camera-frozen-frame", "reaching: the camera repeats the scene of t = 8 s for 1 s");
+    c.exercise = "reaching";
+    c.controller = "adaptive-tde";
+    c.camera = "ideal";
+    c.camera_faults.freezes = {{8.0, 9.0}};
+  }
+  {
+    FaultCase& c = add("camera-flipped-pose",
+                       "reach-to-shelf (6-D): the hand's pose the planar ambiguity's other solution for 0.5 s from t = 6 s");
+    c.exercise = "reach-to-shelf";
+    c.controller = "adaptive-tde";
+    c.camera = "ideal";
+    c.camera_faults.flips = {{6.0, 6.5}};
+  }
+  {
+    FaultCase& c = add("camera-latency-300ms", "reaching: the frames of 1 s from t = 8 s arrive 300 ms late");
+    c.exercise = "reaching";
+    c.controller = "adaptive-tde";
+    c.camera = "ideal";
+    c.camera_faults.latency_spikes = {{8.0, 9.0}};
+  }
+  {
+    FaultCase& c = add("torque-saturation", "the elbow's drive gives at most 3 N·m (of 15) for 2 s from t = 3 s");
+    c.drive.start = 3.0;
+    c.drive.end = 5.0;
+    c.drive.max_torque = 3.0;
+  }
   return cases;
 }
 
@@ -302,6 +342,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
     r.out_dir = request.out_dir + "/" + c.name;
     r.show_progress = false;
     r.extra_blackouts = c.blackouts;
+    r.camera_faults = c.camera_faults;
     r.link = &link;
     const RunOutcome o = run_session(r);
     FaultRow row;

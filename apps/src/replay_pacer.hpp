@@ -86,10 +86,17 @@ class ReplayDriver final : public control::RobotDriver {
     state_.t = t;
     state_.q = row.q;
     state_.dq = row.dq;
+    if (first_) {
+      // What the robot applied before the session is not recorded, but the supervisor's soft start
+      // sent exactly that at the first tick: the replay starts from the same torque.
+      state_.tau = row.tau_sent;
+      first_ = false;
+    }
   }
 
  private:
   core::RobotState state_;
+  bool first_ = true;
 };
 
 /// What a replay found, tick by tick and measurement by measurement.

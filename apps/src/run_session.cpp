@@ -173,6 +173,7 @@ RunOutcome run_session(const RunRequest& request) {
   }
   config.camera.blackouts.insert(config.camera.blackouts.end(), request.extra_blackouts.begin(),
                                  request.extra_blackouts.end());
+  config.camera.faults = request.camera_faults;
   const CalibratedNominal calibrated = calibrated_nominal(robot, config.nominal, request.calibration);
   const control::NominalModel& nominal = calibrated.nominal;
   const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;

@@ -31,6 +31,7 @@ struct RunRequest {
   /// The fault matrix: windows of camera blackout added to the session file's, and a link between
   /// the loop and the plant (the driver protocol with its faults).
   std::vector<std::pair<double, double>> extra_blackouts;
+  sim::CameraFaults camera_faults;
   sim::PlantLink* link = nullptr;
 };
 

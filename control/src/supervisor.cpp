@@ -27,6 +27,8 @@ const char* to_string(SafetyEventKind kind) noexcept {
       return "communication";
     case SafetyEventKind::kSensorFault:
       return "sensor_fault";
+    case SafetyEventKind::kActuatorFault:
+      return "actuator_fault";
   }
   return "unknown";
 }
@@ -64,21 +66,20 @@ void SafetySupervisor::trip(const SafetyEvent& event) noexcept {
   } else {
     ++events_dropped_;
   }
-  const bool brake = event.kind == SafetyEventKind::kSensorFault;
+  const bool brake = event.kind == SafetyEventKind::kSensorFault || event.kind == SafetyEventKind::kActuatorFault;
   if (state_ == SafetyState::kRunning || (brake && state_ == SafetyState::kHolding)) {
     state_ = brake ? SafetyState::kBraking : SafetyState::kHolding;
     hold_started_ = event.t;
   }
 }
 
-// Saturation at the actuator limit, then at most torque_rate·dt of change per tick.
+// Saturation at the actuator limit, then at most torque_rate·dt of change per tick (none at the
+// first tick, whose dt is 0: it sends what the robot applies, the soft start).
 Vector7 SafetySupervisor::limit(const Vector7& wanted) noexcept {
   const Vector7 saturated = wanted.cwiseMax(-max_torque_).cwiseMin(max_torque_);
-  Vector7 out = saturated;
-  if (!first_) {
-    const double step = limits_.torque_rate * std::max(dt_, 0.0);
-    out = last_ + (saturated - last_).cwiseMax(Vector7::Constant(-step)).cwiseMin(Vector7::Constant(step));
-  }
+  const double step = limits_.torque_rate * std::max(dt_, 0.0);
+  const Vector7 out =
+      last_ + (saturated - last_).cwiseMax(Vector7::Constant(-step)).cwiseMin(Vector7::Constant(step));
   if (out != wanted) {
     ++saturated_ticks_;
   }
@@ -90,6 +91,11 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
   last_tick_time_ = s.t;
   dt_ = dt;
   const bool state_finite = s.q.allFinite() && s.dq.allFinite() && std::isfinite(s.t);
+  if (first_) {
+    // Soft start: the first torque is what the robot applies now (its own hold, or nothing), and
+    // the rate limit ramps from there: no step at the start of a session.
+    last_ = s.tau.allFinite() ? s.tau : Vector7::Zero();
+  }
 
   if (state_ == SafetyState::kRunning) {
     if (!state_finite || !command.allFinite()) {
@@ -112,6 +118,16 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
           }
         } else {
           over_limit_since_[j] = -1.0;
+        }
+        // The drive: last tick's torque as the robot reports applying it, against what was sent.
+        const double mismatch = std::abs(s.tau[j] - last_[j]);
+        const double allowed = limits_.torque_rate * dt + limits_.drive_mismatch_fraction * max_torque_[j];
+        if (first_ || !(mismatch > allowed)) {
+          mismatch_since_[j] = -1.0;
+        } else if (mismatch_since_[j] < 0.0) {
+          mismatch_since_[j] = s.t;
+        } else if (s.t - mismatch_since_[j] >= limits_.drive_mismatch_time && state_ == SafetyState::kRunning) {
+          trip({s.t, SafetyEventKind::kActuatorFault, j, s.tau[j] - last_[j], allowed});
         }
       }
     }

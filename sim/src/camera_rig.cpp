@@ -44,10 +44,17 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
   }
   next_capture_ += period_;
   ++frames_;
-  const core::Isometry3 T_cam_ee = config_.T_base_cam.inverse() * T_base_ee;
+  const auto within = [t](const std::vector<std::pair<double, double>>& windows) {
+    return std::any_of(windows.begin(), windows.end(), [t](const auto& w) { return t >= w.first && t < w.second; });
+  };
+  if (!within(config_.faults.freezes)) {
+    frozen_.reset();
+  } else if (!frozen_) {
+    frozen_ = T_base_ee;
+  }
+  const core::Isometry3 T_cam_ee = config_.T_base_cam.inverse() * (frozen_ ? *frozen_ : T_base_ee);
   core::PoseMeasurement m;
-  const bool blocked = std::any_of(config_.blackouts.begin(), config_.blackouts.end(),
-                                   [t](const auto& w) { return t >= w.first && t < w.second; });
+  const bool blocked = within(config_.blackouts);
   if (blocked) {
     m.t_capture = t;
     m.status = core::MeasurementStatus::kNoTags;
@@ -71,8 +78,17 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
   if (m.status == core::MeasurementStatus::kDropped) {
     return;  // nothing arrives
   }
+  if (m.valid() && within(config_.faults.flips)) {
+    // The planar ambiguity's other solution: the tag's normal mirrored about the line of sight,
+    // at the same position (what a tracker with nothing to decide by may report).
+    const core::Vector3 v = -m.T_cam_tag.translation().normalized();
+    const core::Vector3 n = m.T_cam_tag.linear().col(2);
+    const core::Vector3 mirrored = 2.0 * n.dot(v) * v - n;
+    m.T_cam_tag.linear() = Eigen::Quaterniond::FromTwoVectors(n, mirrored).toRotationMatrix() * m.T_cam_tag.linear();
+  }
   detections_ += m.valid() ? 1 : 0;
-  in_flight_.push_back({t + config_.simulated.latency_s, m});
+  const double late = within(config_.faults.latency_spikes) ? config_.faults.latency_spike_s : 0.0;
+  in_flight_.push_back({t + config_.simulated.latency_s + late, m});
 }
 
 void CameraRig::deliver(double t, core::MeasurementMailbox& mailbox) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "models.hpp"
 
 namespace exoservo::control {
@@ -19,16 +21,88 @@ class Supervisor : public ::testing::Test {
     s.q << 0.5, 0.5, 0.0, 1.5, 0.0, 0.0, 0.0;
     return s;
   }
+  /// One tick against a robot whose drives apply what they were sent (the state reports the last
+  /// torque sent, as a robot reports what it applied).
+  Vector7 step(SafetySupervisor& sup, double t, const Vector7& command, bool ok = true) {
+    core::RobotState s = state_at(t);
+    s.tau = applied_;
+    applied_ = sup.filter(s, command, ok);
+    return applied_;
+  }
+  Vector7 applied_ = Vector7::Zero();
 };
 
 TEST_F(Supervisor, PassesACommandWithinTheLimits) {
   SafetySupervisor sup(model_, limits_);
   Vector7 command;
   command << 5, -5, 2, 3, 1, 0.5, -0.5;
-  EXPECT_EQ(sup.filter(state_at(0), command, true), command);
-  EXPECT_EQ(sup.filter(state_at(kDt), command, true), command);
+  double t = 0.0;
+  for (int k = 0; k < 10; ++k, t += kDt) {  // the soft start's ramp (1 N·m per tick)
+    step(sup, t, command);
+  }
+  EXPECT_EQ(step(sup, t, command), command);
+  EXPECT_EQ(step(sup, t + kDt, command), command);
   EXPECT_EQ(sup.state(), SafetyState::kRunning);
   EXPECT_EQ(sup.event_count(), 0u);
+}
+
+TEST_F(Supervisor, SoftStartTheFirstTorqueIsTheRobotsAndTheRateLimitRampsFromIt) {
+  SafetySupervisor sup(model_, limits_);
+  core::RobotState s = state_at(0);
+  s.tau << 2, -8, 1, 6, 0.5, 0.2, 0;  // the robot's own hold before the session
+  const Vector7 first = sup.filter(s, Vector7::Zero(), true);
+  EXPECT_EQ(first, s.tau);  // no step at the start
+  s.t = kDt;
+  const Vector7 second = sup.filter(s, Vector7::Zero(), true);
+  const double per_tick = limits_.torque_rate * kDt;
+  for (int j = 0; j < core::kDof; ++j) {
+    EXPECT_NEAR(second[j], first[j] - std::clamp(first[j], -per_tick, per_tick), 1e-12) << j;
+  }
+}
+
+TEST_F(Supervisor, ADriveThatDoesNotApplyItsTorqueBrakes) {
+  // The elbow's drive applies 3 N·m of what is sent (a current limit): beyond one tick's rate and
+  // 20 % of the 15 N·m rating for 20 ms, the exercise brakes; a shorter mismatch does not.
+  for (const double lasting : {0.015, 0.05}) {
+    SafetySupervisor sup(model_, limits_);
+    applied_.setZero();
+    Vector7 command = Vector7::Zero();
+    command[3] = 10.0;
+    double t = 0.0;
+    for (; t < 0.1; t += kDt) {
+      core::RobotState s = state_at(t);
+      s.tau = applied_;
+      const Vector7 sent = sup.filter(s, command, true);
+      applied_ = sent;
+      if (t >= 0.05 && t < 0.05 + lasting) applied_[3] = std::min(sent[3], 3.0);
+    }
+    if (lasting < limits_.drive_mismatch_time) {
+      EXPECT_EQ(sup.event_count(), 0u);
+      continue;
+    }
+    ASSERT_EQ(sup.event_count(), 1u);
+    EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kActuatorFault);
+    EXPECT_STREQ(to_string(sup.event(0).kind), "actuator_fault");
+    EXPECT_EQ(sup.event(0).joint, 3);
+    EXPECT_NEAR(sup.event(0).t, 0.05 + kDt + limits_.drive_mismatch_time, 2 * kDt);
+    EXPECT_EQ(sup.state(), SafetyState::kBraking);
+  }
+}
+
+TEST_F(Supervisor, ASensorFaultBrakesRampingToZeroThenStops) {
+  SafetySupervisor sup(model_, limits_);
+  double t = 0.0;
+  for (; t < 0.05; t += kDt) step(sup, t, Vector7::Constant(4.0));
+  sup.request_stop(t, SafetyEventKind::kSensorFault, 3, 0.04, 0.035);
+  EXPECT_EQ(sup.state(), SafetyState::kBraking);
+  EXPECT_STREQ(to_string(sup.state()), "braking");
+  // No hold on a reading that cannot be trusted: the torque ramps to zero at the rate limit.
+  Vector7 out = step(sup, t, Vector7::Constant(4.0));  // one tick after the last
+  EXPECT_NEAR(out[0], 4.0 - limits_.torque_rate * kDt, 1e-9);
+  for (int k = 0; k < 10; ++k) out = step(sup, t += kDt, Vector7::Constant(4.0));
+  EXPECT_EQ(out, Vector7::Zero());
+  for (; t < 0.05 + limits_.hold_time + 0.01; t += kDt) step(sup, t, Vector7::Constant(4.0));
+  EXPECT_EQ(sup.state(), SafetyState::kStopped);
 }
 
 TEST_F(Supervisor, RateLimitsTheTorque) {
@@ -45,12 +119,12 @@ TEST_F(Supervisor, ClipsABriefExcessAndStopsOnASustainedOne) {
   command[3] = 20.0;  // elbow limit 15 N·m
   double t = 0;
   for (; t < 0.02; t += kDt) {
-    const Vector7 out = sup.filter(state_at(t), command, true);
+    const Vector7 out = step(sup, t, command);
     EXPECT_LE(std::abs(out[3]), 15.0);
   }
   EXPECT_EQ(sup.state(), SafetyState::kRunning);  // 20 ms above the limit: clipped, not stopped
   for (; t < 0.1; t += kDt) {
-    sup.filter(state_at(t), command, true);
+    step(sup, t, command);
   }
   ASSERT_EQ(sup.event_count(), 1u);
   EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kTorqueLimit);
@@ -138,7 +212,8 @@ TEST_F(Supervisor, AControllerFaultStops) {
 
 TEST_F(Supervisor, AStopRequestedFromOutsideHoldsThenStopsLikeAViolation) {
   SafetySupervisor sup(model_, limits_);
-  EXPECT_EQ(sup.filter(state_at(0), Vector7::Constant(0.5), true), Vector7::Constant(0.5));
+  step(sup, 0, Vector7::Constant(0.5));  // the soft start: the robot's torque (none), ...
+  EXPECT_EQ(step(sup, kDt, Vector7::Constant(0.5)), Vector7::Constant(0.5));  // ... then the ramp
   sup.request_stop(0.2, SafetyEventKind::kOperatorStop);
   ASSERT_EQ(sup.event_count(), 1u);
   EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kOperatorStop);

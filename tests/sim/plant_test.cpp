@@ -165,5 +165,42 @@ TEST(TrueModel, LinkMassesArePerturbedWithinTheConfiguredRangeAndBySeed) {
   EXPECT_NEAR(added, 0.05 * 83.0, 1e-9);
 }
 
+
+TEST(Plant, TheBrakesEngageAfterTheirDelayAndHoldTheArmWithoutASensor) {
+  // The arm raised (the reaching exercise's rest), no motor torque: it falls, unless braked.
+  const core::Vector7 q0 = (core::Vector7() << 30, 30, 0, 90, 0, -5, 0).finished() * (core::kPi / 180.0);
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  const PlantConfig c = ideal_plant();
+  const auto run_for = [](SimulatedExoskeleton& plant, double seconds) {
+    for (int k = 0; k < static_cast<int>(std::lround(seconds / kDt)); ++k) {
+      plant.write(Vector7::Zero());
+      plant.advance();
+    }
+  };
+  SimulatedExoskeleton free_arm(model, c, subject_s1(), kDt, q0, 1);
+  run_for(free_arm, 0.2);
+  EXPECT_GT((free_arm.true_position() - q0).cwiseAbs().maxCoeff(), core::deg_to_rad(1.0));
+
+  SimulatedExoskeleton braked(model, c, subject_s1(), kDt, q0, 1);
+  braked.set_brake(true);
+  run_for(braked, c.brake_engage_s - kDt);
+  EXPECT_FALSE(braked.brake_engaged());  // a spring-applied brake takes its time
+  run_for(braked, 2 * kDt);
+  ASSERT_TRUE(braked.brake_engaged());
+  const Vector7 engaged_at = braked.true_position();
+  EXPECT_GT((engaged_at - q0).cwiseAbs().maxCoeff(), 0.0);  // the arm fell while it engaged
+  run_for(braked, 1.0);
+  // Held: the arm's weight is within the drives' ratings, the brake holds twice them; what moves
+  // is the constraint's own compliance (MuJoCo's hardest), a fraction of a degree.
+  EXPECT_LT((braked.true_position() - engaged_at).cwiseAbs().maxCoeff(), core::deg_to_rad(0.5));
+  EXPECT_LT(braked.true_velocity().cwiseAbs().maxCoeff(), core::deg_to_rad(0.1));
+
+  braked.set_brake(false);  // released at once: it falls again
+  EXPECT_FALSE(braked.brake_engaged());
+  const Vector7 released_at = braked.true_position();
+  run_for(braked, 0.2);
+  EXPECT_GT((braked.true_position() - released_at).cwiseAbs().maxCoeff(), core::deg_to_rad(1.0));
+}
+
 }  // namespace
 }  // namespace exoservo::sim

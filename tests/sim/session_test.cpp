@@ -206,5 +206,69 @@ TEST(Session, TheTrackingErrorBoundStopsAnArmThatDoesNotFollow) {
   EXPECT_TRUE(run_session(loose, testing::controller_for(loose, "ctc")).events.empty());
 }
 
+
+// The elbow's encoder frozen from t_stuck on, the plant otherwise as it is; the loop's brake
+// request reaches the plant (as the robot's firmware would engage its brakes).
+class StuckElbowEncoder final : public PlantLink, public control::RobotDriver {
+ public:
+  explicit StuckElbowEncoder(double t_stuck) : t_stuck_(t_stuck) {}
+  control::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock&) override {
+    plant_ = &plant;
+    return *this;
+  }
+  void before_step(double) noexcept override {}
+  void after_step(double t) noexcept override { t_ = t; }
+  core::RobotState read() noexcept override {
+    core::RobotState s = plant_->read();
+    if (t_ >= t_stuck_) {
+      if (!stuck_) stuck_q_ = s.q[3];
+      stuck_ = true;
+      s.q[3] = stuck_q_;
+      s.dq[3] = 0.0;
+    }
+    return s;
+  }
+  void write(const core::Vector7& tau) noexcept override { plant_->write(tau); }
+  void engage_brakes() noexcept override { plant_->engage_brakes(); }
+  const SimulatedExoskeleton& plant() const { return *plant_; }
+
+ private:
+  double t_stuck_;
+  double t_ = 0.0;
+  SimulatedExoskeleton* plant_ = nullptr;
+  bool stuck_ = false;
+  double stuck_q_ = 0.0;
+};
+
+TEST(Session, AStuckEncoderBrakesInsteadOfHoldingOnItsReading) {
+  // The elbow moves at up to 20°/s on this exercise: its reference leaves the frozen reading by
+  // the 2° of SupervisorLimits::stall_reference within about 0.1 s, long before the tracking-error
+  // bound (10°) or the torque limit's trip would see anything.
+  SessionSetup s = setup_for("elbow-flexion-slow", "s1");
+  StuckElbowEncoder link(3.0);
+  SessionTaps taps;
+  taps.link = &link;
+  const SessionResult r = run_session(s, testing::controller_for(s, "ctc"), {}, taps);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.front().kind, control::SafetyEventKind::kSensorFault);
+  EXPECT_EQ(r.events.front().joint, 3);
+  EXPECT_GT(r.events.front().t, 3.0);
+  EXPECT_LT(r.events.front().t, 3.3);
+  bool braked = false;
+  for (const control::TickRecord& record : r.log.records()) {
+    braked = braked || record.safety == control::SafetyState::kBraking;
+  }
+  EXPECT_TRUE(braked);
+  EXPECT_EQ(r.log.records().back().safety, control::SafetyState::kStopped);
+  EXPECT_TRUE(link.plant().brake_engaged());
+  // The true elbow never left its workspace (the hold, trusting the frozen reading, let it go
+  // 7° beyond: docs/safety.md).
+  const auto& limits = s.robot.joints[3].limits;
+  for (const core::TruthSample& t : r.truth) {
+    ASSERT_GE(t.q[3], limits.lower);
+    ASSERT_LE(t.q[3], limits.upper);
+  }
+}
+
 }  // namespace
 }  // namespace exoservo::sim

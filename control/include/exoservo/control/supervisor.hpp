@@ -40,6 +40,12 @@ struct SupervisorLimits {
   /// at most 0.8° on joints 1–4, 2.6° on the light, friction-dominated wrist and forearm joints
   /// 5–7; docs/safety.md); far below the tracking-error bound.
   Vector7 stall_reference = (Vector7() << 2, 2, 2, 2, 5, 5, 5).finished() * (core::kPi / 180.0);
+  /// Drive plausibility: the torque the robot reports applying may differ from what was sent by
+  /// one tick's rate limit (the drives' lag and the one-tick delay) plus this fraction of the
+  /// joint's rating; beyond that for `drive_mismatch_time` the drive is not doing what it is told
+  /// (a current limit, a failing amplifier, the robot's own protection) and the exercise brakes.
+  double drive_mismatch_fraction = 0.2;
+  double drive_mismatch_time = 0.02;
 };
 
 /// kBraking: the stop for a sensor that cannot be trusted (a hold would act on its reading): the
@@ -56,6 +62,7 @@ enum class SafetyEventKind {
   kOperatorStop,   ///< the operator asked the session to stop (SIGINT, SIGTERM)
   kCommunication,  ///< the robot's state stopped arriving
   kSensorFault,    ///< a joint's reading does not change while its reference moves (stuck or blocked): brake
+  kActuatorFault,  ///< a drive does not apply the torque it is sent: brake
 };
 
 struct SafetyEvent {
@@ -117,6 +124,7 @@ class SafetySupervisor {
   std::size_t events_dropped_ = 0;
   std::size_t saturated_ticks_ = 0;
   Vector7 over_limit_since_ = Vector7::Constant(-1.0);  // time each joint went above its limit, −1: not
+  Vector7 mismatch_since_ = Vector7::Constant(-1.0);    // time each drive began to differ, −1: not
   kinematics::Frames frames_;
 };
 

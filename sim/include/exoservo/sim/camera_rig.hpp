@@ -21,6 +21,18 @@ namespace exoservo::sim {
 
 enum class CameraMode { kOff, kRendered, kIdeal };
 
+/// Camera faults beyond blackouts (the fault matrix), each a list of loop-time windows
+/// [start, end): the view frozen as it was at the window's start (a camera repeating an old
+/// scene, with new timestamps); the tag pose replaced by the planar ambiguity's other solution
+/// (the measured frame's z axis mirrored about the line of sight); measurements arriving
+/// `latency_spike_s` late.
+struct CameraFaults {
+  std::vector<std::pair<double, double>> freezes;
+  std::vector<std::pair<double, double>> flips;
+  std::vector<std::pair<double, double>> latency_spikes;
+  double latency_spike_s = 0.3;
+};
+
 struct CameraRigConfig {
   CameraMode mode = CameraMode::kOff;
   vision::CameraModel camera;
@@ -31,6 +43,7 @@ struct CameraRigConfig {
   /// Loop-time windows [start, end) in which the view is blocked (a therapist leaning in, the
   /// patient's other arm): frames captured then show no tag. Fault injection for the fallback.
   std::vector<std::pair<double, double>> blackouts;
+  CameraFaults faults;
 };
 
 /// A camera pose in the base frame from where it is, what it looks at and which base direction
@@ -78,6 +91,7 @@ class CameraRig {
   std::array<int, 7> status_counts_{};
   std::vector<double> latencies_ms_;
   std::function<void(const vision::Frame&)> frame_sink_;
+  std::optional<core::Isometry3> frozen_;  // the view held during a freeze window
 };
 
 }  // namespace exoservo::sim
