@@ -7,11 +7,13 @@
 #include "exoservo/control/therapy_task.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/jacobian.hpp"
 
 namespace exoservo::control {
 
 PatientEnvelope parse_envelope(const core::ConfigNode& node) {
-  node.allow_only({"lower_deg", "upper_deg", "max_velocity_deg_s"});
+  node.allow_only({"lower_deg", "upper_deg", "max_velocity_deg_s", "max_hand_speed_m_s"});
   PatientEnvelope e;
   e.set = true;
   e.source = node.file();
@@ -26,6 +28,9 @@ PatientEnvelope parse_envelope(const core::ConfigNode& node) {
   }
   if (const auto v = node.find("max_velocity_deg_s")) {
     e.max_velocity = v->as_vector7_in(1.0, 1000.0) * (core::kPi / 180.0);
+  }
+  if (const auto v = node.find("max_hand_speed_m_s")) {
+    e.max_hand_speed = v->as_double_in(0.01, 5.0);
   }
   return e;
 }
@@ -67,11 +72,27 @@ void check_task_within(const PatientEnvelope& e, const TherapyTask& task, const 
       }
     }
   };
+  const auto check_hand = [&](double speed, double t) {
+    if (speed > e.max_hand_speed + 1e-9) {
+      throw InputError(fmt::format("exercise {}: the hand moves at {:.3f} m/s at t = {:.2f} s, faster than the "
+                                   "patient's envelope allows ({:.3f} m/s, {})",
+                                   task.name(), speed, t, e.max_hand_speed, e.source));
+    }
+  };
   check(task.rest(), 0.0);
-  if (task.is_cartesian()) return;  // the path's postures are the law's to choose: the supervisor keeps them in
+  if (task.is_cartesian()) {
+    // The path's postures are the law's to choose (the supervisor keeps them in); its speed is set.
+    for (double t = 0.0; t <= task.duration(); t += 0.01) {
+      check_hand(task.path_sample(t).dq.norm(), t);
+    }
+    return;
+  }
+  kinematics::Frames frames;
   for (double t = 0.0; t <= task.duration(); t += 0.01) {
     const TrajectorySample s = task.joint_sample(t);
     check(s.q, t);
+    kinematics::forward_kinematics(robot, s.q, frames);
+    check_hand((kinematics::tool_jacobian(frames).topRows<3>() * s.dq).norm(), t);
     for (int j = 0; j < core::kDof; ++j) {
       if (std::abs(s.dq[j]) > e.max_velocity[j] + 1e-9) {
         throw InputError(fmt::format("exercise {}: joint {} ({}) moves at {:.1f}°/s at t = {:.2f} s, faster than the "

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "exoservo/kinematics/dynamics.hpp"
+#include "exoservo/kinematics/jacobian.hpp"
 
 namespace exoservo::control {
 
@@ -49,7 +50,7 @@ const char* to_string(SafetyState state) noexcept {
 
 SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits,
                                    const PatientEnvelope& envelope)
-    : nominal_(std::move(nominal)), limits_(limits) {
+    : nominal_(std::move(nominal)), limits_(limits), max_hand_speed_(envelope.max_hand_speed) {
   for (int j = 0; j < core::kDof; ++j) {
     const auto& l = nominal_.joints[static_cast<std::size_t>(j)].limits;
     max_torque_[j] = l.max_torque;
@@ -128,6 +129,14 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
           mismatch_since_[j] = s.t;
         } else if (s.t - mismatch_since_[j] >= limits_.drive_mismatch_time && state_ == SafetyState::kRunning) {
           trip({s.t, SafetyEventKind::kActuatorFault, j, s.tau[j] - last_[j], allowed});
+        }
+      }
+      if (state_ == SafetyState::kRunning && std::isfinite(max_hand_speed_)) {
+        // The hand's speed through the nominal model (the patient's envelope).
+        kinematics::forward_kinematics(nominal_, s.q, frames_);
+        const double speed = (kinematics::tool_jacobian(frames_).topRows<3>() * s.dq).norm();
+        if (speed > max_hand_speed_) {
+          trip({s.t, SafetyEventKind::kVelocity, -1, speed, max_hand_speed_});
         }
       }
     }

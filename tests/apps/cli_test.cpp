@@ -542,12 +542,26 @@ TEST(Cli, AnExerciseInsideTheEnvelopeRuns) {
   const std::string dir = testing::fresh_dir("envelope_ok");
   const std::string subject = subject_with_envelope(
       dir, "envelope:\n  lower_deg: [0, 0, -30, 10, -30, -30, -30]\n  upper_deg: [60, 60, 30, 120, 30, 20, 30]\n"
-           "  max_velocity_deg_s: [60, 60, 60, 60, 60, 60, 60]\n");
+           "  max_velocity_deg_s: [60, 60, 60, 60, 60, 60, 60]\n  max_hand_speed_m_s: 0.5\n");
   const testing::CliRun r = testing::run("sim --quiet --camera off --exercise elbow-flexion-slow --controller ctc --subject " +
                                          subject + " --out " + dir + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json m = nlohmann::json::parse(testing::slurp(dir + "/out/metrics.json"));
   EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
+}
+
+TEST(Cli, AnExerciseFasterThanTheEnvelopesHandSpeedIsRefused) {
+  const std::string dir = testing::fresh_dir("envelope_hand");
+  const std::string subject = subject_with_envelope(
+      dir, "envelope:\n  lower_deg: [0, 0, -30, 10, -30, -30, -30]\n  upper_deg: [60, 60, 30, 120, 30, 20, 30]\n"
+           "  max_hand_speed_m_s: 0.05\n");
+  // reaching's path moves the hand at up to 0.08 m/s (its max_speed_m_s).
+  const testing::CliRun r = testing::run("sim --quiet --camera ideal --exercise reaching --controller adaptive-tde --subject " +
+                                         subject + " --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("exercise reaching: the hand moves at 0.05"), std::string::npos) << r.err;  // the first sample beyond
+  EXPECT_NE(r.err.find("faster than the patient's envelope allows (0.050 m/s"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "exoservo/kinematics/forward_kinematics.hpp"
 #include "models.hpp"
 
 namespace exoservo::control {
@@ -261,6 +262,38 @@ TEST_F(Supervisor, ThePatientsEnvelopeNarrowsTheWorkspaceAndTheSpeeds) {
     ASSERT_TRUE(sup.stopped());
     EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kVelocity);
     EXPECT_NEAR(sup.event(0).limit, core::deg_to_rad(30.0), 1e-12);
+  }
+}
+
+
+TEST_F(Supervisor, ThePatientsHandSpeedLimitStopsAFasterHand) {
+  PatientEnvelope envelope;
+  envelope.set = true;
+  envelope.max_hand_speed = 0.10;  // m/s
+  // The hand's speed, independently: finite differences of the tool position along q̇.
+  const auto hand_speed = [&](const core::RobotState& s) {
+    const double h = 1e-6;
+    kinematics::Frames a;
+    kinematics::Frames b;
+    kinematics::forward_kinematics(model_, s.q, a);
+    kinematics::forward_kinematics(model_, s.q + h * s.dq, b);
+    return (b.T_base_tool.translation() - a.T_base_tool.translation()).norm() / h;
+  };
+  for (const double elbow_deg_s : {5.0, 40.0}) {
+    SafetySupervisor sup(model_, limits_, envelope);
+    core::RobotState s = state_at(0);
+    s.dq[3] = core::deg_to_rad(elbow_deg_s);
+    const double speed = hand_speed(s);
+    sup.filter(s, Vector7::Zero(), true);
+    if (speed < envelope.max_hand_speed) {
+      EXPECT_FALSE(sup.stopped()) << speed;
+      continue;
+    }
+    ASSERT_TRUE(sup.stopped()) << speed;
+    EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kVelocity);
+    EXPECT_EQ(sup.event(0).joint, -1);  // the hand, not a joint
+    EXPECT_NEAR(sup.event(0).value, speed, 1e-5);
+    EXPECT_EQ(sup.event(0).limit, 0.10);
   }
 }
 

@@ -23,11 +23,14 @@ struct PatientEnvelope {
   core::Vector7 lower = core::Vector7::Constant(-std::numeric_limits<double>::infinity());  ///< rad
   core::Vector7 upper = core::Vector7::Constant(std::numeric_limits<double>::infinity());   ///< rad
   core::Vector7 max_velocity = core::Vector7::Constant(std::numeric_limits<double>::infinity());  ///< rad/s
+  /// The hand's (tool's) speed, m/s, through the nominal model: what the patient feels moving.
+  double max_hand_speed = std::numeric_limits<double>::infinity();
   std::string source;  ///< the subject file
   int line = 0;
 };
 
-/// `envelope: {lower_deg: [7], upper_deg: [7], max_velocity_deg_s: [7]}` (each lower < upper).
+/// `envelope: {lower_deg: [7], upper_deg: [7], max_velocity_deg_s: [7], max_hand_speed_m_s: v}`
+/// (each lower < upper; the speeds optional).
 PatientEnvelope parse_envelope(const core::ConfigNode& node);
 
 /// ConfigError naming the subject file, the joint and both values when the envelope reaches
@@ -35,8 +38,8 @@ PatientEnvelope parse_envelope(const core::ConfigNode& node);
 void check_envelope(const PatientEnvelope& envelope, const kinematics::RobotModel& robot);
 
 /// InputError when a joint task's rest posture or reference (sampled every 10 ms) leaves the
-/// envelope or moves faster than it allows, naming the exercise, the joint, the time and the
-/// value. Cartesian tasks: the rest.
+/// envelope or moves its joints or the hand faster than it allows, naming the exercise, the joint,
+/// the time and the value. Cartesian tasks: the rest and the path's hand speed.
 void check_task_within(const PatientEnvelope& envelope, const TherapyTask& task, const kinematics::RobotModel& robot);
 
 }  // namespace exoservo::control

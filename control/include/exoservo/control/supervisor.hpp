@@ -113,6 +113,7 @@ class SafetySupervisor {
   Vector7 max_velocity_;
   Vector7 lower_;
   Vector7 upper_;
+  double max_hand_speed_;  // m/s (the patient's envelope; infinite: unchecked)
   Vector7 last_ = Vector7::Zero();  // torque sent last tick
   double last_tick_time_ = 0.0;
   double dt_ = 0.0;
