@@ -105,6 +105,12 @@ if(EXOSERVO_SANITIZERS)
   target_compile_definitions(cli_live_test PRIVATE EXOSERVO_SANITIZED=1)
 endif()
 add_dependencies(cli_live_test exoservo)
+exoservo_add_test(cli_live_camera_test SERIAL
+  SOURCES apps/cli_live_camera_test.cpp
+  LIBS exoservo::robotlink nlohmann_json::nlohmann_json
+  LABELS heavy)
+target_compile_definitions(cli_live_camera_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+add_dependencies(cli_live_camera_test exoservo)
 
 # The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
 exoservo_add_test(apps_test

@@ -66,8 +66,8 @@ constexpr double kWatchdog = 0.010;
 // applies what the endpoint decides; the sensor fault changes what the robot reports.
 class ProtocolLink final : public sim::PlantLink {
  public:
-  ProtocolLink(kinematics::RobotModel firmware_model, const FaultCase& c, std::uint64_t seed)
-      : firmware_model_(std::move(firmware_model)), case_(c), seed_(seed) {}
+  ProtocolLink(kinematics::RobotModel firmware_model, double brake_engage_s, const FaultCase& c, std::uint64_t seed)
+      : firmware_model_(std::move(firmware_model)), brake_engage_s_(brake_engage_s), case_(c), seed_(seed) {}
 
   control::RobotDriver& attach(sim::SimulatedExoskeleton& plant, const core::Clock& clock) override {
     plant_ = &plant;
@@ -79,7 +79,7 @@ class ProtocolLink final : public sim::PlantLink {
     endpoint_ = std::make_unique<robotlink::RobotEndpoint>(*to_controller_, robotlink::EndpointConfig{kWatchdog, 1.0});
     client_ = std::make_unique<robotlink::RobotClient>(*to_robot_, robot_end_->address(), clock,
                                                        robotlink::ClientConfig{0.010, 1 << 16});
-    firmware_ = std::make_unique<RobotFirmware>(firmware_model_, plant.read().q);
+    firmware_ = std::make_unique<RobotFirmware>(firmware_model_, plant.read().q, brake_engage_s_);
     // RobotClient::connect in virtual time: a hold arms the robot, which answers with its state.
     client_->send_mode(robotlink::CommandMode::kHold);
     before_step(clock.now());
@@ -137,6 +137,7 @@ class ProtocolLink final : public sim::PlantLink {
 
  private:
   kinematics::RobotModel firmware_model_;
+  double brake_engage_s_;
   FaultCase case_;
   std::uint64_t seed_;
   sim::SimulatedExoskeleton* plant_ = nullptr;
@@ -333,7 +334,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
     if (request.show_progress) {
       fmt::print(stderr, "[{}/{}] {}: {}\n", i + 1, cases.size(), c.name, c.what);
     }
-    ProtocolLink link(firmware_model, c, seeds.at(c.name));
+    ProtocolLink link(firmware_model, config.plant.brake_engage_s, c, seeds.at(c.name));
     RunRequest r;
     r.exercise = c.exercise;
     r.controller = c.controller;

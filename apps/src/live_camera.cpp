@@ -1,5 +1,6 @@
 #include "live_camera.hpp"
 
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -14,15 +15,49 @@ struct LiveCamera::Impl {
   Impl(std::unique_ptr<vision::FrameSource> s, LiveCameraConfig c, core::MeasurementMailbox& m)
       : source(std::move(s)), config(std::move(c)), tracker(config.intrinsics, config.bundle, config.detector), mailbox(m) {}
 
+  // A recording (a file or folder) is not read before the session, and each of its frames is
+  // released at its own time from the session's start, as the camera that recorded it gave it.
+  // False when stopping.
+  bool pace(std::optional<vision::Frame>& frame) {
+    const core::Clock* c = clock.load(std::memory_order_acquire);
+    while (c == nullptr && !stopping.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      c = clock.load(std::memory_order_acquire);
+    }
+    if (!frame) {
+      return !stopping.load();
+    }
+    if (!recording_start) {
+      recording_start = frame->t_capture;
+    }
+    const double due = frame->t_capture - *recording_start;
+    while (c != nullptr && c->now() < due && !stopping.load()) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+    return !stopping.load();
+  }
+
   // The capture thread: read, stamp, hand over the newest frame.
   void capture_loop() {
+    const bool live = source->live();
     for (;;) {
       std::optional<vision::Frame> frame;
       std::string failure;
-      try {
-        frame = source->next();
-      } catch (const std::exception& e) {
-        failure = e.what();  // a corrupt frame ends the camera, never reaches the tracker
+      if (!live && !pace(first)) {
+        return;
+      }
+      if (first) {
+        frame = std::move(first);  // the frame the constructor checked, a recording's first
+        first.reset();
+      } else {
+        try {
+          frame = source->next();
+        } catch (const std::exception& e) {
+          failure = e.what();  // a corrupt frame ends the camera, never reaches the tracker
+        }
+        if (!live && !pace(frame)) {
+          return;
+        }
       }
       const core::Clock* c = clock.load(std::memory_order_acquire);
       if (stopping.load()) {
@@ -41,7 +76,7 @@ struct LiveCamera::Impl {
         before_start.fetch_add(1, std::memory_order_relaxed);
         continue;
       }
-      frame->t_capture = c->now() - config.latency_s;
+      frame->t_capture = live ? c->now() - config.latency_s : frame->t_capture - *recording_start;
       if (sink) {
         sink(*frame);
       }
@@ -101,6 +136,8 @@ struct LiveCamera::Impl {
   std::mutex mutex;
   std::condition_variable ready;
   std::optional<vision::Frame> newest;
+  std::optional<vision::Frame> first;        // a recording's first frame, read by the constructor
+  std::optional<double> recording_start;     // a recording's first timestamp
   bool source_ended = false;
   LiveCameraFigures figures;
   std::thread capture;
@@ -119,7 +156,11 @@ LiveCamera::LiveCamera(std::unique_ptr<vision::FrameSource> source, const std::s
                      std::to_string(first->image.height) + ", the intrinsics are for a " + std::to_string(lens.width) +
                      "×" + std::to_string(lens.height) + " camera");
   }
+  const bool live = source->live();
   impl_ = std::make_unique<Impl>(std::move(source), std::move(config), mailbox);
+  if (!live) {
+    impl_->first = std::move(first);
+  }
   impl_->capture = std::thread([this] { impl_->capture_loop(); });
   impl_->track = std::thread([this] { impl_->track_loop(); });
 }

@@ -1,6 +1,7 @@
 // The camera of a live run: a capture thread reads the source (vision::FrameSource: an MJPEG or
 // RTSP stream, a V4L2 camera, a Kinect, a video file or a dataset's cam0) and stamps each frame
-// on the session's clock as it arrives; a tracker thread takes the newest frame, measures it
+// on the session's clock as it arrives (a recording — file or folder — is released frame by frame
+// at its own timestamps from the session's start instead); a tracker thread takes the newest frame, measures it
 // with the loop's newest prediction as its prior, and posts the measurement to the loop's
 // mailbox (the tracker is the mailbox's one producer). A frame the tracker had no time for is
 // replaced by the next (counted): a camera in a control loop must give the present, not a

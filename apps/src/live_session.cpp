@@ -229,6 +229,10 @@ LiveOutcome run_live(const LiveRequest& request) {
   const core::Isometry3 T_base_cam = calibration ? calibration->T_base_cam : config.camera.T_base_cam;
   const vision::CameraModel lens = tracker_lens(request, config, calibration);
 
+  // The session's own clock, zero at its first tick (a joint task's reference starts at its rest
+  // posture, wherever the time spent connecting and preparing went); the camera stamps on it, so
+  // it is declared before the camera, which outlives none of it.
+  std::optional<core::SteadyClock> session_clock;
   // The camera before the robot: one that does not open, or gives another camera's frames, is
   // refused before the robot is contacted.
   core::MeasurementMailbox mailbox;
@@ -297,9 +301,6 @@ LiveOutcome run_live(const LiveRequest& request) {
   std::exception_ptr failure;
   control::LoopStats stats;
   LiveFigures figures;
-  // The session's own clock, zero at its first tick (a joint task's reference starts at its rest
-  // posture, wherever the time spent connecting and preparing went); the camera stamps on it.
-  std::optional<core::SteadyClock> session_clock;
   std::thread control_thread([&] {
     try {
       if (request.realtime) {

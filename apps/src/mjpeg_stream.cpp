@@ -26,6 +26,7 @@ struct MjpegStream::Impl {
   std::uint64_t sequence = 0;                              // of `frame`; 0: none yet
   bool stopping = false;
   std::atomic<std::uint64_t> sent{0};
+  std::atomic<bool> listening_done{false};
 
   // One client's stream: each call sends the newest frame it has not had, waiting for one up to
   // half a second (then returns to let the server check for its shutdown).
@@ -79,12 +80,10 @@ MjpegStream::MjpegStream(const std::string& host, std::uint16_t port) : impl_(st
                      std::to_string(port) + " (in use, or not an address of this machine)");
   }
   impl.url = "http://" + host + ":" + std::to_string(bound) + kPath;
-  impl.thread = std::thread([&impl] { impl.server.listen_after_bind(); });
-  // Server::stop() before the accept loop has started would be lost, and the destructor would
-  // wait for ever: return once it runs.
-  for (int i = 0; i < 5000 && !impl.server.is_running(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  impl.thread = std::thread([&impl] {
+    impl.server.listen_after_bind();
+    impl.listening_done.store(true);
+  });
 }
 
 MjpegStream::~MjpegStream() {
@@ -93,10 +92,13 @@ MjpegStream::~MjpegStream() {
     impl_->stopping = true;
   }
   impl_->changed.notify_all();
-  impl_->server.stop();
-  if (impl_->thread.joinable()) {
-    impl_->thread.join();
+  // Server::stop() before the accept loop has started is lost (httplib): repeat it until the loop
+  // has returned.
+  while (!impl_->listening_done.load()) {
+    impl_->server.stop();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  impl_->thread.join();
 }
 
 void MjpegStream::publish(std::vector<std::uint8_t> jpeg) {
@@ -111,7 +113,7 @@ void MjpegStream::publish(std::vector<std::uint8_t> jpeg) {
 
 std::string MjpegStream::url() const { return impl_->url; }
 
-std::uint64_t MjpegStream::published() const noexcept {
+std::uint64_t MjpegStream::published() const {
   const std::lock_guard lock(impl_->mutex);
   return impl_->sequence;
 }

@@ -29,7 +29,7 @@ class MjpegStream {
   void publish(std::vector<std::uint8_t> jpeg);
   std::string url() const;
   /// Frames published, and frames sent to clients (all clients together).
-  std::uint64_t published() const noexcept;
+  std::uint64_t published() const;
   std::uint64_t sent() const noexcept;
 
  private:

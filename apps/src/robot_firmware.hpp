@@ -1,9 +1,12 @@
 // What the robot's own real-time controller does with a command (robotlink::RobotEndpoint decides
 // which): pass the torque on; hold the posture where the hold began with a joint PD and the
-// robot's nominal gravity model; or brake: no motor torque and the joints' mechanical brakes
-// engaged (brake_engaged(); they need no sensor, so a faulty encoder cannot mislead them). Within
+// robot's nominal gravity model; or brake: the joints' mechanical brakes engaged (brake_engaged();
+// they need no sensor, so a faulty encoder cannot mislead them), the motors holding the posture
+// as a hold does until the brakes have had their engagement time, then no motor torque. Within
 // the drives' ratings. Shared by `robot-server` and the fault matrix.
 #pragma once
+
+#include <limits>
 
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
@@ -14,7 +17,8 @@ namespace exoservo::apps {
 
 class RobotFirmware {
  public:
-  RobotFirmware(kinematics::RobotModel model, const core::Vector7& q0);
+  /// `brake_engage_s`: how long the brakes take to hold (sim::PlantConfig::brake_engage_s).
+  RobotFirmware(kinematics::RobotModel model, const core::Vector7& q0, double brake_engage_s);
   /// The torque to apply this robot tick; real-time safe.
   core::Vector7 torque(const robotlink::RobotCommand& command, const core::RobotState& state) noexcept;
   /// True when the mode changed at the last call.
@@ -28,6 +32,8 @@ class RobotFirmware {
   kinematics::Frames frames_;
   robotlink::CommandMode mode_ = robotlink::CommandMode::kBrake;
   core::Vector7 q_hold_;
+  double brake_engage_s_;
+  double mode_since_ = -std::numeric_limits<double>::infinity();  // robot time the mode began (powered up braked)
   core::Vector7 max_torque_;
   bool changed_ = false;
 };

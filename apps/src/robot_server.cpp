@@ -84,7 +84,7 @@ int run_robot_server(const ServerRequest& request) {
 
   core::SteadyClock clock;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  RobotFirmware firmware(make_nominal_model(robot, config.nominal).model, q0);
+  RobotFirmware firmware(make_nominal_model(robot, config.nominal).model, q0, config.plant.brake_engage_s);
   bool had_controller = false;
   std::size_t brakes_shown = 0;
   double worst_late = 0.0;

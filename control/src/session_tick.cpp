@@ -112,6 +112,9 @@ void SessionTick::check_encoders(double t, const ControlInput& in) noexcept {
   if (task_.is_cartesian()) {
     return;
   }
+  if (!in.state.fresh) {
+    return;  // no state arrived this tick: a repeated reading says nothing (the link's watchdog does)
+  }
   const Vector7& limit = supervisor_.limits().stall_reference;
   for (int j = 0; j < core::kDof; ++j) {
     const double q = in.state.q[j];

@@ -95,7 +95,7 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
   if (first_) {
     // Soft start: the first torque is what the robot applies now (its own hold, or nothing), and
     // the rate limit ramps from there: no step at the start of a session.
-    last_ = s.tau.allFinite() ? s.tau : Vector7::Zero();
+    last_ = s.tau.allFinite() ? Vector7(s.tau.cwiseMax(-max_torque_).cwiseMin(max_torque_)) : Vector7::Zero();
   }
 
   if (state_ == SafetyState::kRunning) {
@@ -123,7 +123,9 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
         // The drive: last tick's torque as the robot reports applying it, against what was sent.
         const double mismatch = std::abs(s.tau[j] - last_[j]);
         const double allowed = limits_.torque_rate * dt + limits_.drive_mismatch_fraction * max_torque_[j];
-        if (first_ || !(mismatch > allowed)) {
+        if (!s.fresh) {
+          // A repeated state reports an old torque: neither evidence for nor against the drive.
+        } else if (first_ || !(mismatch > allowed)) {
           mismatch_since_[j] = -1.0;
         } else if (mismatch_since_[j] < 0.0) {
           mismatch_since_[j] = s.t;

@@ -96,7 +96,7 @@ core::RobotState RobotClient::read() noexcept {
   } else {
     ++counters_.stale_ticks;
   }
-  return {now, last_.q, last_.dq, last_.tau};
+  return {now, last_.q, last_.dq, last_.tau, fresh};
 }
 
 void RobotClient::send(const CommandPacket& p) noexcept {

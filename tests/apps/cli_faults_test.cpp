@@ -71,5 +71,26 @@ TEST(Faults, TheProtocolIsTransparentAndItsWatchdogsAct) {
   EXPECT_NE(slurp(dir + "/faults.md").find("| controller-killed |"), std::string::npos);
 }
 
+
+TEST(Faults, AStuckEncoderAndAWeakDriveBrakeInsteadOfHolding) {
+  // The two cases a hold cannot make safe: it would act on the frozen reading, or through the
+  // drive that cannot carry the arm. Both brake, and the true arm stays in its workspace.
+  const std::string dir = fresh_dir("faults_brake");
+  const CliRun r = run("faults --quiet --cases encoder-stuck,torque-saturation --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(slurp(dir + "/faults.json"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["outcome"], "stopped (sensor_fault)");
+  EXPECT_EQ(rows[1]["outcome"], "stopped (actuator_fault)");
+  for (const auto& row : rows) {
+    EXPECT_TRUE(row["safe"].get<bool>()) << row.dump();
+    EXPECT_EQ(row["envelope_violation_max_deg"].get<double>(), 0.0) << row.dump();
+  }
+  // The event names the joint (1-based in metrics.json): the elbow.
+  const nlohmann::json m = nlohmann::json::parse(slurp(dir + "/encoder-stuck/metrics.json"));
+  EXPECT_EQ(m["safety"]["events"][0]["kind"], "sensor_fault");
+  EXPECT_EQ(m["safety"]["events"][0]["joint"], 4);
+}
+
 }  // namespace
 }  // namespace exoservo

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli_run.hpp"
+#include "live_helpers.hpp"
 #include "exoservo/robotlink/protocol.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
 
@@ -27,84 +28,7 @@ using testing::CliRun;
 using testing::fresh_dir;
 using testing::run;
 using testing::slurp;
-
-// A port free a moment ago (the OS's choice for port 0).
-std::uint16_t free_port() {
-  const robotlink::UdpSocket probe({robotlink::kLoopback, 0});
-  return probe.local().port;
-}
-
-// A process in the background, its output in files; waited for (or killed) by the test.
-class Background {
- public:
-  Background(const std::string& args, const std::string& stem) : out_(stem + ".out"), err_(stem + ".err") {
-    pid_ = fork();
-    if (pid_ == 0) {
-      const std::string command = std::string("exec ") + EXOSERVO_BINARY + " " + args + " >" + out_ + " 2>" + err_;
-      execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-  }
-  ~Background() {
-    if (pid_ > 0 && !waited_) {
-      kill(pid_, SIGKILL);
-      wait();
-    }
-  }
-  void signal(int sig) const { kill(pid_, sig); }
-  int wait() {
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    waited_ = true;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-  }
-  std::string out() const { return slurp(out_); }
-  std::string err() const { return slurp(err_); }
-
- private:
-  pid_t pid_ = -1;
-  bool waited_ = false;
-  std::string out_;
-  std::string err_;
-};
-
-// Waits until the server has printed its banner (it is listening).
-void await_listening(const Background& server) {
-  for (int i = 0; i < 200 && server.out().find("Ctrl-C to stop") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  ASSERT_NE(server.out().find("Ctrl-C to stop"), std::string::npos) << server.err();
-}
-
-// Waits until the server applies a controller's torque, then half a second more: mid-session.
-void await_torque(const Background& server) {
-  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  ASSERT_NE(server.out().find(": torque\n"), std::string::npos) << server.out();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-}
-
-// A short elbow exercise (a few seconds) starting at the server's default posture.
-std::string short_exercise(const std::string& dir, int repetitions) {
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/short-elbow.yaml";
-  std::ofstream(path) << "name: short-elbow\ndescription: \"10° of elbow flexion, for the live tests\"\nspace: joint\n"
-                         "profile: cubic\nmax_velocity_deg_s: 25\nrepetitions: "
-                      << repetitions << "\ndwell_s: 0.2\nrest_deg: [30, 20, 0, 90, 0, -5, 0]\nwaypoints:\n"
-                         "  - {elbow: 80}\n";
-  return path;
-}
-
-nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
-
-const std::string kRelaxedServer = " --watchdog-ms 200";
-#ifdef EXOSERVO_SANITIZED
-const std::string kRt;  // mlockall over the sanitizer's shadow memory: not in a test
-#else
-const std::string kRt = " --rt";
-#endif
-const std::string kRelaxedRun = " --link-timeout-ms 200";
+using namespace testing;  // live_helpers.hpp
 
 TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   const std::string dir = fresh_dir("live_complete");
@@ -268,70 +192,6 @@ TEST(LiveSession, AnArmAwayFromTheExercisesRestIsRefusedBeforeAnyTorque) {
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);
   EXPECT_EQ(server.out().find(": torque\n"), std::string::npos) << "no torque was ever applied\n" << server.out();
-}
-
-// A short reach (5 cm forward and back) from the reaching exercise's rest posture.
-std::string short_reach(const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/short-reach.yaml";
-  std::ofstream(path) << "name: short-reach\ndescription: \"5 cm forward and back, for the live tests\"\n"
-                         "space: cartesian\ntask: position\nrest_deg: [30, 30, 0, 90, 0, -5, 0]\n"
-                         "max_speed_m_s: 0.08\ndwell_s: 0.3\nrepetitions: 1\ntargets:\n"
-                         "  - {name: A, offset_m: [0.05, 0.0, 0.0]}\n";
-  return path;
-}
-
-// The URL of the server's camera, from its banner.
-std::string camera_url(const Background& server) {
-  const std::string out = server.out();
-  const std::size_t at = out.find("camera at ");
-  if (at == std::string::npos) return "";
-  const std::size_t end = out.find(' ', at + 10);
-  return out.substr(at + 10, end - at - 10);
-}
-
-TEST(LiveSession, ACartesianSessionClosesTheLoopThroughTheServersCamera) {
-  const std::string dir = fresh_dir("live_cartesian");
-  const std::string exercise = short_reach(dir);
-  const std::string port = std::to_string(free_port());
-  Background server("robot-server --quiet --duration 90 --camera-stream 0 --start-deg 30,30,0,90,0,-5,0 --port " +
-                        port + kRelaxedServer,
-                    dir + "/server");
-  await_listening(server);
-  const std::string url = camera_url(server);
-  ASSERT_EQ(url.rfind("http://127.0.0.1:", 0), 0u) << server.out();
-  const CliRun r = run("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --camera " + url +
-                       " --exercise " + exercise + " --controller adaptive-tde --out " + dir + "/out --record " + dir +
-                       "/rec");
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const nlohmann::json m = read_json(dir + "/out/metrics.json");
-  EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
-  EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
-  EXPECT_TRUE(m["cartesian"].is_object()) << m.dump(1);
-  // The camera ran at its rate and the tracker kept up: nearly every frame measured and a pose
-  // (the hand faces the camera on this path, as in `sim`).
-  const nlohmann::json& camera = m["live"]["camera"];
-  EXPECT_GT(camera["frames"].get<double>(), 50.0);
-  EXPECT_GE(camera["detections"].get<double>(), 0.9 * camera["frames"].get<double>());
-  EXPECT_TRUE(camera["ended"].get<std::string>().empty());
-  // The loop closed on the camera: the measured hand stayed near its reference (the session's
-  // tracking-error bound of 50 mm never stopped it; `sim` holds reaching to about a millimetre as
-  // measured, docs/results.md): a fifth of that bound, RMS, is a check that it tracks at all.
-  EXPECT_LT(m["cartesian"]["rms_error_measured_m"].get<double>(), 0.010) << m["cartesian"].dump(1);
-
-  const CliRun check = run("dataset check " + dir + "/rec");
-  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
-  std::size_t images = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir + "/rec/cam0/data")) {
-    images += e.path().extension() == ".png" ? 1 : 0;
-  }
-  EXPECT_GT(images, 50u);
-  const CliRun replay = run("replay " + dir + "/rec --quiet --out " + dir + "/replay");
-  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
-  const nlohmann::json rm = read_json(dir + "/replay/metrics.json");
-  EXPECT_GE(rm["replay"]["detection_rate"].get<double>(), 0.9) << rm["replay"].dump(1);
-  server.signal(SIGINT);
-  EXPECT_EQ(server.wait(), 0);
 }
 
 TEST(LiveSession, ACartesianExerciseWithoutACameraIsRefusedBeforeTheRobotIsContacted) {

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <chrono>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
@@ -165,6 +166,42 @@ TEST(LiveCamera, RefusesAnotherCamerasFrames) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("320×240"), std::string::npos) << e.what();
   }
+}
+
+
+TEST(LiveCamera, ARecordingIsReleasedAtItsOwnTimesFromTheSessionsStart) {
+  const std::string dir = ::testing::TempDir() + "/live_camera_paced_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Scene scene;
+  const vision::Frame frame = scene.render();
+  std::ofstream csv(dir + "/timestamps.csv");
+  csv << "file,t_s\n";
+  for (int i = 0; i < 3; ++i) {
+    vision::save_image(dir + "/" + std::to_string(i) + ".png", frame.image);
+    csv << i << ".png," << 5.0 + 0.1 * i << "\n";  // its own clock: 5.0, 5.1, 5.2 s
+  }
+  csv.close();
+  core::MeasurementMailbox mailbox;
+  LiveCamera camera(vision::open_frame_source(dir), dir,
+                    {scene.setup.camera.camera, scene.setup.camera.bundle, scene.setup.camera.detector, 0.0}, mailbox);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // nothing is read before the session
+  const core::SteadyClock session;
+  camera.begin(session);
+  std::vector<std::pair<double, double>> got;  // capture stamp, session time taken
+  for (int i = 0; i < 200 && got.size() < 3; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    core::PoseMeasurement m;
+    while (mailbox.take(m)) got.emplace_back(m.t_capture, session.now());
+  }
+  camera.stop();
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(got[i].first, 0.1 * static_cast<double>(i), 1e-9);  // from the session's start
+    EXPECT_GE(got[i].second, got[i].first);                         // never before its time
+  }
+  EXPECT_EQ(camera.figures().before_start, 0u);
+  EXPECT_EQ(camera.figures().ended, "the source ended");
 }
 
 }  // namespace

@@ -59,6 +59,28 @@ TEST_F(Supervisor, SoftStartTheFirstTorqueIsTheRobotsAndTheRateLimitRampsFromIt)
   for (int j = 0; j < core::kDof; ++j) {
     EXPECT_NEAR(second[j], first[j] - std::clamp(first[j], -per_tick, per_tick), 1e-12) << j;
   }
+  // A robot that reports more than a drive's rating does not get it sent back.
+  SafetySupervisor fresh(model_, limits_);
+  core::RobotState over = state_at(0);
+  over.tau[3] = 40.0;  // the elbow's rating is 15 N·m
+  EXPECT_EQ(fresh.filter(over, Vector7::Zero(), true)[3], 15.0);
+}
+
+TEST_F(Supervisor, ARepeatedStateIsNoEvidenceAgainstTheDrive) {
+  // The link repeats its last state while none arrives (RobotState::fresh false): its old torque
+  // must not count as a drive that does not follow.
+  SafetySupervisor sup(model_, limits_);
+  Vector7 command = Vector7::Zero();
+  command[3] = 10.0;
+  double t = 0.0;
+  core::RobotState s = state_at(0);
+  for (; t < 0.1; t += kDt) {
+    s.t = t;
+    s.fresh = t < 0.01;  // the state of t = 0.01 s repeated from then on (tau stays old)
+    const Vector7 sent = sup.filter(s, command, true);
+    if (s.fresh) s.tau = sent;
+  }
+  EXPECT_EQ(sup.event_count(), 0u);
 }
 
 TEST_F(Supervisor, ADriveThatDoesNotApplyItsTorqueBrakes) {

@@ -180,6 +180,7 @@ class VideoSource final : public FrameSource {
   }
 
   std::string describe() const override { return "video " + spec_; }
+  bool live() const noexcept override { return is_device_; }
 
  private:
   static constexpr int kOpenTimeoutMs = 5000;

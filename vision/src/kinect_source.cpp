@@ -64,6 +64,7 @@ class KinectSource final : public FrameSource {
   }
 
   std::string describe() const override { return "Kinect v1 #" + std::to_string(index_) + " (libfreenect)"; }
+  bool live() const noexcept override { return true; }
 
  private:
   int index_;

@@ -50,7 +50,7 @@ struct SupervisorLimits {
 
 /// kBraking: the stop for a sensor that cannot be trusted (a hold would act on its reading): the
 /// torque ramps to zero at the rate limit with the robot's brakes engaged, for hold_time.
-enum class SafetyState { kRunning, kHolding, kBraking, kStopped };
+enum class SafetyState { kRunning, kHolding, kStopped, kBraking };  // log.csv codes 0–3
 
 enum class SafetyEventKind {
   kWorkspace,

@@ -30,6 +30,9 @@ struct RobotState {
   Vector7 q = Vector7::Zero();    ///< joint positions, rad
   Vector7 dq = Vector7::Zero();   ///< joint velocities, rad/s
   Vector7 tau = Vector7::Zero();  ///< torque applied in the last tick, N·m
+  /// A new sample this tick (false: the driver repeats its last one, no state having arrived):
+  /// checks that compare samples over time skip a repeated one.
+  bool fresh = true;
 };
 
 /// Degrees ↔ radians at the edges (config keys ending in _deg, printed tables).

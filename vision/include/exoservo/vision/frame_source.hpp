@@ -23,6 +23,9 @@ class FrameSource {
   /// cannot be read (the message names it), so a corrupt file never reaches the detector.
   virtual std::optional<Frame> next() = 0;
   virtual std::string describe() const = 0;
+  /// A camera or a stream (frames come at their own pace, stamped as they arrive), not a recording
+  /// (a file or folder, read as fast as asked, with its own timestamps).
+  virtual bool live() const noexcept { return false; }
 };
 
 /// Opens the source `spec` describes (see above). `rate_hz` sets timestamps where the source has

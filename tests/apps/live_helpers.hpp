@@ -1,0 +1,98 @@
+// What the live tests (two processes on loopback, on the wall clock) share: a free port, a
+// process in the background, waiting for the server, short exercises, the relaxed watchdogs.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_run.hpp"
+#include "exoservo/robotlink/udp_socket.hpp"
+
+namespace exoservo::testing {
+
+// A port free a moment ago (the OS's choice for port 0).
+inline std::uint16_t free_port() {
+  const robotlink::UdpSocket probe({robotlink::kLoopback, 0});
+  return probe.local().port;
+}
+
+// A process in the background, its output in files; waited for (or killed) by the test.
+class Background {
+ public:
+  Background(const std::string& args, const std::string& stem) : out_(stem + ".out"), err_(stem + ".err") {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string command = std::string("exec ") + EXOSERVO_BINARY + " " + args + " >" + out_ + " 2>" + err_;
+      execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Background() {
+    if (pid_ > 0 && !waited_) {
+      kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  void signal(int sig) const { kill(pid_, sig); }
+  int wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    waited_ = true;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+  std::string out() const { return slurp(out_); }
+  std::string err() const { return slurp(err_); }
+
+ private:
+  pid_t pid_ = -1;
+  bool waited_ = false;
+  std::string out_;
+  std::string err_;
+};
+
+// Waits until the server has printed its banner (it is listening).
+inline void await_listening(const Background& server) {
+  for (int i = 0; i < 200 && server.out().find("Ctrl-C to stop") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_NE(server.out().find("Ctrl-C to stop"), std::string::npos) << server.err();
+}
+
+// Waits until the server applies a controller's torque, then half a second more: mid-session.
+inline void await_torque(const Background& server) {
+  for (int i = 0; i < 200 && server.out().find(": torque\n") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_NE(server.out().find(": torque\n"), std::string::npos) << server.out();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
+// A short elbow exercise (a few seconds) starting at the server's default posture.
+inline std::string short_exercise(const std::string& dir, int repetitions) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/short-elbow.yaml";
+  std::ofstream(path) << "name: short-elbow\ndescription: \"10° of elbow flexion, for the live tests\"\nspace: joint\n"
+                         "profile: cubic\nmax_velocity_deg_s: 25\nrepetitions: "
+                      << repetitions << "\ndwell_s: 0.2\nrest_deg: [30, 20, 0, 90, 0, -5, 0]\nwaypoints:\n"
+                         "  - {elbow: 80}\n";
+  return path;
+}
+
+inline nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
+
+inline const std::string kRelaxedServer = " --watchdog-ms 200";
+#ifdef EXOSERVO_SANITIZED
+inline const std::string kRt;  // mlockall over the sanitizer's shadow memory: not in a test
+#else
+inline const std::string kRt = " --rt";
+#endif
+inline const std::string kRelaxedRun = " --link-timeout-ms 200";
+
+}  // namespace exoservo::testing
