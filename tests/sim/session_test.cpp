@@ -217,7 +217,10 @@ class StuckElbowEncoder final : public PlantLink, public control::RobotDriver {
     return *this;
   }
   void before_step(double) noexcept override {}
-  void after_step(double t) noexcept override { t_ = t; }
+  void after_step(double t) noexcept override {
+    t_ = t;
+    braked_ = plant_->brake_engaged();  // the plant does not outlive the session
+  }
   core::RobotState read() noexcept override {
     core::RobotState s = plant_->read();
     if (t_ >= t_stuck_) {
@@ -230,9 +233,10 @@ class StuckElbowEncoder final : public PlantLink, public control::RobotDriver {
   }
   void write(const core::Vector7& tau) noexcept override { plant_->write(tau); }
   void engage_brakes() noexcept override { plant_->engage_brakes(); }
-  const SimulatedExoskeleton& plant() const { return *plant_; }
+  bool braked() const { return braked_; }
 
  private:
+  bool braked_ = false;
   double t_stuck_;
   double t_ = 0.0;
   SimulatedExoskeleton* plant_ = nullptr;
@@ -260,7 +264,7 @@ TEST(Session, AStuckEncoderBrakesInsteadOfHoldingOnItsReading) {
   }
   EXPECT_TRUE(braked);
   EXPECT_EQ(r.log.records().back().safety, control::SafetyState::kStopped);
-  EXPECT_TRUE(link.plant().brake_engaged());
+  EXPECT_TRUE(link.braked());  // the brakes held by the session's end
   // The true elbow never left its workspace (the hold, trusting the frozen reading, let it go
   // 7° beyond: docs/safety.md).
   const auto& limits = s.robot.joints[3].limits;

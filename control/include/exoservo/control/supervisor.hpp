@@ -37,8 +37,8 @@ struct SupervisorLimits {
   /// its reference moved this far has a stuck sensor, or is blocked (rad, per joint). Far above
   /// any encoder's resolution (the ETS-MARSE's Hall counts: 0.04–0.12°) and above the stick-slip
   /// lag friction gives a joint that is measured (the shipped exercises under pid, ctc and smc:
-  /// at most 0.8° on joints 1–4, 2.6° on the light, friction-dominated wrist and forearm joints
-  /// 5–7; docs/safety.md); far below the tracking-error bound.
+  /// at most 1.1° on joints 1–4, 2.6° on the light, friction-dominated wrist and forearm joints
+  /// 5–7; docs/safety.md, docs/experiments/stall_lag.sh); far below the tracking-error bound.
   Vector7 stall_reference = (Vector7() << 2, 2, 2, 2, 5, 5, 5).finished() * (core::kPi / 180.0);
   /// Drive plausibility: the torque the robot reports applying may differ from what was sent by
   /// one tick's rate limit (the drives' lag and the one-tick delay) plus this fraction of the
