@@ -7,6 +7,7 @@ exoservo_add_module(control
     src/exercise.cpp
     src/joint_controllers.cpp
     src/patient_envelope.cpp
+    src/resistance_monitor.cpp
     src/supervisor.cpp
     src/supervisor_file.cpp
     src/session_loop.cpp

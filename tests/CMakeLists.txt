@@ -49,7 +49,7 @@ exoservo_add_test(control_test
   LIBS exoservo::control exoservo_test_support)
 
 exoservo_add_test(sim_test
-  SOURCES sim/camera_rig_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/session_test.cpp
+  SOURCES sim/camera_rig_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/resistance_test.cpp sim/session_test.cpp
   LIBS exoservo::sim exoservo::report exoservo_test_support)
 
 exoservo_add_test(robotlink_test
@@ -114,7 +114,7 @@ add_dependencies(cli_live_camera_test exoservo)
 
 # The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
 exoservo_add_test(apps_test
-  SOURCES apps/live_camera_test.cpp
+  SOURCES apps/live_camera_test.cpp apps/robot_firmware_test.cpp
   LIBS exoservo_cli exoservo_test_support ${OpenCV_LIBS})
 target_include_directories(apps_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

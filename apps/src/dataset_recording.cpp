@@ -54,8 +54,12 @@ class Recording::LoopRecorder final : public control::Recorder {
     if (!first_ && r.fusion != last_.fusion) {
       writer_.event(datasets::make_event(row.t_ns, "camera", adaptive::to_string(r.fusion)));
     }
+    // A pause ends in a resume, or in the stop the supervisor's own event already marks.
+    if (!first_ && r.paused != last_.paused && (r.paused || r.safety == control::SafetyState::kRunning)) {
+      writer_.event(datasets::make_event(row.t_ns, "supervisor", r.paused ? "paused (resistance)" : "resumed"));
+    }
     first_ = false;
-    last_ = {r.phase, r.safety, r.fusion};
+    last_ = {r.phase, r.safety, r.fusion, r.paused};
   }
 
   void measurement(double t_arrival, const core::PoseMeasurement& m) noexcept override {
@@ -70,6 +74,7 @@ class Recording::LoopRecorder final : public control::Recorder {
     control::SessionPhase phase = control::SessionPhase::kAcquiring;
     control::SafetyState safety = control::SafetyState::kRunning;
     adaptive::FusionState fusion = adaptive::FusionState::kWaiting;
+    bool paused = false;
   };
   datasets::DatasetWriter& writer_;
   States last_;

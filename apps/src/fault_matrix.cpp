@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -278,12 +279,19 @@ std::vector<FaultCase> fault_cases() {
 
 std::string outcome(const RunOutcome& o, const ProtocolLink& link, double& silent_ms) {
   std::string s;
-  if (!o.info.events.empty()) {
-    s = "stopped (" + o.info.events.front().kind + ")";
+  const auto& events = o.info.events;
+  const auto stop = std::find_if(events.begin(), events.end(), [](const report::SafetyEventRecord& e) { return e.stops; });
+  if (stop != events.end()) {
+    s = "stopped (" + stop->kind + ")";
   } else if (o.info.stopped) {
     s = "held (camera lost)";
   } else {
     s = "tracked";
+  }
+  const auto pauses = std::count_if(events.begin(), events.end(),
+                                    [](const report::SafetyEventRecord& e) { return e.kind == "resistance_pause"; });
+  if (pauses > 0) {
+    s += fmt::format("; paused {}× for resistance", pauses);
   }
   const robotlink::RobotEndpoint& robot = link.endpoint();
   if (robot.brake_count() > 0) {

@@ -36,7 +36,7 @@ bool LivePacer::await_next_tick(const control::TickRecord& done) {
   if (done.safety == control::SafetyState::kStopped) {
     return false;  // the stop sequence (decelerate, hold) has ended: the caller brakes the robot
   }
-  if (done.safety == control::SafetyState::kRunning && done.t - start_ >= duration_) {
+  if (done.safety == control::SafetyState::kRunning && (tick_.finished(done.t) || done.t - start_ >= duration_)) {
     figures_.finished = true;  // on the wall clock: ticks may have been late, time was not
     return false;
   }

@@ -36,7 +36,8 @@ struct LiveFigures {
 
 class LivePacer final : public control::TickPacer {
  public:
-  /// `duration`: the exercise's time from `start` (its reference and settling), s; a stop
+  /// The exercise ends when the tick says its reference has run (pauses lengthen it), or at the
+  /// latest `duration` after `start` (its reference, settling and pause budget), s; a stop
   /// sequence under way runs to its end even past it.
   LivePacer(const core::SteadyClock& clock, double dt, double start, double duration, robotlink::RobotClient& robot,
             control::SessionTick& tick, const std::atomic<bool>& stop_requested, LiveStatus& status,

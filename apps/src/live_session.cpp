@@ -248,8 +248,11 @@ LiveOutcome run_live(const LiveRequest& request) {
   robotlink::UdpSocket socket({robot_address.is_loopback() ? robotlink::kLoopback : 0u, 0});
   core::SteadyClock clock;
   const std::int64_t stop_ticks = static_cast<std::int64_t>(std::ceil((config.supervisor.hold_time + 0.5) / config.dt));
-  const std::int64_t task_ticks = task.max_ticks(config.settle_s, config.cartesian_settle_s, config.dt);
-  const std::int64_t max_ticks = task_ticks + stop_ticks;
+  control::SessionTickConfig tick_config;
+  tick_config.dt = config.dt;
+  tick_config.settle_time = config.cartesian_settle_s;
+  tick_config.settle_after = config.settle_s;
+  const std::int64_t max_ticks = control::session_max_ticks(task, tick_config, config.supervisor) + stop_ticks;
   robotlink::RobotClient client(socket, robot_address, clock,
                                 {request.state_timeout, static_cast<std::size_t>(max_ticks)});
   const core::RobotState first = client.connect(request.connect_timeout);
@@ -280,10 +283,7 @@ LiveOutcome run_live(const LiveRequest& request) {
     recording = std::make_unique<Recording>(request.record_dir, source);
   }
 
-  control::SessionTickConfig tick_config;
-  tick_config.dt = config.dt;
-  tick_config.settle_time = config.cartesian_settle_s;
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor, subject.envelope),
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(kinematics::with_armature_of(nominal.model, robot), config.supervisor, subject.envelope),
                             adaptive::CameraFusion(config.fusion),
                             adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
   if (camera && recording) {
@@ -314,7 +314,7 @@ LiveOutcome run_live(const LiveRequest& request) {
       if (camera) {
         camera->begin(now);
       }
-      LivePacer pacer(now, config.dt, 0.0, static_cast<double>(task_ticks) * config.dt, client, tick,
+      LivePacer pacer(now, config.dt, 0.0, static_cast<double>(max_ticks - stop_ticks) * config.dt, client, tick,
                       StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
       stats = control::run_session_loop(tick, {now, client, mailbox, recorder, pacer}, max_ticks);
       figures = pacer.figures();
@@ -387,7 +387,8 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.stopped = supervisor.stopped();
   for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
     const control::SafetyEvent& e = supervisor.event(i);
-    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+    info.events.push_back(
+        {e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit, control::stops_session(e.kind)});
   }
   info.tick_us = stats.tick_us;
   info.wall_seconds = stats.wall_seconds;

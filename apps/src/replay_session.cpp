@@ -252,9 +252,10 @@ std::string run_replay(const ReplayRequest& request) {
   control::SessionTickConfig tick_config;
   tick_config.dt = config.dt;
   tick_config.settle_time = config.cartesian_settle_s;
+  tick_config.settle_after = config.settle_s;
   // The patient's envelope as the session had it: the subject file's copy.
   const control::PatientEnvelope envelope = sim::load_subject(files.path("subject")).envelope;
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(nominal.model, config.supervisor, envelope),
+  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(kinematics::with_armature_of(nominal.model, robot), config.supervisor, envelope),
                             adaptive::CameraFusion(config.fusion),
                             adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
   ReplayClock clock;

@@ -101,7 +101,8 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   report::set_robot(info, setup.robot, setup.subject.envelope);
   info.stopped = result.stopped || result.camera_lost;
   for (const control::SafetyEvent& e : result.events) {
-    info.events.push_back({e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit});
+    info.events.push_back(
+        {e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit, control::stops_session(e.kind)});
   }
   info.tick_us = result.loop.tick_us;
   info.wall_seconds = result.loop.wall_seconds;
@@ -347,7 +348,7 @@ std::string summary_table(const RunOutcome& o) {
   } else {
     for (const report::SafetyEventRecord& e : o.info.events) {
       s += fmt::format("  safety: {} at t = {:.3f} s, joint {}, value {:.4g}, limit {:.4g}{}\n", e.kind, e.t, e.joint,
-                       e.value, e.limit, o.info.stopped ? " — exercise stopped" : "");
+                       e.value, e.limit, o.info.stopped && e.stops ? " — exercise stopped" : "");
     }
   }
   return s;

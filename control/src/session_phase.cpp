@@ -49,11 +49,11 @@ PhaseMachine::Change PhaseMachine::advance(double t, adaptive::FusionState fusio
   return change;
 }
 
-bool PhaseMachine::finished(double t) const noexcept {
+bool PhaseMachine::finished(double t, double path_time) const noexcept {
   if (space_ == TaskSpace::kJoint) {
     return false;
   }
-  return (phase_ == SessionPhase::kExercising && t - t0_ > duration_ + settle_time_) ||
+  return (phase_ == SessionPhase::kExercising && path_time > duration_ + settle_time_) ||
          (phase_ == SessionPhase::kHolding && t - t_lost_ > kHoldTime);
 }
 

@@ -1,11 +1,19 @@
 #include "exoservo/control/session_tick.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/dynamics.hpp"
 
 namespace exoservo::control {
+
+std::int64_t session_max_ticks(const TherapyTask& task, const SessionTickConfig& config,
+                               const SupervisorLimits& limits) noexcept {
+  return task.max_ticks(config.settle_after, config.settle_time, config.dt) +
+         static_cast<std::int64_t>(std::ceil(limits.resistance.pause_budget / config.dt));
+}
 
 SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controller, SafetySupervisor supervisor,
                          adaptive::CameraFusion fusion, adaptive::EstimatedKinematics model, SessionTickConfig config)
@@ -16,7 +24,9 @@ SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controlle
       model_(std::move(model)),
       config_(config),
       phases_(task_.space(), config.settle_time, task_.duration()),
-      q_hold_(task_.rest()) {
+      q_hold_(task_.rest()),
+      joint_end_(static_cast<double>(task_.max_ticks(config.settle_after, config.settle_time, config.dt) - 1) *
+                 config.dt) {
   if (!controller_) {
     throw InputError("session tick: no controller");
   }
@@ -43,6 +53,7 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
     supervisor_.request_stop(t, SafetyEventKind::kCommunication);  // the communication watchdog
   }
   take_measurements(t, mailbox, recorder);
+  advance_task_clock(t);
   fusion_.record(t, state.q);
   model_.evaluate(state.q);  // the tick's one forward kinematics pass
   const Isometry3 T_hat = fusion_.estimate(t, model_);
@@ -51,6 +62,10 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   if (change == PhaseMachine::Change::kLawTakesOver) {
     x0_ = T_hat.translation();
     R0_ = T_hat.linear();
+  }
+  if (change == PhaseMachine::Change::kPathStarts ||
+      (change == PhaseMachine::Change::kLawTakesOver && phases_.phase() == SessionPhase::kExercising)) {
+    path_start_lag_ = lag_;
   } else if (change == PhaseMachine::Change::kCameraLost) {
     q_hold_ = state.q;
   }
@@ -85,6 +100,53 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   fill_record(in, T_hat, command, sent, record);
   record.gamma_hat = gamma;
   model_.set_gamma(gamma);  // the adaptation's one write, for the next tick
+}
+
+// The task's clock follows the supervisor's pause: its rate ramps to 0 over pause_ramp_time (the
+// reference decelerates and stands still: the law holds the arm where the reference stopped) and
+// back to 1 on resume. The reference's derivatives scale with it (d/dt r(τ(t)) = ṙ… below).
+void SessionTick::advance_task_clock(double t) noexcept {
+  const double dt = std::isnan(last_t_) ? 0.0 : t - last_t_;
+  last_t_ = t;
+  const double target = supervisor_.paused() && supervisor_.state() == SafetyState::kRunning ? 0.0 : 1.0;
+  const double step = config_.pause_ramp_time > 0.0 ? dt / config_.pause_ramp_time : 1.0;
+  const double before = rate_;
+  rate_ = target < rate_ ? std::max(target, rate_ - step) : std::min(target, rate_ + step);
+  rate_dot_ = dt > 0.0 ? (rate_ - before) / dt : 0.0;
+  const double grew = (1.0 - 0.5 * (rate_ + before)) * dt;  // exactly 0 while the rate stays 1
+  if (grew != 0.0) {
+    lag_ += grew;
+    lag_changed_at_ = t;
+  }
+  lag_history_[static_cast<std::size_t>(ticks_ % kLagHistory)] = {t, lag_};
+  ++ticks_;
+}
+
+// The lag at an earlier loop time (a camera sample's capture): this tick's when it has not changed
+// since; else the newest of the last kLagHistory ticks at or before it (ticks need not be evenly
+// spaced: live ones are late, replayed ones the recording's), the oldest kept for an older one.
+double SessionTick::lag_at(double t_past) const noexcept {
+  if (t_past >= lag_changed_at_) {
+    return lag_;
+  }
+  const std::int64_t oldest = std::max<std::int64_t>(0, ticks_ - kLagHistory);
+  for (std::int64_t k = ticks_ - 1; k >= oldest; --k) {
+    const LagSample& s = lag_history_[static_cast<std::size_t>(k % kLagHistory)];
+    if (s.t <= t_past) {
+      return s.lag;
+    }
+  }
+  return ticks_ > 0 ? lag_history_[static_cast<std::size_t>(oldest % kLagHistory)].lag : 0.0;
+}
+
+bool SessionTick::finished(double t) const noexcept {
+  if (supervisor_.state() == SafetyState::kHolding || supervisor_.state() == SafetyState::kBraking) {
+    return false;  // the stop sequence runs to its end
+  }
+  if (!task_.is_cartesian()) {
+    return t - lag_ >= joint_end_ - 0.5 * config_.dt;  // the loop's count of ticks, unpaused, ends here too
+  }
+  return phases_.finished(t, t - lag_ - (phases_.exercise_start() - path_start_lag_));
 }
 
 // The tracking-error bound: measured against the reference the law follows, in its own space.
@@ -138,29 +200,32 @@ ControlInput SessionTick::control_input(const core::RobotState& state, const Iso
   in.T_cam_tool = T_hat;
   in.camera.anchor = fusion_.anchor();
   if (!task_.is_cartesian()) {
-    in.joint_reference = task_.joint_sample(state.t);
+    const TrajectorySample r = task_.joint_sample(state.t - lag_);
+    in.joint_reference = {r.q, rate_ * r.dq, rate_ * rate_ * r.ddq + rate_dot_ * r.dq};
     return in;
   }
   in.joint_reference.q = q_hold_;
   CartesianReference& ref = in.cartesian_reference;
   ref.x = x0_;
   ref.R = R0_;
-  const double t0 = phases_.exercise_start();
+  // The path's own time: the task's clock since the path started.
+  const double path_t0 = phases_.exercise_start() - path_start_lag_;
   const bool exercising = phases_.phase() == SessionPhase::kExercising;
   // The path's offsets are in the base frame (the patient's); the calibration's rotation maps
   // them into the camera frame, once, here.
   const Matrix3 R = model_.T_cam_base().linear();
   if (exercising) {
-    const PathSample<3> p = task_.path_sample(state.t - t0);
+    const PathSample<3> p = task_.path_sample(state.t - lag_ - path_t0);
     ref.x = x0_ + R * p.q;
-    ref.dx = R * p.dq;
-    ref.ddx = R * p.ddq;
+    ref.dx = rate_ * (R * p.dq);
+    ref.ddx = R * (rate_ * rate_ * p.ddq + rate_dot_ * p.dq);
   }
   // Where the reference was when the camera captured its last measurement: the camera's own
   // error, which (unlike the fused one) does not move when γ̂ does.
   in.camera.x_reference = x0_;
-  if (exercising && in.camera.anchor != nullptr && in.camera.anchor->t_capture > t0) {
-    in.camera.x_reference += R * task_.path_sample(in.camera.anchor->t_capture - t0).q;
+  if (exercising && in.camera.anchor != nullptr && in.camera.anchor->t_capture > phases_.exercise_start()) {
+    const double t_capture = in.camera.anchor->t_capture;
+    in.camera.x_reference += R * task_.path_sample(t_capture - lag_at(t_capture) - path_t0).q;
   }
   return in;
 }
@@ -198,6 +263,9 @@ void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, co
   r.H_hat = d.H_hat;
   r.eps_hat = d.eps_hat;
   r.prediction_error = d.prediction_error;
+  r.resistance = supervisor_.resistance();
+  r.task_rate = rate_;
+  r.paused = supervisor_.paused();
 }
 
 }  // namespace exoservo::control

@@ -30,8 +30,18 @@ const char* to_string(SafetyEventKind kind) noexcept {
       return "sensor_fault";
     case SafetyEventKind::kActuatorFault:
       return "actuator_fault";
+    case SafetyEventKind::kResistancePause:
+      return "resistance_pause";
+    case SafetyEventKind::kResumed:
+      return "resumed";
+    case SafetyEventKind::kResistanceStop:
+      return "resistance_stop";
   }
   return "unknown";
+}
+
+bool stops_session(SafetyEventKind kind) noexcept {
+  return kind != SafetyEventKind::kResistancePause && kind != SafetyEventKind::kResumed;
 }
 
 const char* to_string(SafetyState state) noexcept {
@@ -50,7 +60,10 @@ const char* to_string(SafetyState state) noexcept {
 
 SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits,
                                    const PatientEnvelope& envelope)
-    : nominal_(std::move(nominal)), limits_(limits), max_hand_speed_(envelope.max_hand_speed) {
+    : nominal_(std::move(nominal)),
+      limits_(limits),
+      max_hand_speed_(envelope.max_hand_speed),
+      resistance_(limits.resistance) {
   for (int j = 0; j < core::kDof; ++j) {
     const auto& l = nominal_.joints[static_cast<std::size_t>(j)].limits;
     max_torque_[j] = l.max_torque;
@@ -61,16 +74,41 @@ SafetySupervisor::SafetySupervisor(kinematics::RobotModel nominal, SupervisorLim
   }
 }
 
-void SafetySupervisor::trip(const SafetyEvent& event) noexcept {
-  if (events_recorded_ < kMaxEvents) {
+void SafetySupervisor::note(const SafetyEvent& event) noexcept {
+  const std::size_t room = stops_session(event.kind) ? kMaxEvents : kMaxEvents - 1;
+  if (events_recorded_ < room) {
     events_[events_recorded_++] = event;
   } else {
     ++events_dropped_;
   }
+}
+
+void SafetySupervisor::trip(const SafetyEvent& event) noexcept {
+  note(event);
   const bool brake = event.kind == SafetyEventKind::kSensorFault || event.kind == SafetyEventKind::kActuatorFault;
   if (state_ == SafetyState::kRunning || (brake && state_ == SafetyState::kHolding)) {
     state_ = brake ? SafetyState::kBraking : SafetyState::kHolding;
     hold_started_ = event.t;
+  }
+}
+
+// Sustained resistance pauses the exercise (the tick holds its reference still), its end resumes
+// it; a resistance that outlasts the pause budget stops the session like any violation.
+void SafetySupervisor::check_resistance(const core::RobotState& s) noexcept {
+  const ResistanceLimits& r = limits_.resistance;
+  switch (resistance_.update(nominal_, s)) {
+    case ResistanceMonitor::Change::kNone:
+      break;
+    case ResistanceMonitor::Change::kPause:
+      note({s.t, SafetyEventKind::kResistancePause, resistance_.joint(), resistance_.value(),
+            r.threshold[resistance_.joint()]});
+      break;
+    case ResistanceMonitor::Change::kResume:
+      note({s.t, SafetyEventKind::kResumed, -1, resistance_.last_pause(), r.resume_time});
+      break;
+    case ResistanceMonitor::Change::kExhausted:
+      trip({s.t, SafetyEventKind::kResistanceStop, resistance_.joint(), resistance_.value(), r.pause_budget});
+      break;
   }
 }
 
@@ -132,6 +170,9 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
         } else if (s.t - mismatch_since_[j] >= limits_.drive_mismatch_time && state_ == SafetyState::kRunning) {
           trip({s.t, SafetyEventKind::kActuatorFault, j, s.tau[j] - last_[j], allowed});
         }
+      }
+      if (state_ == SafetyState::kRunning && s.fresh) {
+        check_resistance(s);
       }
       if (state_ == SafetyState::kRunning && std::isfinite(max_hand_speed_)) {
         // The hand's speed through the nominal model (the patient's envelope).

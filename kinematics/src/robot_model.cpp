@@ -105,6 +105,18 @@ RobotModel with_diagonal_inertias(const RobotModel& model) {
   return out;
 }
 
+RobotModel with_armature_of(const RobotModel& model, const RobotModel& robot_file) {
+  if (model.joints.size() != robot_file.joints.size()) {
+    throw InputError("with_armature_of: " + robot_file.name + " has " + std::to_string(robot_file.joints.size()) +
+                     " joints, the model " + std::to_string(model.joints.size()));
+  }
+  RobotModel out = model;
+  for (std::size_t i = 0; i < out.joints.size(); ++i) {
+    out.joints[i].armature = robot_file.joints[i].armature;
+  }
+  return out;
+}
+
 Matrix3 solid_cylinder_inertia(double mass, double radius, double length, int axis) {
   const double axial = 0.5 * mass * radius * radius;
   const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;

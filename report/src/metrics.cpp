@@ -103,6 +103,9 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
                       info.workspace_upper_rad.size() == 7;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Row s = samples[k];
+    if (s.rec.safety == control::SafetyState::kRunning && s.rec.resistance.allFinite()) {  // what the rule judged
+      m.resistance_max_nm = m.resistance_max_nm.cwiseMax(s.rec.resistance.cwiseAbs());
+    }
     if (!s.rec.tau_sent.allFinite()) {
       ++m.nan_commands;
       continue;
@@ -228,14 +231,20 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
                  {"wall_s", info.wall_seconds}};
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const SafetyEventRecord& e : info.events) {
-    events.push_back({{"t_s", e.t}, {"kind", e.kind}, {"joint", e.joint}, {"value", e.value}, {"limit", e.limit}});
+    events.push_back({{"t_s", e.t},
+                      {"kind", e.kind},
+                      {"joint", e.joint},
+                      {"value", e.value},
+                      {"limit", e.limit},
+                      {"stops", e.stops}});
   }
   j["safety"] = {{"stopped", info.stopped},
                  {"events", events},
                  {"nan_commands", m.nan_commands},
                  {"torque_limit_ratio_max", m.torque_limit_ratio_max},
                  {"torque_rate_max_nm_per_tick", m.torque_rate_max_nm},
-                 {"envelope_violation_max_deg", m.envelope_violation_max_deg}};
+                 {"envelope_violation_max_deg", m.envelope_violation_max_deg},
+                 {"resistance_max_nm", std::vector<double>(m.resistance_max_nm.data(), m.resistance_max_nm.data() + core::kDof)}};
   if (!info.recording_dir.empty()) {
     nlohmann::ordered_json recording = {{"dataset", info.recording_dir}};
     for (const auto& [key, value] : info.recording) {
@@ -285,7 +294,9 @@ std::string log_csv(const SessionView& log, int stride) {
   out += ",phase,fusion,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m";
   add_columns("H_hat", "rad_s2");
   add_columns("eps_hat", "rad_s2");
-  out += ",prediction_error_m_s,orientation_error_deg,swivel_deg\n";
+  out += ",prediction_error_m_s,orientation_error_deg,swivel_deg";
+  add_columns("resistance", "nm");
+  out += ",task_rate\n";
   char buf[32];
   const auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, ",%.9g", v);
@@ -321,6 +332,10 @@ std::string log_csv(const SessionView& log, int stride) {
     put(s.rec.prediction_error);
     put(s.truth.orientation_error_rad * kRadToDeg);
     put(s.truth.swivel_rad * kRadToDeg);
+    for (int j = 0; j < core::kDof; ++j) {
+      put(s.rec.resistance[j]);
+    }
+    put(s.rec.task_rate);
     out += "\n";
   }
   return out;

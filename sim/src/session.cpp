@@ -27,12 +27,14 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
 
   control::SessionTickConfig tick_config = setup.tick;
   tick_config.dt = setup.dt;
+  tick_config.settle_after = setup.settle_time;
   control::SessionTick tick(setup.task, std::move(controller),
-                            control::SafetySupervisor(setup.nominal_model, setup.supervisor, setup.subject.envelope),
+                            control::SafetySupervisor(kinematics::with_armature_of(setup.nominal_model, setup.robot), setup.supervisor,
+                                                      setup.subject.envelope),
                             adaptive::CameraFusion(setup.fusion),
                             adaptive::EstimatedKinematics(setup.nominal_model, result.T_base_cam_nominal.inverse()),
                             tick_config);
-  const std::int64_t max_ticks = setup.task.max_ticks(setup.settle_time, tick_config.settle_time, setup.dt);
+  const std::int64_t max_ticks = control::session_max_ticks(setup.task, tick_config, setup.supervisor);
 
   // The camera as it really is: its focal length differs from what the intrinsics file says.
   CameraRigConfig rig = setup.camera;

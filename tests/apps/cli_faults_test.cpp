@@ -33,10 +33,10 @@ TEST(Faults, AnUnknownCaseIsBadInputAndWritesNothing) {
 TEST(Faults, TheProtocolIsTransparentAndItsWatchdogsAct) {
   const std::string dir = fresh_dir("faults_some");
   const CliRun r = run("faults --quiet --cases baseline,controller-killed,crc-corruption-1pct,nan-state-1-tick,"
-                       "loss-burst-30-states --out " + dir);
+                       "loss-burst-30-states,spastic-catch --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json rows = nlohmann::json::parse(slurp(dir + "/faults.json"));
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 6u);
   std::map<std::string, nlohmann::json> by_case;
   for (const auto& row : rows) by_case[row["case"]] = row;
 
@@ -65,6 +65,9 @@ TEST(Faults, TheProtocolIsTransparentAndItsWatchdogsAct) {
   EXPECT_EQ(by_case["nan-state-1-tick"]["nan_commands"], 0);
   // 15 ms without a state is beyond the 10 ms link timeout: the supervisor stops the exercise.
   EXPECT_EQ(by_case["loss-burst-30-states"]["outcome"], "stopped (communication)");
+  // The spastic catch pauses the exercise, which resumes and runs to its end (a pause is not a stop).
+  const std::string spastic = by_case["spastic-catch"]["outcome"].get<std::string>();
+  EXPECT_EQ(spastic.rfind("tracked; paused ", 0), 0u) << spastic;
   for (const auto& row : rows) {
     EXPECT_TRUE(row["safe"].get<bool>()) << row.dump();
   }

@@ -214,6 +214,17 @@ TEST(LiveSession, ACameraThatDoesNotOpenIsRefusedBeforeTheRobotIsContacted) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
+TEST(LiveSession, ACameraLatencyOutOfRangeIsRefusedBeforeTheCameraOrTheRobot) {
+  for (const char* latency : {"-1", "1500"}) {
+    const CliRun r = run(std::string("run --robot udp://127.0.0.1:9 --camera /nonexistent --camera-latency-ms ") + latency +
+                         " --exercise reaching --controller adaptive-tde --out /tmp/never");
+    EXPECT_EQ(r.exit_code, 2) << latency;
+    EXPECT_NE(r.err.find("--camera-latency-ms"), std::string::npos) << latency << ": " << r.err;
+    EXPECT_NE(r.err.find("not in range"), std::string::npos) << latency << ": " << r.err;  // CLI11's check
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/never"));
+}
+
 TEST(LiveSession, BadAddressesAreRefused) {
   const CliRun r = run("run --robot tcp://127.0.0.1:5 --exercise elbow-flexion-slow --out /tmp/never");
   EXPECT_EQ(r.exit_code, 2);

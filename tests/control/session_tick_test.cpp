@@ -6,6 +6,7 @@
 
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/control/session_tick.hpp"
+#include "exoservo/kinematics/dynamics.hpp"
 #include "models.hpp"
 
 namespace exoservo::control {
@@ -58,6 +59,59 @@ TEST(SessionTick, ANonFiniteEstimateIsNeverAppliedAndStopsTheExercise) {
   ASSERT_GE(tick.supervisor().event_count(), 1u);
   EXPECT_EQ(tick.supervisor().event(0).kind, SafetyEventKind::kControllerFault);
   EXPECT_TRUE(record.tau_sent.allFinite());
+}
+
+// A law that carries the arm's weight (what the still robot reports applying) and adapts
+// nothing: the tick's own checks are what is tested.
+class WeightLaw final : public Controller {
+ public:
+  const std::string& name() const noexcept override { return name_; }
+  TaskSpace space() const noexcept override { return TaskSpace::kJoint; }
+  void reset(const ControlInput&, const adaptive::EstimatedKinematics&) noexcept override {}
+  ControlStatus update(const ControlInput&, const adaptive::EstimatedKinematics& model, Vector7& tau) noexcept override {
+    tau = kinematics::gravity_torque(model.model(), model.frames());
+    return ControlStatus::kOk;
+  }
+  ControlStatus adapt(const ControlInput&, const adaptive::EstimatedKinematics&, Vector5&) noexcept override {
+    return ControlStatus::kOk;
+  }
+
+ private:
+  std::string name_ = "weight";
+};
+
+// The encoder check: a reading that does not change while the reference moves 2° is a stuck
+// sensor, but only if the reading is new; a repeated state (none arrived: `fresh` false) is no
+// evidence, the link's watchdog judges those. 0.7 s into elbow-flexion-slow the elbow's reference
+// has moved 5.2° (cubic, 70° in 4.2 s), past the 2° limit and short of the 10° tracking bound.
+TEST(SessionTick, TheEncoderCheckTakesNoEvidenceFromRepeatedStates) {
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  const Exercise exercise = load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), model);
+  for (const bool fresh : {false, true}) {
+    SessionTick tick(TherapyTask::joint(exercise), std::make_unique<WeightLaw>(), SafetySupervisor(model, SupervisorLimits{}),
+                     adaptive::CameraFusion(adaptive::FusionConfig{}),
+                     adaptive::EstimatedKinematics(model, core::Isometry3::Identity()), SessionTickConfig{});
+    StillRobot robot;
+    robot.state.q = exercise.rest;
+    robot.state.fresh = fresh;
+    kinematics::Frames f;
+    kinematics::forward_kinematics(model, exercise.rest, f);
+    robot.state.tau = kinematics::gravity_torque(model, f);  // what holds it: no resistance to read
+    core::MeasurementMailbox mailbox;
+    SessionLog log;
+    TickRecord record;
+    for (int k = 0; k < 1400; ++k) {
+      tick(k * 0.0005, robot, mailbox, log, record);
+    }
+    const SafetySupervisor& sup = tick.supervisor();
+    if (fresh) {
+      ASSERT_EQ(sup.event_count(), 1u);
+      EXPECT_EQ(sup.event(0).kind, SafetyEventKind::kSensorFault);
+      EXPECT_EQ(sup.event(0).joint, 3);
+    } else {
+      EXPECT_EQ(sup.event_count(), 0u) << to_string(sup.event(0).kind);
+    }
+  }
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "exoservo/kinematics/dynamics.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "models.hpp"
 
@@ -317,6 +319,84 @@ TEST_F(Supervisor, ThePatientsHandSpeedLimitStopsAFasterHand) {
     EXPECT_NEAR(sup.event(0).value, speed, 1e-5);
     EXPECT_EQ(sup.event(0).limit, 0.10);
   }
+}
+
+
+// The resistance rule's decisions, on an arm held still: the robot applies its weight (through
+// the nominal model) plus `extra` on the elbow, which the estimate ρ reads as resistance. The
+// estimate itself is checked against MuJoCo in tests/sim/resistance_test.cpp.
+class Resistance : public Supervisor {
+ protected:
+  Vector7 weight() const {
+    kinematics::Frames f;
+    kinematics::forward_kinematics(model_, state_at(0).q, f);
+    return kinematics::gravity_torque(model_, f);
+  }
+  /// Runs [t, t_end) with `extra` N·m on the elbow; returns the time of the first event of `kind`, or −1.
+  double run(SafetySupervisor& sup, double& t, double t_end, double extra, SafetyEventKind kind) {
+    double at = -1.0;
+    const std::size_t before = sup.event_count();
+    for (; t < t_end; t += kDt) {
+      core::RobotState s = state_at(t);
+      s.tau = weight();
+      s.tau[3] -= extra;  // against the weight: within the drive's rating
+      sup.filter(s, s.tau, true);
+      for (std::size_t i = before; i < sup.event_count() && at < 0.0; ++i) {
+        if (sup.event(i).kind == kind) at = sup.event(i).t;
+      }
+    }
+    return at;
+  }
+};
+
+TEST_F(Resistance, SustainedResistancePausesAndItsEndResumes) {
+  SafetySupervisor sup(model_, limits_);
+  const ResistanceLimits& r = limits_.resistance;
+  double t = 0.0;
+  EXPECT_LT(run(sup, t, 1.0, 0.0, SafetyEventKind::kResistancePause), 0.0);
+  EXPECT_LT(sup.resistance().cwiseAbs().maxCoeff(), 1e-6);  // the weight is explained
+  const double t_on = t;
+  const double pause = run(sup, t, 3.0, 2.0 * r.threshold[3], SafetyEventKind::kResistancePause);
+  ASSERT_GT(pause, 0.0);
+  EXPECT_TRUE(sup.paused());
+  // The low-pass reaches the threshold at half its step (T ln 2), then it must be sustained.
+  const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
+  EXPECT_NEAR(pause - t_on, T * std::log(2.0) + r.sustain_time, 2 * kDt);
+  EXPECT_EQ(sup.event(sup.event_count() - 1).joint, 3);
+  EXPECT_EQ(sup.state(), SafetyState::kRunning);  // a pause is not a stop
+  const double t_off = t;
+  const double resumed = run(sup, t, 6.0, 0.0, SafetyEventKind::kResumed);
+  ASSERT_GT(resumed, 0.0);
+  // Below the threshold after T ln 2, then resume_time of calm.
+  EXPECT_NEAR(resumed - t_off, T * std::log(2.0) + r.resume_time, 2 * kDt);
+  EXPECT_FALSE(sup.paused());
+  EXPECT_EQ(sup.state(), SafetyState::kRunning);
+}
+
+TEST_F(Resistance, ABriefCatchDoesNotPause) {
+  SafetySupervisor sup(model_, limits_);
+  double t = 0.0;
+  run(sup, t, 0.5, 0.0, SafetyEventKind::kResistancePause);
+  // Three times the threshold for 80 ms: through the low-pass, above it for about 0.10 s, less
+  // than sustain_time.
+  EXPECT_LT(run(sup, t, 0.58, 3.0 * limits_.resistance.threshold[3], SafetyEventKind::kResistancePause), 0.0);
+  EXPECT_LT(run(sup, t, 2.0, 0.0, SafetyEventKind::kResistancePause), 0.0);
+  EXPECT_FALSE(sup.paused());
+}
+
+TEST_F(Resistance, ResistanceThatOutlastsThePauseBudgetStopsTheSession) {
+  limits_.resistance.pause_budget = 2.0;
+  SafetySupervisor sup(model_, limits_);
+  double t = 0.0;
+  const double pause = run(sup, t, 1.0, 2.0 * limits_.resistance.threshold[3], SafetyEventKind::kResistancePause);
+  ASSERT_GT(pause, 0.0);
+  const double stop = run(sup, t, 4.0, 2.0 * limits_.resistance.threshold[3], SafetyEventKind::kResistanceStop);
+  ASSERT_GT(stop, 0.0);
+  EXPECT_NEAR(stop - pause, limits_.resistance.pause_budget, 2 * kDt);
+  EXPECT_NE(sup.state(), SafetyState::kRunning);
+  EXPECT_TRUE(stops_session(SafetyEventKind::kResistanceStop));
+  EXPECT_FALSE(stops_session(SafetyEventKind::kResistancePause));
+  EXPECT_FALSE(stops_session(SafetyEventKind::kResumed));
 }
 
 }  // namespace

@@ -144,9 +144,10 @@ TEST(LogCsv, HasOneHeaderAndOneRowPerStride) {
   EXPECT_EQ(header.rfind("t_s,q_ref1_rad", 0), 0u);
   EXPECT_NE(header.find("tau_joint7_nm"), std::string::npos);
   // 9 joint vectors, 3 positions, safety; phase, fusion, γ̂ (5), Ĥ and ε̂ (7 each), prediction
-  // error, orientation error, swivel angle.
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 3);
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "swivel_deg");
+  // error, orientation error, swivel angle; the resistance estimate (7) and the task's rate.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 9 * 7 + 9 + 1 + 2 + 5 + 2 * 7 + 3 + 7 + 1);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "task_rate");
+  EXPECT_NE(header.find("swivel_deg,resistance1_nm"), std::string::npos);
   EXPECT_NE(header.find("eps_hat7_rad_s2"), std::string::npos);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "exoservo/core/error.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "models.hpp"
@@ -84,6 +86,67 @@ TEST(CameraRig, RenderedFramesAreTrackedFromThePlantsPose) {
   }
   EXPECT_GE(valid, 12);
   EXPECT_EQ(camera.status_counts()[0], camera.detections());
+}
+
+// The camera faults of the fault matrix, on a hand moving at 0.3 m/s: a frozen view repeats the
+// pose of the freeze's first frame with new timestamps; a flip reports the planar ambiguity's other
+// orientation at the same position; a latency spike delivers 300 ms later than the camera's 75 ms,
+// and the frames behind it wait for it (they arrive in order, as from a stalled pipeline).
+TEST(CameraRig, FaultsFreezeTheViewFlipThePoseAndDelayArrivals) {
+  CameraRigConfig c = rig(CameraMode::kIdeal);
+  c.faults.freezes = {{0.3, 0.6}};
+  c.faults.flips = {{0.7, 0.8}};
+  c.faults.latency_spikes = {{0.85, 0.95}};
+  CameraRig camera(c, 4);
+  const auto hand_at = [](double t) {
+    Isometry3 T = hand();
+    T.translation() = Vector3(0.3 * t, 0.0, 0.0);
+    return T;
+  };
+  core::MeasurementMailbox mailbox;
+  const double dt = 0.0005;
+  double freeze_start = -1.0;
+  double last_capture = -1.0, last_arrival = -1.0;
+  int frozen = 0, flipped = 0, late = 0, normal = 0;
+  core::PoseMeasurement m;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = k * dt;
+    camera.deliver(t, mailbox);
+    camera.capture(t, hand_at(t), mailbox);
+    while (mailbox.take(m)) {  // two may arrive in one tick (a late one and its successor)
+      ASSERT_TRUE(m.valid());
+      const double tc = m.t_capture;
+      const Isometry3 truth = c.T_base_cam.inverse() * hand_at(tc);
+      const double angle = Eigen::AngleAxisd(m.T_cam_tag.linear().transpose() * truth.linear()).angle();
+      const bool in_spike = tc >= 0.85 && tc < 0.95;
+      EXPECT_GT(tc, last_capture);  // in order
+      last_capture = tc;
+      last_arrival = std::max(tc + (in_spike ? 0.375 : 0.075), last_arrival);
+      EXPECT_NEAR(t, last_arrival, dt) << tc;
+      late += in_spike ? 1 : 0;
+      if (tc >= 0.3 && tc < 0.6) {
+        if (freeze_start < 0.0) freeze_start = tc;  // the first frame of the freeze
+        const Isometry3 held = c.T_base_cam.inverse() * hand_at(freeze_start);
+        EXPECT_LT((m.T_cam_tag.translation() - held.translation()).norm(), 0.01) << tc;
+        if (tc - freeze_start > 0.1) {  // 30 mm from the frozen view by now
+          EXPECT_GT((m.T_cam_tag.translation() - truth.translation()).norm(), 0.02) << tc;
+        }
+        ++frozen;
+      } else if (tc >= 0.7 && tc < 0.8) {
+        EXPECT_LT((m.T_cam_tag.translation() - truth.translation()).norm(), 0.01) << tc;  // same position
+        EXPECT_GT(angle, core::deg_to_rad(10)) << tc;  // the tags face the camera at 30°: mirrored by 60°
+        ++flipped;
+      } else {
+        EXPECT_LT((m.T_cam_tag.translation() - truth.translation()).norm(), 0.01) << tc;
+        EXPECT_LT(angle, core::deg_to_rad(3)) << tc;
+        ++normal;
+      }
+    }
+  }
+  EXPECT_EQ(frozen, 9);   // frames at 9/30 … 17/30 s
+  EXPECT_EQ(flipped, 3);  // 21/30, 22/30, 23/30
+  EXPECT_EQ(late, 3);     // 26/30, 27/30, 28/30
+  EXPECT_GT(normal, 20);
 }
 
 TEST(CameraRig, OffMeansNoFrames) {

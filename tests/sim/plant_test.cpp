@@ -5,27 +5,14 @@
 #include "exoservo/kinematics/dynamics.hpp"
 #include "models.hpp"
 #include "random_state.hpp"
+#include "sim_defaults.hpp"
 
 namespace exoservo::sim {
 namespace {
 
 constexpr double kDt = 0.0005;
 
-// A plant with every difference switched off, for checks against the model.
-PlantConfig ideal_plant() {
-  PlantConfig c;
-  c.full_inertia = true;
-  c.mass_perturbation = 0.0;
-  c.com_perturbation_m = 0.0;
-  c.subject_arm = false;
-  c.torque_saturation = false;
-  c.command_delay_ticks = 0;
-  c.actuator_time_constant = 0.0;
-  c.human_passive = false;
-  c.spasticity = false;
-  c.ideal_velocity = true;
-  return c;
-}
+using testing::ideal_plant;
 
 Subject subject_s1() { return load_subject(testing::shipped_file("subjects", "s1")); }
 

@@ -244,6 +244,71 @@ class StuckElbowEncoder final : public PlantLink, public control::RobotDriver {
   double stuck_q_ = 0.0;
 };
 
+// The resistance rule in a session: the spastic subject's catch, when the fast exercise stretches
+// the elbow, pauses the exercise; the reference decelerates and stands still, and once the catch
+// has released the exercise goes on where it stopped and runs to its end.
+TEST(Session, ASpasticCatchPausesTheExerciseWhichThenResumesAndRunsToItsEnd) {
+  SessionSetup s = setup_for("elbow-flexion-fast", "s1-spastic");
+  const SessionResult r = run_session(s, testing::controller_for(s, "ctc"));
+  EXPECT_FALSE(r.stopped);
+  int pauses = 0, resumes = 0;
+  for (const control::SafetyEvent& e : r.events) {
+    EXPECT_FALSE(control::stops_session(e.kind)) << control::to_string(e.kind) << " at " << e.t;
+    if (e.kind == control::SafetyEventKind::kResistancePause) {
+      ++pauses;
+      EXPECT_EQ(e.joint, 3);  // the elbow
+    }
+    resumes += e.kind == control::SafetyEventKind::kResumed ? 1 : 0;
+  }
+  EXPECT_GE(pauses, 1);
+  EXPECT_EQ(resumes, pauses);
+  // Paused, the reference stands still; it never jumps (the task's clock ramps).
+  double dq_step_max = 0.0;  // the unpaused trajectory's largest change of speed in a tick
+  for (double t = 0.0; t < s.task.duration(); t += kDt) {
+    dq_step_max = std::max(dq_step_max, std::abs(s.task.joint_sample(t + kDt).dq[3] - s.task.joint_sample(t).dq[3]));
+  }
+  const auto& records = r.log.records();
+  double still = 0.0;  // time at rate 0
+  double lag = 0.0;    // time the task's clock fell behind the loop's (the ramps too)
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    const control::TickRecord& a = records[k - 1];
+    const control::TickRecord& b = records[k];
+    if (a.task_rate == 0.0 && b.task_rate == 0.0) {
+      EXPECT_LT((a.q_ref - b.q_ref).cwiseAbs().maxCoeff(), 1e-12) << b.t;
+      EXPECT_EQ(b.dq_ref, Vector7::Zero());
+      still += b.t - a.t;
+    }
+    lag += (1.0 - 0.5 * (a.task_rate + b.task_rate)) * (b.t - a.t);
+    // The reference's speed changes by its own acceleration (at most the unpaused trajectory's,
+    // per tick) and by the ramp's (at most the exercise's 60°/s over the ramp time) only;
+    // stopping it at once would change it by up to 1 rad/s in one tick.
+    const double ramp = core::deg_to_rad(60.0) / s.tick.pause_ramp_time;
+    EXPECT_LE(std::abs(b.dq_ref[3] - a.dq_ref[3]), ramp * kDt + dq_step_max + 1e-12) << b.t;
+  }
+  EXPECT_GT(still, 0.5);
+  // The whole reference ran, and the session ended when it had: on the task's clock, at the tick
+  // the unpaused session ends at (its reference and settle time), within the loops' tick budget.
+  control::SessionTickConfig c = s.tick;
+  c.dt = s.dt;
+  c.settle_after = s.settle_time;
+  const double unpaused_end = static_cast<double>(s.task.max_ticks(s.settle_time, c.settle_time, s.dt) - 1) * s.dt;
+  EXPECT_NEAR(records.back().t - lag, unpaused_end, 1.5 * kDt);
+  EXPECT_LT(static_cast<std::int64_t>(records.size()), control::session_max_ticks(s.task, c, s.supervisor));
+  EXPECT_NEAR(records.back().q_ref[3], s.task.joint_sample(s.task.duration()).q[3], 1e-9);
+}
+
+TEST(Session, TheSameExerciseWithoutTheCatchDoesNotPause) {
+  for (const char* subject_name : {"s1", "s2", "s3"}) {
+    SessionSetup s = setup_for("elbow-flexion-fast", subject_name);
+    const SessionResult r = run_session(s, testing::controller_for(s, "ctc"));
+    EXPECT_TRUE(r.events.empty()) << subject_name;
+  }
+  SessionSetup hypertonia = setup_for("elbow-flexion-fast", "s1-spastic");
+  hypertonia.plant.spasticity = false;  // the doubled elbow stiffness stays
+  const SessionResult r = run_session(hypertonia, testing::controller_for(hypertonia, "ctc"));
+  EXPECT_TRUE(r.events.empty());
+}
+
 TEST(Session, AStuckEncoderBrakesInsteadOfHoldingOnItsReading) {
   // The elbow moves at up to 20°/s on this exercise: its reference leaves the frozen reading by
   // the 2° of SupervisorLimits::stall_reference within about 0.1 s, long before the tracking-error

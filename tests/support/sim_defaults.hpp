@@ -26,6 +26,22 @@ inline sim::PlantConfig default_plant() {
   return c;
 }
 
+/// A plant with every difference from the model switched off, for checks against the model.
+inline sim::PlantConfig ideal_plant() {
+  sim::PlantConfig c;
+  c.full_inertia = true;
+  c.mass_perturbation = 0.0;
+  c.com_perturbation_m = 0.0;
+  c.subject_arm = false;
+  c.torque_saturation = false;
+  c.command_delay_ticks = 0;
+  c.actuator_time_constant = 0.0;
+  c.human_passive = false;
+  c.spasticity = false;
+  c.ideal_velocity = true;
+  return c;
+}
+
 /// Diagonal inertias, no rotor inertia, an average arm (177 cm, 81 kg), two-thirds friction.
 inline control::NominalModel default_nominal(const kinematics::RobotModel& robot) {
   control::NominalModel n;

@@ -31,10 +31,10 @@ class PhaseMachine {
   bool law_active() const noexcept { return phase_ == SessionPhase::kSettling || phase_ == SessionPhase::kExercising; }
   /// When the reference started (−1 before).
   double exercise_start() const noexcept { return t0_; }
-  /// A Cartesian task whose path has run and whose hand has settled for settle_time, or that has
-  /// held its posture for kHoldTime since the camera was lost. Joint tasks end by their length
-  /// alone (the loop's tick count).
-  bool finished(double t) const noexcept;
+  /// A Cartesian task whose path has run (`path_time`: s of it, on the task's clock, which pauses
+  /// stop) and whose hand has settled for settle_time, or that has held its posture for kHoldTime
+  /// since the camera was lost. Joint tasks end by their reference's length (SessionTick).
+  bool finished(double t, double path_time) const noexcept;
   static constexpr double kHoldTime = 2.0;  ///< s
 
  private:

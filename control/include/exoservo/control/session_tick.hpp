@@ -3,7 +3,9 @@
 //   2. evaluate the estimated model once at the measured joints (adaptive::EstimatedKinematics);
 //   3. fuse: the hand's pose now, from the last measurement and the joints' motion since;
 //   4. advance the phase machine (session_phase.hpp);
-//   5. the reference for this phase: the joint trajectory, or the path mapped into the camera frame;
+//   5. the reference for this phase: the joint trajectory, or the path mapped into the camera frame,
+//      on the task's clock, which slows to a stop while the supervisor pauses for resistance and
+//      speeds up again when it resumes (decelerate, hold, go on: the reference stays smooth);
 //   6. the control law (or the joint hold outside it), through the supervisor, to the driver;
 //   7. the adaptation law, after the command has gone (a non-finite estimate is never applied: it
 //      stops the exercise through the supervisor at the next tick);
@@ -13,8 +15,9 @@
 // Real-time safe: noexcept, no allocation, no lock, no I/O.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <limits>
-
 #include <memory>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
@@ -32,9 +35,16 @@ namespace exoservo::control {
 struct SessionTickConfig {
   double dt = 0.0005;
   double settle_time = 1.0;                    ///< s at x0 before a Cartesian path starts
+  double settle_after = 1.0;                   ///< joint tasks: s after the reference ends
+  double pause_ramp_time = 0.3;                ///< s for the task's clock to stop or start again
   Vector7 hold_kp = Vector7::Constant(200.0);  ///< N·m/rad, joint hold while acquiring or lost
   Vector7 hold_kd = Vector7::Constant(20.0);   ///< N·m·s/rad
 };
+
+/// The most ticks a session of `task` runs: its reference and settling, and the pauses the
+/// supervisor may make for resistance (they lengthen the session by as much).
+std::int64_t session_max_ticks(const TherapyTask& task, const SessionTickConfig& config,
+                               const SupervisorLimits& limits) noexcept;
 
 class SessionTick {
  public:
@@ -54,12 +64,16 @@ class SessionTick {
   const SafetySupervisor& supervisor() const noexcept { return supervisor_; }
   const adaptive::CameraFusion& fusion() const noexcept { return fusion_; }
   const adaptive::EstimatedKinematics& model() const noexcept { return model_; }
-  bool finished(double t) const noexcept { return phases_.finished(t); }
+  /// The reference has run its course (on the task's clock: pauses lengthen a session); never
+  /// while the supervisor's stop sequence runs (it ends the session itself, once stopped).
+  bool finished(double t) const noexcept;
   /// An operator's stop or a lost link, between ticks: the supervisor's stop sequence.
   void request_stop(double t, SafetyEventKind cause) noexcept { supervisor_.request_stop(t, cause); }
 
  private:
   void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
+  void advance_task_clock(double t) noexcept;
+  double lag_at(double t_past) const noexcept;
   ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
   void check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept;
   void check_encoders(double t, const ControlInput& in) noexcept;
@@ -82,6 +96,23 @@ class SessionTick {
   // reading first appeared. NaN: not yet seen.
   Vector7 last_reading_ = Vector7::Constant(std::numeric_limits<double>::quiet_NaN());
   Vector7 reference_at_reading_ = Vector7::Zero();
+  // The task's clock: task time = t − lag_; rate_ is its speed (1 running, 0 paused), rate_dot_
+  // its change per second this tick. The (t, lag) of the last kLagHistory ticks since the lag
+  // last changed give the task time at a camera sample's capture.
+  double lag_ = 0.0;
+  double rate_ = 1.0;
+  double rate_dot_ = 0.0;
+  double last_t_ = std::numeric_limits<double>::quiet_NaN();
+  double lag_changed_at_ = -std::numeric_limits<double>::infinity();  // the last tick the lag grew
+  double path_start_lag_ = 0.0;  // lag_ when the Cartesian path started
+  double joint_end_ = 0.0;       // joint tasks: task time of the session's last tick
+  struct LagSample {
+    double t = 0.0;
+    double lag = 0.0;
+  };
+  static constexpr std::int64_t kLagHistory = 2048;  // ticks (1.02 s at 2 kHz)
+  std::array<LagSample, kLagHistory> lag_history_{};
+  std::int64_t ticks_ = 0;
 };
 
 }  // namespace exoservo::control

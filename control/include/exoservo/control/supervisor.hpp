@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "exoservo/control/patient_envelope.hpp"
+#include "exoservo/control/resistance_monitor.hpp"
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
@@ -46,6 +47,9 @@ struct SupervisorLimits {
   /// (a current limit, a failing amplifier, the robot's own protection) and the exercise brakes.
   double drive_mismatch_fraction = 0.2;
   double drive_mismatch_time = 0.02;
+  /// Sustained resistance (a patient pushing against the motion, a spastic catch): pause, resume
+  /// once it subsides (resistance_monitor.hpp).
+  ResistanceLimits resistance;
 };
 
 /// kBraking: the stop for a sensor that cannot be trusted (a hold would act on its reading): the
@@ -63,7 +67,13 @@ enum class SafetyEventKind {
   kCommunication,  ///< the robot's state stopped arriving
   kSensorFault,    ///< a joint's reading does not change while its reference moves (stuck or blocked): brake
   kActuatorFault,  ///< a drive does not apply the torque it is sent: brake
+  kResistancePause,  ///< sustained resistance: the exercise pauses (the session goes on)
+  kResumed,          ///< the resistance subsided: the exercise resumes (value: the pause, s)
+  kResistanceStop,   ///< the resistance outlasted the session's pause budget: stop
 };
+
+/// False for the events after which the session goes on (a pause, a resume).
+bool stops_session(SafetyEventKind kind) noexcept;
 
 struct SafetyEvent {
   double t = 0.0;
@@ -78,8 +88,12 @@ const char* to_string(SafetyState state) noexcept;
 
 class SafetySupervisor {
  public:
-  /// `nominal` supplies torque and speed limits and the gravity model for the hold; `envelope`
-  /// narrows the workspace and speeds to what the patient is allowed (check_envelope first).
+  /// `nominal` supplies torque and speed limits, the gravity model for the hold and the dynamics
+  /// the resistance estimate is taken on (give it the drives' armature: kinematics::
+  /// with_armature_of; the controllers' link-only model leaves it out, and at a fast exercise's
+  /// accelerations the rotor inertia is most of what joints 1 and 2 would otherwise leave
+  /// unexplained); `envelope` narrows the workspace and speeds to what the patient is allowed
+  /// (check_envelope first).
   SafetySupervisor(kinematics::RobotModel nominal, SupervisorLimits limits, const PatientEnvelope& envelope = {});
 
   /// The torque to send this tick, given the measured state and the controller's command.
@@ -95,16 +109,23 @@ class SafetySupervisor {
 
   SafetyState state() const noexcept { return state_; }
   bool stopped() const noexcept { return state_ != SafetyState::kRunning; }
-  /// Events in order; at most kMaxEvents are kept (the rest are counted).
+  /// Events in order; at most kMaxEvents are kept (the rest are counted). The last slot is kept for
+  /// an event that stops the session: pauses and resumes never take it.
   static constexpr std::size_t kMaxEvents = 16;
   std::size_t event_count() const noexcept { return events_recorded_; }
   const SafetyEvent& event(std::size_t i) const noexcept { return events_[i]; }
   std::size_t events_dropped() const noexcept { return events_dropped_; }
+  /// The exercise is paused for resistance: the tick holds its reference still (never once stopped).
+  bool paused() const noexcept { return resistance_.paused() && state_ == SafetyState::kRunning; }
+  /// The resistance estimate ρ (resistance_monitor.hpp), N·m.
+  const Vector7& resistance() const noexcept { return resistance_.estimate(); }
   /// Counts of ticks where the command was clipped by the torque limit or the rate limit.
   std::size_t saturated_ticks() const noexcept { return saturated_ticks_; }
 
  private:
   void trip(const SafetyEvent& event) noexcept;
+  void note(const SafetyEvent& event) noexcept;  // an event that does not stop the session
+  void check_resistance(const core::RobotState& s) noexcept;
   Vector7 limit(const Vector7& wanted) noexcept;
 
   kinematics::RobotModel nominal_;
@@ -127,6 +148,7 @@ class SafetySupervisor {
   Vector7 over_limit_since_ = Vector7::Constant(-1.0);  // time each joint went above its limit, −1: not
   Vector7 mismatch_since_ = Vector7::Constant(-1.0);    // time each drive began to differ, −1: not
   kinematics::Frames frames_;
+  ResistanceMonitor resistance_;
 };
 
 }  // namespace exoservo::control

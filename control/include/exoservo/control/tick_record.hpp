@@ -35,6 +35,9 @@ struct TickRecord {
   Vector7 H_hat = Vector7::Zero();        ///< TDE estimate Ĥ (24), rad/s²
   Vector7 eps_hat = Vector7::Zero();      ///< recursive estimate ε̂ (25), rad/s²
   double prediction_error = 0.0;          ///< ‖φ γ̂ − z‖ (22), m/s
+  Vector7 resistance = Vector7::Zero();   ///< ρ, the joint torque the nominal model leaves unexplained, N·m
+  double task_rate = 1.0;                 ///< the reference's speed: 1 running, 0 paused for resistance
+  bool paused = false;                    ///< the supervisor pauses the exercise for resistance
 };
 
 /// Where the loop's records go: memory (SessionLog), a dataset writer. Called in the tick:

@@ -80,6 +80,10 @@ RobotModel with_attached_body(const RobotModel& model, int link, const RigidBody
 /// (Rahman et al., seed 000 §IV, first simplification).
 RobotModel with_diagonal_inertias(const RobotModel& model);
 
+/// The model with each joint's reflected rotor inertia (armature) taken from `robot_file`: the
+/// drives' datasheet value, which a link-only nominal model leaves out.
+RobotModel with_armature_of(const RobotModel& model, const RobotModel& robot_file);
+
 /// Inertia tensor of a uniform solid cylinder of the given mass, radius and length, about its
 /// centre, with its axis along `axis` (0 = x, 1 = y, 2 = z).
 Matrix3 solid_cylinder_inertia(double mass, double radius, double length, int axis);

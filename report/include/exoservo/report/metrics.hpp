@@ -67,6 +67,7 @@ struct SafetyEventRecord {
   int joint = -1;  ///< 1..7, 0 when not joint-specific
   double value = 0.0;
   double limit = 0.0;
+  bool stops = true;  ///< false for the events a session goes on after (a pause for resistance, its resume)
 };
 
 struct RunInfo {
@@ -131,6 +132,8 @@ struct Metrics {
   double torque_limit_ratio_max = 0.0;      ///< max over ticks and joints of |τ_sent| / limit
   double torque_rate_max_nm = 0.0;          ///< max over ticks and joints of |Δτ_sent|, N·m per tick
   double envelope_violation_max_deg = 0.0;  ///< how far the true joints went outside the workspace ∩ envelope
+  /// max over ticks of |ρ|, the resistance estimate the supervisor pauses on, per joint, N·m
+  core::Vector7 resistance_max_nm = core::Vector7::Zero();
   double tick_us_p50 = 0.0;
   double tick_us_p99 = 0.0;
   double tick_us_max = 0.0;

@@ -1,0 +1,93 @@
+#include "exoservo/control/resistance_monitor.hpp"
+
+#include <cmath>
+
+#include "exoservo/kinematics/dynamics.hpp"
+
+namespace exoservo::control {
+
+ResistanceMonitor::Change ResistanceMonitor::update(const kinematics::RobotModel& nominal,
+                                                    const core::RobotState& s) noexcept {
+  if (!s.q.allFinite() || !s.dq.allFinite() || !s.tau.allFinite() || !std::isfinite(s.t)) {
+    return Change::kNone;  // the supervisor stops on a non-finite state; nothing to learn from it
+  }
+  if (!started_) {
+    started_ = true;
+    last_t_ = s.t;
+    q_f_ = s.q;
+    dq_f_ = s.dq;
+    tau_f_ = s.tau;
+    t_start_ = s.t;
+    return Change::kNone;
+  }
+  const double dt = s.t - last_t_;
+  if (!(dt > 0.0)) {
+    return Change::kNone;
+  }
+  last_t_ = s.t;
+  const double T = 1.0 / (2.0 * core::kPi * limits_.cutoff_hz);
+  const double a = 1.0 - std::exp(-dt / T);
+  q_f_ += a * (s.q - q_f_);
+  tau_f_ += a * (s.tau - tau_f_);
+  const Vector7 ddq_f = (s.dq - dq_f_) * (a / dt);  // the filtered velocity's change this tick, per second
+  dq_f_ += a * (s.dq - dq_f_);
+  // The filters start from the first sample, the acceleration's from zero: until they have
+  // settled (five time constants, 0.27 s at 3 Hz) ρ would show their start, not the arm.
+  if (s.t - t_start_ < 5.0 * T) {
+    return Change::kNone;
+  }
+  // Newton–Euler on the filtered signals, not the raw ones: the second difference of encoder
+  // counts is noise, and the decision's time scale (sustain_time) is 0.15 s.
+  kinematics::forward_kinematics(nominal, q_f_, frames_);
+  rho_ = tau_f_ - kinematics::inverse_dynamics(nominal, frames_, dq_f_, ddq_f);
+  return decide(s.t);
+}
+
+ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
+  const Vector7 ratio = rho_.cwiseAbs().cwiseQuotient(limits_.threshold);
+  int joint = 0;
+  const double worst = ratio.maxCoeff(&joint);
+  if (!paused_) {
+    if (!(worst > 1.0)) {
+      over_since_ = -1.0;
+      return Change::kNone;
+    }
+    if (over_since_ < 0.0) {
+      over_since_ = t;
+    }
+    if (t - over_since_ < limits_.sustain_time) {
+      return Change::kNone;
+    }
+    over_since_ = -1.0;
+    joint_ = joint;
+    value_ = rho_[joint];
+    if (used_ >= limits_.pause_budget) {
+      return Change::kExhausted;
+    }
+    paused_ = true;
+    pause_start_ = t;
+    calm_since_ = -1.0;
+    return Change::kPause;
+  }
+  if (used_ + (t - pause_start_) > limits_.pause_budget) {
+    paused_ = false;
+    used_ = limits_.pause_budget;
+    return Change::kExhausted;
+  }
+  if (!(worst < 1.0)) {
+    calm_since_ = -1.0;
+    return Change::kNone;
+  }
+  if (calm_since_ < 0.0) {
+    calm_since_ = t;
+  }
+  if (t - calm_since_ < limits_.resume_time) {
+    return Change::kNone;
+  }
+  paused_ = false;
+  last_pause_ = t - pause_start_;
+  used_ += last_pause_;
+  return Change::kResume;
+}
+
+}  // namespace exoservo::control
