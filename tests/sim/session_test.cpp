@@ -33,16 +33,7 @@ control::Exercise exercise_file(const std::string& name) {
 TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts) {
   // Plant = model, no friction, no delay, ideal sensors: E satisfies Ë + Kv Ė + Kp E + Ki ∫E = 0.
   const kinematics::RobotModel model = testing::robot_with_subject();
-  PlantConfig c;
-  c.mass_perturbation = 0;
-  c.com_perturbation_m = 0;
-  c.subject_arm = false;
-  c.torque_saturation = false;
-  c.command_delay_ticks = 0;
-  c.actuator_time_constant = 0;
-  c.human_passive = false;
-  c.spasticity = false;
-  c.ideal_velocity = true;
+  PlantConfig c = testing::ideal_plant();
   c.end_stop_margin = 1.0;
   const Vector7 q_ref = (Vector7() << 0.6, 0.5, 0.0, 1.2, 0.0, 0.0, 0.0).finished();
   const Vector7 e0 = Vector7::Constant(0.05);
