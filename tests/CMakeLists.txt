@@ -81,7 +81,7 @@ target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/calibr
 target_include_directories(calibration_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 exoservo_add_test(datasets_test
-  SOURCES datasets/dataset_test.cpp
+  SOURCES datasets/dataset_test.cpp datasets/add_truth_test.cpp
   LIBS exoservo::datasets)
 
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs videoio)
@@ -98,7 +98,7 @@ add_dependencies(cli_test exoservo)
 # competes for the two cores while a 10 ms watchdog runs.
 exoservo_add_test(cli_live_test SERIAL
   SOURCES apps/cli_live_test.cpp
-  LIBS exoservo::robotlink nlohmann_json::nlohmann_json)
+  LIBS exoservo::robotlink exoservo::datasets nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(cli_live_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
 if(EXOSERVO_SANITIZERS)
   # mlockall over AddressSanitizer's shadow memory is not something to ask for in a test.

@@ -1,6 +1,7 @@
-// exoservo dataset check|info|export|import: a recorded dataset (datasets/README.md) checked,
-// summarised, or its hand trajectory exported for standard trajectory tools; a video or a folder
-// of images made into a camera-only dataset.
+// exoservo dataset check|info|export|import|add-truth: a recorded dataset (datasets/README.md)
+// checked, summarised, or its hand trajectory exported for standard trajectory tools; a video or a
+// folder of images made into a camera-only dataset; a live run's recording given the truth that
+// `robot-server --truth` logged.
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 
 #include "commands.hpp"
 #include "dataset_import.hpp"
+#include "exoservo/datasets/add_truth.hpp"
 #include "exoservo/datasets/reader.hpp"
 
 namespace exoservo::apps {
@@ -50,10 +52,19 @@ int run_info(const std::string& dir) {
   return kExitOk;
 }
 
+int run_add_truth(const std::string& recording, const std::string& log) {
+  const datasets::AddTruthResult r = datasets::add_truth(recording, log);
+  fmt::print("{}/truth/: {} rows from {} (the robot's clock {:+.6f} s from the loop's; each tick's row at most "
+             "{:.3f} ms away); true joints against the encoders: median {:.3f}°, p95 {:.3f}°, max {:.3f}°\n",
+             recording, r.rows, log, r.robot_clock_offset_s, r.largest_time_difference_s * 1000.0,
+             r.joint_difference_median_deg, r.joint_difference_p95_deg, r.joint_difference_max_deg);
+  return kExitOk;
+}
+
 }  // namespace
 
 Command add_dataset_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("dataset", "Check, summarise, export or import a dataset");
+  CLI::App* sub = app.add_subcommand("dataset", "Check, summarise, export or import a dataset, or add a live run's truth");
   sub->require_subcommand(1);
   auto dir = std::make_shared<std::string>();
   auto tum = std::make_shared<std::string>();
@@ -66,6 +77,11 @@ Command add_dataset_command(CLI::App& app) {
   exp->add_option("DIR", *dir, "The dataset folder")->required();
   exp->add_option("--tum", *tum, "Output file (t tx ty tz qx qy qz qw)")->required();
   exp->add_flag("--truth", *truth, "The simulator's true pose instead of the measured one");
+  auto log = std::make_shared<std::string>();
+  CLI::App* add_truth = sub->add_subcommand(
+      "add-truth", "Give a `run --record` recording the true state a `robot-server --truth` logged (for scoring)");
+  add_truth->add_option("RECORDING", *dir, "The run's dataset folder")->required();
+  add_truth->add_option("TRUTH_LOG", *log, "The server's --truth folder")->required();
   auto import = std::make_shared<ImportRequest>();
   auto quiet = std::make_shared<bool>(false);
   CLI::App* imp = sub->add_subcommand("import", "A camera-only dataset from a folder of images or a video file");
@@ -80,7 +96,7 @@ Command add_dataset_command(CLI::App& app) {
   imp->add_option("--tracker", import->tracker, "Detector settings name or file the replay uses")
       ->capture_default_str();
   imp->add_flag("--quiet", *quiet, "No progress");
-  return {sub, [check, info, exp, imp, dir, tum, truth, import, quiet]() {
+  return {sub, [check, info, exp, imp, add_truth, dir, tum, truth, log, import, quiet]() {
             if (imp->parsed()) {
               ImportRequest request = *import;
               request.show_progress = !*quiet;
@@ -92,6 +108,9 @@ Command add_dataset_command(CLI::App& app) {
             }
             if (info->parsed()) {
               return run_info(*dir);
+            }
+            if (add_truth->parsed()) {
+              return run_add_truth(*dir, *log);
             }
             datasets::export_tum(*dir, *tum, *truth);
             fmt::print("written: {}\n", *tum);

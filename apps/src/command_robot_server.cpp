@@ -32,6 +32,9 @@ Command add_robot_server_command(CLI::App& app) {
                   "Publish the rendered camera as MJPEG over HTTP on this port of --listen (0: any free port), "
                   "for run --camera http://HOST:PORT/camera.mjpg")
       ->check(CLI::Range(0, 65535));
+  sub->add_option("--truth", request->truth_dir,
+                  "Log the plant's true state every tick into this new dataset folder, for scoring a run's "
+                  "recording afterwards (exoservo dataset add-truth RECORDING DIR)");
   sub->add_flag("--quiet", request->quiet, "No status line");
   return {sub, [request]() { return run_robot_server(*request); }};
 }

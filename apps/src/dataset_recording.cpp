@@ -126,8 +126,8 @@ sim::SessionTaps Recording::taps() {
   return taps;
 }
 
-datasets::WriterStats Recording::close() {
-  writer_->close();
+datasets::WriterStats Recording::close(std::optional<std::int64_t> robot_clock_offset_ns) {
+  writer_->close(robot_clock_offset_ns);
   return writer_->stats();
 }
 

@@ -32,8 +32,8 @@ class Recording {
   ~Recording();
   /// The taps a session feeds.
   sim::SessionTaps taps();
-  /// Closes the dataset (meta.yaml complete: true); its counts.
-  datasets::WriterStats close();
+  /// Closes the dataset (meta.yaml complete: true, with a live run's robot clock offset); its counts.
+  datasets::WriterStats close(std::optional<std::int64_t> robot_clock_offset_ns = std::nullopt);
 
  private:
   class LoopRecorder;

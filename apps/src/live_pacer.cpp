@@ -11,6 +11,7 @@ LivePacer::LivePacer(const core::SteadyClock& clock, double dt, double start, do
     : clock_(clock), dt_(dt), start_(start), duration_(duration), robot_(robot), tick_(tick), stop_requested_(stop_requested),
       status_(status) {
   figures_.lateness.reserve(reserve_ticks);
+  figures_.robot_clock_offset.reserve(reserve_ticks);
 }
 
 bool LivePacer::await_next_tick(const control::TickRecord& done) {
@@ -22,6 +23,11 @@ bool LivePacer::await_next_tick(const control::TickRecord& done) {
                       std::memory_order_relaxed);
   status_.torque.store(done.tau_sent.norm(), std::memory_order_relaxed);
   status_.stale.store(robot_.counters().stale_ticks, std::memory_order_relaxed);
+  const robotlink::StatePacket& state = robot_.last_state();
+  if (state.sequence != last_sequence_ && figures_.robot_clock_offset.size() < figures_.robot_clock_offset.capacity()) {
+    last_sequence_ = state.sequence;
+    figures_.robot_clock_offset.push_back(state.robot_time - done.t);
+  }
 
   if (stop_requested_.load(std::memory_order_relaxed) && !figures_.operator_stop) {
     figures_.operator_stop = true;

@@ -29,6 +29,10 @@ struct LiveStatus {
 struct LiveFigures {
   std::vector<double> lateness;  ///< s after its deadline each tick woke (reserved up front)
   std::uint64_t overruns = 0;    ///< ticks whose body and recording ended after the next deadline
+  /// Per tick that took a new state: its robot time minus the tick's time, s (reserved up front).
+  /// Its median puts the robot's clock on the loop's (a `robot-server --truth` log, `dataset
+  /// add-truth`); its spread is the state's age at the tick, up to a robot tick plus the latency.
+  std::vector<double> robot_clock_offset;
   bool operator_stop = false;
   bool link_lost = false;
   bool finished = false;  ///< the exercise ran its whole time
@@ -52,6 +56,7 @@ class LivePacer final : public control::TickPacer {
   double start_;
   double duration_;
   std::int64_t k_ = 0;
+  std::uint64_t last_sequence_ = 0;
   robotlink::RobotClient& robot_;
   control::SessionTick& tick_;
   const std::atomic<bool>& stop_requested_;

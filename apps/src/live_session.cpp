@@ -392,8 +392,13 @@ LiveOutcome run_live(const LiveRequest& request) {
   }
   info.tick_us = stats.tick_us;
   info.wall_seconds = stats.wall_seconds;
+  // The robot's clock on the loop's: the median over the ticks (each state's age at its tick, up
+  // to a robot tick plus the latency, is the spread about it).
+  const bool have_offset = !figures.robot_clock_offset.empty();
+  const double robot_clock_offset = have_offset ? report::percentile(figures.robot_clock_offset, 50) : 0.0;
   if (recording) {
-    const datasets::WriterStats w = recording->close();
+    const datasets::WriterStats w = recording->close(
+        have_offset ? std::optional<std::int64_t>(datasets::to_ns(robot_clock_offset)) : std::nullopt);
     info.recording_dir = request.record_dir;
     info.recording = {{"joint_rows", static_cast<double>(w.joints)},
                       {"measurement_rows", static_cast<double>(w.measurements)},
@@ -415,6 +420,7 @@ LiveOutcome run_live(const LiveRequest& request) {
                {"tick_lateness_ms_p999", ms(report::percentile(figures.lateness, 99.9))},
                {"tick_lateness_ms_max", ms(report::percentile(figures.lateness, 100))},
                {"overruns", figures.overruns},
+               {"robot_clock_offset_s", have_offset ? nlohmann::ordered_json(robot_clock_offset) : nullptr},
                {"log_rows_dropped", log.dropped()},
                {"realtime_requested", request.realtime},
                {"realtime_warnings", rt_warnings}};

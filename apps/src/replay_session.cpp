@@ -199,6 +199,10 @@ std::string run_replay(const ReplayRequest& request) {
   if (meta.producer == "import") {
     return replay_camera_only(request, ExtractedFiles(request.dataset, meta));
   }
+  if (meta.producer == "robot-server") {
+    throw InputError(request.dataset + ": a robot server's truth log, no session to replay: add it to the run's "
+                     "recording (exoservo dataset add-truth RECORDING " + request.dataset + ") and replay that");
+  }
   const bool has_images = datasets::has_stream(request.dataset, datasets::kCamera) && !request.recorded_measurements;
   for (const auto& [option, value] : {std::pair<const char*, const std::string&>{"--tracker", request.tracker},
                                       {"--intrinsics", request.intrinsics},

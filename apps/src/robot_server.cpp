@@ -10,7 +10,12 @@
 #include "config_paths.hpp"
 #include "exoservo/core/clock.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/core/version.hpp"
+#include "exoservo/datasets/writer.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/kinematics/regressor.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
+#include "exoservo/report/output_files.hpp"
 #include "exoservo/robotlink/robot_endpoint.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
 #include "exoservo/sim/plant.hpp"
@@ -21,12 +26,67 @@
 #include "stop_signals.hpp"
 
 namespace exoservo::apps {
+namespace {
+
+// The server's truth log: a dataset of one stream (datasets/README.md, producer robot-server),
+// written by the dataset writer's thread (the 2 kHz cycle only copies a row into its ring), on the
+// server's clock. What it read is kept in its meta.yaml, as a recording keeps it.
+class TruthLog {
+ public:
+  TruthLog(const std::string& dir, const ServerRequest& request, const std::vector<std::pair<std::string, std::string>>& files,
+           const kinematics::RobotModel& true_model, const core::Isometry3& T_cam_base)
+      : model_(true_model), T_cam_base_(T_cam_base) {
+    datasets::DatasetMeta meta;
+    meta.exoservo_version = core::version();
+    meta.created_utc = datasets::utc_now();
+    meta.producer = "robot-server";
+    meta.seed = request.seed;
+    for (const auto& [role, path] : files) {
+      meta.files.emplace_back(role, datasets::file_copy(path));
+    }
+    datasets::WriterConfig config;
+    config.loop = false;
+    config.truth = true;
+    writer_ = std::make_unique<datasets::DatasetWriter>(dir, std::move(meta), config);
+    const kinematics::Vector5 gamma = kinematics::kinematic_parameters(true_model);
+    for (int i = 0; i < 5; ++i) {
+      row_.gamma[static_cast<std::size_t>(i)] = gamma[i];
+    }
+  }
+  /// The true state the encoders read at robot time t. Real-time safe.
+  void add(double t, const core::Vector7& q_true) noexcept {
+    kinematics::forward_kinematics(model_, q_true, frames_);
+    row_.t_ns = datasets::to_ns(t);
+    row_.q = q_true;
+    row_.T_cam_tool = T_cam_base_ * frames_.T_base_tool;
+    writer_->truth(row_);
+  }
+  datasets::WriterStats close() {
+    writer_->close();
+    return writer_->stats();
+  }
+  const std::string& dir() const noexcept { return writer_->dir(); }
+
+ private:
+  const kinematics::RobotModel& model_;
+  core::Isometry3 T_cam_base_;
+  std::unique_ptr<datasets::DatasetWriter> writer_;
+  kinematics::Frames frames_;
+  datasets::TruthRow row_;
+};
+
+}  // namespace
 
 int run_robot_server(const ServerRequest& request) {
-  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
+  const std::string robot_path = resolve_config_file("robots", request.robot);
+  const kinematics::RobotModel robot = kinematics::load_robot_model(robot_path);
+  if (!request.truth_dir.empty()) {
+    report::check_new_or_empty(request.truth_dir, "--truth");
+  }
   const SessionConfig config =
       load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  const sim::Subject subject = sim::load_subject(resolve_config_file("subjects", request.subject));
+  const std::string subject_path = resolve_config_file("subjects", request.subject);
+  const sim::Subject subject = sim::load_subject(subject_path);
   core::Vector7 q0;
   for (int j = 0; j < core::kDof; ++j) {
     q0[j] = core::deg_to_rad(request.start_deg[static_cast<std::size_t>(j)]);
@@ -48,15 +108,16 @@ int run_robot_server(const ServerRequest& request) {
   // A real robot differs from its files: the plant's dynamics and kinematics as `sim` draws them.
   const kinematics::RobotModel true_model = sim::perturb_kinematics(
       sim::make_true_model(robot, subject, config.plant, request.seed), config.uncertainty, request.seed);
+  // The camera as it really is: where the shipped placement (what `run` believes without a
+  // calibration) says, off by the calibration error `sim` draws, per seed.
+  const core::Isometry3 T_base_cam_true = sim::miscalibrate(config.camera.T_base_cam, config.uncertainty, request.seed);
   const double dt = config.dt;
   sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
   plant.set_brake(true, true);  // a robot powers up braked, and stays so until a hold arms it
   robotlink::UdpSocket socket(listen);
   std::unique_ptr<ServerCamera> camera;
   if (request.camera_stream) {
-    // The camera as it really is: where the shipped placement (what `run` believes without a
-    // calibration) says, off by the calibration error `sim` draws, and its focal length off by
-    // the intrinsics' error, both per seed.
+    // Its focal length off by the intrinsics' error, per seed, as `sim` draws it.
     ServerCameraConfig c;
     c.true_model = true_model;
     c.camera = config.camera.camera;
@@ -64,11 +125,19 @@ int run_robot_server(const ServerRequest& request) {
     c.camera.fy *= 1.0 + config.uncertainty.camera_scale;
     c.bundle = config.camera.bundle;
     c.simulated = config.camera.simulated;
-    c.T_base_cam = sim::miscalibrate(config.camera.T_base_cam, config.uncertainty, request.seed);
+    c.T_base_cam = T_base_cam_true;
     c.host = request.listen;
     c.port = *request.camera_stream;
     c.seed = request.seed;
     camera = std::make_unique<ServerCamera>(std::move(c));
+  }
+  // Last, once the socket and the camera have opened: a server that fails to start leaves no log.
+  std::unique_ptr<TruthLog> truth;
+  if (!request.truth_dir.empty()) {
+    truth = std::make_unique<TruthLog>(request.truth_dir, request,
+                                       std::vector<std::pair<std::string, std::string>>{
+                                           {"robot", robot_path}, {"subject", subject_path}, {"session", config.source}},
+                                       true_model, T_base_cam_true.inverse());
   }
   robotlink::RobotEndpoint endpoint(socket, {request.watchdog_ms / 1000.0, 1.0});
   const StopSignals signals;
@@ -79,6 +148,11 @@ int run_robot_server(const ServerRequest& request) {
   if (camera) {
     fmt::print("robot-server: camera at {} ({:.0f} Hz, {}×{})\n", camera->url(), config.camera.camera.rate_hz,
                config.camera.camera.width, config.camera.camera.height);
+  }
+  if (truth) {
+    fmt::print("robot-server: the true state every tick → {} (on this server's clock; exoservo dataset add-truth "
+               "puts it into a run's recording)\n",
+               truth->dir());
   }
   std::fflush(stdout);
 
@@ -121,6 +195,9 @@ int run_robot_server(const ServerRequest& request) {
     plant.advance();
     state = plant.read();
     endpoint.publish(t, state.q, state.dq, plant.joint_torque());
+    if (truth) {
+      truth->add(t, plant.true_position());
+    }
     if (camera) {
       camera->tick(t, plant.true_position());
     }
@@ -142,6 +219,11 @@ int run_robot_server(const ServerRequest& request) {
     fmt::print("robot-server: camera: {} frames exposed, {} published, {} sent, {} skipped (render busy); render and "
                "encode at most {:.1f} ms\n",
                f.exposed, f.published, f.sent, f.skipped, f.render_ms_max);
+  }
+  if (truth) {
+    const datasets::WriterStats w = truth->close();
+    fmt::print("robot-server: truth: {} rows written to {}, {} dropped (writer behind), {:.1f} MB\n", w.truth,
+               truth->dir(), w.truth_dropped, static_cast<double>(w.bytes) / 1e6);
   }
   return 0;
 }

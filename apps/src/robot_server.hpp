@@ -3,7 +3,8 @@
 // Each 0.5 ms: take the controller's commands (robotlink::RobotEndpoint: one owner, arming, the
 // watchdog), apply torque, hold or brake, step the plant, publish the encoders; with a camera
 // stream, expose a frame of the true hand at the camera's rate (server_camera.hpp). The plant's
-// truth never leaves the server but as an image.
+// truth never leaves the server but as an image, and with --truth into its own log (a dataset of
+// one stream, truth/, on the server's clock), for scoring a run afterwards (`dataset add-truth`).
 #pragma once
 
 #include <array>
@@ -26,6 +27,8 @@ struct ServerRequest {
   /// Publish the rendered camera as MJPEG over HTTP on this port of `listen` (0: one the OS picks;
   /// the banner names the URL); unset: no camera.
   std::optional<std::uint16_t> camera_stream;
+  /// Log the plant's true state every tick into this new dataset (producer robot-server); empty: none.
+  std::string truth_dir;
   bool quiet = false;
 };
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +36,9 @@ std::vector<const char*> required_streams(const std::string& producer) {
   if (producer == "import") {
     return {kCamera};
   }
+  if (producer == "robot-server") {
+    return {kTruth};
+  }
   return {kJoints, kMeasurements, kEvents, kEstimates};
 }
 
@@ -57,6 +61,9 @@ void write_meta(const std::string& dir, const DatasetMeta& meta) {
   out << YAML::Key << "seed" << YAML::Value << meta.seed;
   out << YAML::Key << "camera" << YAML::Value << meta.camera;
   out << YAML::Key << "complete" << YAML::Value << meta.complete;
+  if (meta.robot_clock_offset_ns) {
+    out << YAML::Key << "robot_clock_offset_ns" << YAML::Value << *meta.robot_clock_offset_ns;
+  }
   out << YAML::Key << "streams" << YAML::Value << YAML::BeginMap;
   for (const StreamCount& s : meta.streams) {
     out << YAML::Key << s.stream << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "rows"
@@ -98,7 +105,8 @@ DatasetMeta read_meta(const std::string& dir) {
   }();
   try {
     root.allow_only(
-        {"format", "exoservo_version", "created_utc", "producer", "seed", "camera", "complete", "streams", "files"});
+        {"format", "exoservo_version", "created_utc", "producer", "seed", "camera", "complete", "robot_clock_offset_ns",
+         "streams", "files"});
     const core::ConfigNode format = root.at("format");
     if (format.as_string() != kFormat) {
       format.fail(std::string("this build reads ") + kFormat + " only");
@@ -108,12 +116,25 @@ DatasetMeta read_meta(const std::string& dir) {
     meta.created_utc = root.at("created_utc").as_string();
     const core::ConfigNode producer = root.at("producer");
     meta.producer = producer.as_string();
-    if (meta.producer != "sim" && meta.producer != "run" && meta.producer != "import") {
-      producer.fail("expected sim, run or import");
+    if (meta.producer != "sim" && meta.producer != "run" && meta.producer != "import" &&
+        meta.producer != "robot-server") {
+      producer.fail("expected sim, run, import or robot-server");
     }
     meta.seed = static_cast<std::uint64_t>(root.at("seed").as_double_in(0, 1.8e19));
     meta.camera = root.at("camera").as_string();
     meta.complete = root.at("complete").as_bool();
+    if (root.has("robot_clock_offset_ns")) {
+      const core::ConfigNode offset = root.at("robot_clock_offset_ns");
+      if (meta.producer != "run") {
+        offset.fail("only a live run's recording (producer: run) has a robot clock");
+      }
+      // Whole nanoseconds within ±100 days: a double holds them exactly.
+      const double ns = offset.as_double_in(-8.64e15, 8.64e15);
+      if (ns != std::floor(ns)) {
+        offset.fail("expected whole nanoseconds");
+      }
+      meta.robot_clock_offset_ns = static_cast<std::int64_t>(ns);
+    }
     const core::ConfigNode streams = root.at("streams");
     streams.allow_only({kJoints, kMeasurements, kEvents, kTruth, kEstimates, kCamera});
     for (const std::string& key : streams.keys()) {

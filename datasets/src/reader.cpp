@@ -251,7 +251,7 @@ DatasetSummary summarise(const std::string& dir) {
         out.streams.push_back(summarise_stream<decltype(tag)>(dir, stream, out.meta));
       },
       [](const std::string& problem) { throw DatasetError(problem); });
-  // The session's span: its ticks, or for a camera-only dataset its frames.
+  // The session's span: its ticks, for a camera-only dataset its frames, for a truth log its rows.
   const auto span_of = [&](const char* stream) -> const StreamSummary* {
     for (const StreamSummary& s : out.streams) {
       if (s.stream == stream && s.rows > 0) {
@@ -260,7 +260,9 @@ DatasetSummary summarise(const std::string& dir) {
     }
     return nullptr;
   };
-  const StreamSummary* span = span_of(kJoints) != nullptr ? span_of(kJoints) : span_of(kCamera);
+  const StreamSummary* span = span_of(kJoints) != nullptr   ? span_of(kJoints)
+                              : span_of(kCamera) != nullptr ? span_of(kCamera)
+                                                            : span_of(kTruth);
   out.duration_s = span != nullptr ? from_ns(span->last_ns - span->first_ns) : 0.0;
   out.bytes = file_size(dir + "/meta.yaml");
   for (const StreamSummary& s : out.streams) {
@@ -343,7 +345,7 @@ void export_tum(const std::string& dir, const std::string& path, bool truth) {
     throw DatasetError(path + ": exists; nothing was overwritten (choose another file)");
   }
   if (truth && !has_stream(dir, kTruth)) {
-    throw DatasetError(dir + ": no truth/ (only a simulator's recording has it)");
+    throw DatasetError(dir + ": no truth/ (a simulator's recording has it; a live run's gets it from robot-server --truth with exoservo dataset add-truth)");
   }
   if (!truth && !has_stream(dir, kMeasurements)) {
     throw DatasetError(dir + ": no measurements/ (a camera-only dataset: `exoservo replay` tracks its images and "

@@ -363,7 +363,7 @@ bool DatasetWriter::frame(std::int64_t t_capture_ns, std::uint64_t sequence, con
   return copied;
 }
 
-void DatasetWriter::close() {
+void DatasetWriter::close(std::optional<std::int64_t> robot_clock_offset_ns) {
   Impl& d = *impl_;
   if (d.closed) {
     return;
@@ -388,6 +388,7 @@ void DatasetWriter::close() {
     throw DatasetError(d.failure);  // meta.yaml stays complete: false
   }
   d.meta.complete = true;
+  d.meta.robot_clock_offset_ns = robot_clock_offset_ns;
   write_meta(d.dir, d.meta);
 }
 

@@ -16,7 +16,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli_run.hpp"
+#include "exoservo/datasets/reader.hpp"
 #include "live_helpers.hpp"
 #include "exoservo/robotlink/protocol.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
@@ -30,11 +33,53 @@ using testing::run;
 using testing::slurp;
 using namespace testing;  // live_helpers.hpp
 
+// The server's truth log put on the run's recording (dataset add-truth): each tick's true joints
+// are what its encoders read, to one count of the encoder (its resolution, from the session file
+// the recording keeps) plus the motion over two robot ticks (the state's age at the tick, and the
+// log's row nearest to it, each up to one). A virtual machine may stall either process, so 99 %
+// of the ticks, not all, must be within it. Then the recording checks, exports its true
+// trajectory and replays with the truth scored.
+void expect_truth_matches_the_encoders(const std::string& rec, const std::string& truth_log) {
+  const CliRun add = run("dataset add-truth " + rec + " " + truth_log);
+  ASSERT_EQ(add.exit_code, 0) << add.out << add.err;
+  const YAML::Node session = YAML::Load(YAML::LoadFile(rec + "/meta.yaml")["files"]["session"].as<std::string>());
+  const std::vector<double> counts = session["plant"]["encoder"]["counts_per_rev"].as<std::vector<double>>();
+  ASSERT_EQ(counts.size(), 7u);
+  datasets::StreamReader<datasets::JointRow> joints(rec, datasets::kJoints);
+  datasets::StreamReader<datasets::TruthRow> truth(rec, datasets::kTruth);
+  datasets::JointRow encoders;
+  datasets::TruthRow row;
+  int rows = 0, within = 0;
+  while (joints.next(encoders)) {
+    ASSERT_TRUE(truth.next(row)) << "a truth row for every tick";
+    ASSERT_EQ(row.t_ns, encoders.t_ns);
+    bool ok = true;
+    for (int j = 0; j < 7; ++j) {
+      const double resolution = 2.0 * M_PI / counts[static_cast<std::size_t>(j)];
+      ok = ok && std::abs(row.q[j] - encoders.q[j]) <= resolution + std::abs(encoders.dq[j]) * 0.001 + 1e-12;
+    }
+    within += ok ? 1 : 0;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_GE(within, 0.99 * rows) << within << " of " << rows << " ticks within a count and two ticks of motion";
+
+  EXPECT_EQ(run("dataset check " + rec).exit_code, 0);
+  const CliRun tum = run("dataset export " + rec + " --tum " + rec + "-true.tum --truth");
+  EXPECT_EQ(tum.exit_code, 0) << tum.err;
+  const CliRun replay = run("replay " + rec + " --quiet --out " + rec + "-replay-truth");
+  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  EXPECT_TRUE(read_json(rec + "-replay-truth/metrics.json")["replay"].contains("against_truth"));
+  // Once only: the recording's truth is never overwritten.
+  EXPECT_EQ(run("dataset add-truth " + rec + " " + truth_log).exit_code, 2);
+}
+
 TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   const std::string dir = fresh_dir("live_complete");
   const std::string exercise = short_exercise(dir, 1);
   const std::string port = std::to_string(free_port());
-  Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer, dir + "/server");
+  Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer + " --truth " + dir + "/truth",
+                    dir + "/server");
   await_listening(server);
   // --rt: its mlockall and priority (or the OS's refusal) come between the robot's first state
   // and the first tick, and must not let the robot's watchdog fire.
@@ -72,6 +117,8 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   EXPECT_NE(log.find(": torque\n"), std::string::npos) << log;
   EXPECT_NE(log.find(": brake\n"), std::string::npos) << "the run ends by braking the robot\n" << log;
   EXPECT_NE(log.find("0 watchdog brakes"), std::string::npos) << log;
+  EXPECT_NE(log.find("truth: "), std::string::npos) << log;
+  expect_truth_matches_the_encoders(dir + "/rec", dir + "/truth");
 }
 
 TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
@@ -232,6 +279,31 @@ TEST(LiveSession, BadAddressesAreRefused) {
   const CliRun s = run("robot-server --listen 10.0.0.300");
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("is not an IPv4 address"), std::string::npos) << s.err;
+}
+
+// A server's truth log is a dataset of its own: checked and summarised like any, refused by
+// `replay` (there is no session in it) with the way to use it, and its folder is never one that
+// holds something already.
+TEST(LiveSession, ATruthLogIsNoSessionAndItsFolderIsNeverOverwritten) {
+  const std::string dir = fresh_dir("truth_log");
+  std::filesystem::create_directories(dir + "/used");
+  std::ofstream(dir + "/used/keep.txt") << "keep\n";
+  const CliRun refused = run("robot-server --quiet --duration 0.2 --port " + std::to_string(free_port()) +
+                             " --truth " + dir + "/used");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--truth"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(dir + "/used/keep.txt"), "keep\n");
+
+  const CliRun server = run("robot-server --quiet --duration 0.3 --port " + std::to_string(free_port()) +
+                            " --truth " + dir + "/log");
+  ASSERT_EQ(server.exit_code, 0) << server.err;
+  EXPECT_EQ(run("dataset check " + dir + "/log").exit_code, 0);
+  const CliRun info = run("dataset info " + dir + "/log");
+  EXPECT_NE(info.out.find("robot-server"), std::string::npos) << info.out;
+  const CliRun replay = run("replay " + dir + "/log --out " + dir + "/replay");
+  EXPECT_EQ(replay.exit_code, 2);
+  EXPECT_NE(replay.err.find("exoservo dataset add-truth RECORDING"), std::string::npos) << replay.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/replay"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +19,7 @@ struct StreamCount {
 struct DatasetMeta {
   std::string exoservo_version;
   std::string created_utc;  ///< ISO 8601, e.g. 2026-12-15T07:00:00Z
-  std::string producer;     ///< "sim", "run" or "import"
+  std::string producer;     ///< "sim", "run", "import" or "robot-server" (its truth log)
   /// What the command line changed from the copied session file: the seed, the camera mode ("" if
   /// the file's).
   std::uint64_t seed = 0;
@@ -29,6 +30,10 @@ struct DatasetMeta {
   /// Set only when the session closed cleanly; a killed recording stays false.
   bool complete = false;
   std::vector<StreamCount> streams;  ///< filled on close
+  /// `run` only: the robot's clock minus the loop's, the median over the session's ticks of the
+  /// state each used (so a `robot-server --truth` log can be put on the loop's clock:
+  /// `dataset add-truth`). Set on close; absent from a killed recording.
+  std::optional<std::int64_t> robot_clock_offset_ns;
 };
 
 /// The roles `files` may hold.
@@ -38,7 +43,8 @@ const std::vector<std::string>& file_roles();
 std::string file_copy(const std::string& path);
 
 /// The streams a dataset from this producer must have: a session's (`sim`, `run`) the loop's
-/// joints, measurements, events and estimates; an imported video's (`import`) only cam0.
+/// joints, measurements, events and estimates; an imported video's (`import`) only cam0; a robot
+/// server's truth log (`robot-server`) only truth.
 std::vector<const char*> required_streams(const std::string& producer);
 
 /// Writes DIR/meta.yaml atomically (a temporary file renamed into place).

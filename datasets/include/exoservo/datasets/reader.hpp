@@ -71,7 +71,7 @@ struct StreamSummary {
 struct DatasetSummary {
   DatasetMeta meta;
   std::vector<StreamSummary> streams;
-  double duration_s = 0.0;  ///< first to last joint row
+  double duration_s = 0.0;  ///< first to last joint row (a camera-only dataset: frame; a truth log: truth row)
   std::uint64_t bytes = 0;
 };
 

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "exoservo/datasets/format.hpp"
@@ -62,9 +63,10 @@ class DatasetWriter {
   /// Copies the image into a free slot (no allocation once a slot has held an image that size).
   bool frame(std::int64_t t_capture_ns, std::uint64_t sequence, const vision::Image& image) noexcept;
 
-  /// Drains every ring, writes meta.yaml with complete: true and the counts. Throws DatasetError
-  /// if a write failed on the way (the disk full, the folder removed).
-  void close();
+  /// Drains every ring, writes meta.yaml with complete: true and the counts (and a live run's
+  /// robot clock offset, which only its end knows). Throws DatasetError if a write failed on the
+  /// way (the disk full, the folder removed).
+  void close(std::optional<std::int64_t> robot_clock_offset_ns = std::nullopt);
   WriterStats stats() const noexcept;
   const std::string& dir() const noexcept;
 
