@@ -47,18 +47,20 @@ ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
   const Vector7 ratio = rho_.cwiseAbs().cwiseQuotient(limits_.threshold);
   int joint = 0;
   const double worst = ratio.maxCoeff(&joint);
-  if (!paused_) {
-    if (!(worst > 1.0)) {
-      over_since_ = -1.0;
-      return Change::kNone;
-    }
-    if (over_since_ < 0.0) {
-      over_since_ = t;
-    }
-    if (t - over_since_ < limits_.sustain_time) {
-      return Change::kNone;
-    }
+  // A joint resists once it has stayed above its threshold for sustain_time, for both decisions:
+  // a shorter excursion (an encoder count flipping under the hold, which the filtered
+  // acceleration turns into a few N·m for some 20 ms) neither pauses the exercise nor keeps it
+  // paused.
+  if (worst > 1.0) {
+    if (over_since_ < 0.0) over_since_ = t;
+  } else {
     over_since_ = -1.0;
+  }
+  const bool resisting = over_since_ >= 0.0 && t - over_since_ >= limits_.sustain_time;
+  if (!paused_) {
+    if (!resisting) {
+      return Change::kNone;
+    }
     joint_ = joint;
     value_ = rho_[joint];
     if (used_ >= limits_.pause_budget) {
@@ -74,7 +76,7 @@ ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
     used_ = limits_.pause_budget;
     return Change::kExhausted;
   }
-  if (!(worst < 1.0)) {
+  if (resisting) {
     calm_since_ = -1.0;
     return Change::kNone;
   }

@@ -172,7 +172,12 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
         }
       }
       if (state_ == SafetyState::kRunning && s.fresh) {
-        check_resistance(s);
+        // ρ on the torque sent last tick (after saturation and the rate limit), which the drive
+        // check above holds the robot's report to: known exactly wherever the loop runs, so that
+        // a replay, which has no report of the drive's, decides the same pauses.
+        core::RobotState sent = s;
+        sent.tau = last_;
+        check_resistance(sent);
       }
       if (state_ == SafetyState::kRunning && std::isfinite(max_hand_speed_)) {
         // The hand's speed through the nominal model (the patient's envelope).

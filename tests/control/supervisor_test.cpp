@@ -322,8 +322,9 @@ TEST_F(Supervisor, ThePatientsHandSpeedLimitStopsAFasterHand) {
 }
 
 
-// The resistance rule's decisions, on an arm held still: the robot applies its weight (through
-// the nominal model) plus `extra` on the elbow, which the estimate ρ reads as resistance. The
+// The resistance rule's decisions, on an arm held still: the law commands (and the robot applies)
+// its weight (through the nominal model) plus `extra` on the elbow, which the estimate ρ reads
+// as resistance. The
 // estimate itself is checked against MuJoCo in tests/sim/resistance_test.cpp.
 class Resistance : public Supervisor {
  protected:
@@ -359,16 +360,19 @@ TEST_F(Resistance, SustainedResistancePausesAndItsEndResumes) {
   const double pause = run(sup, t, 3.0, 2.0 * r.threshold[3], SafetyEventKind::kResistancePause);
   ASSERT_GT(pause, 0.0);
   EXPECT_TRUE(sup.paused());
-  // The low-pass reaches the threshold at half its step (T ln 2), then it must be sustained.
+  // ρ is taken on the torque sent the tick before, which the rate limit ramps to the step in
+  // step/torque_rate (a step half as late, to first order under the 53 ms low-pass); the
+  // low-pass reaches the threshold at half the step (T ln 2); then it must be sustained.
   const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
-  EXPECT_NEAR(pause - t_on, T * std::log(2.0) + r.sustain_time, 2 * kDt);
+  const double sent_late = kDt + 0.5 * 2.0 * r.threshold[3] / limits_.torque_rate;
+  EXPECT_NEAR(pause - t_on, sent_late + T * std::log(2.0) + r.sustain_time, 2 * kDt);
   EXPECT_EQ(sup.event(sup.event_count() - 1).joint, 3);
   EXPECT_EQ(sup.state(), SafetyState::kRunning);  // a pause is not a stop
   const double t_off = t;
   const double resumed = run(sup, t, 6.0, 0.0, SafetyEventKind::kResumed);
   ASSERT_GT(resumed, 0.0);
   // Below the threshold after T ln 2, then resume_time of calm.
-  EXPECT_NEAR(resumed - t_off, T * std::log(2.0) + r.resume_time, 2 * kDt);
+  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt);
   EXPECT_FALSE(sup.paused());
   EXPECT_EQ(sup.state(), SafetyState::kRunning);
 }
@@ -382,6 +386,31 @@ TEST_F(Resistance, ABriefCatchDoesNotPause) {
   EXPECT_LT(run(sup, t, 0.58, 3.0 * limits_.resistance.threshold[3], SafetyEventKind::kResistancePause), 0.0);
   EXPECT_LT(run(sup, t, 2.0, 0.0, SafetyEventKind::kResistancePause), 0.0);
   EXPECT_FALSE(sup.paused());
+}
+
+// Paused, and the resistance gone but for excursions shorter than sustain_time every 0.4 s (an
+// encoder count flipping under the hold): the exercise resumes as it does without them.
+TEST_F(Resistance, BriefExcursionsWhilePausedDoNotKeepItPaused) {
+  SafetySupervisor sup(model_, limits_);
+  const ResistanceLimits& r = limits_.resistance;
+  double t = 0.0;
+  run(sup, t, 1.0, 0.0, SafetyEventKind::kResistancePause);
+  ASSERT_GT(run(sup, t, 2.0, 2.0 * r.threshold[3], SafetyEventKind::kResistancePause), 0.0);
+  const double t_off = t;
+  double resumed = -1.0;
+  bool above = false;  // ρ went above the threshold during the calm: the excursions are real
+  while (t < 5.0 && resumed < 0.0) {
+    // 30 ms at four times the threshold: through the low-pass 1.7 times it, above it for some
+    // 45 ms, less than a third of sustain_time.
+    const bool spike = t - t_off > 0.2 && std::fmod(t - t_off, 0.4) < 0.03;
+    resumed = run(sup, t, t + kDt / 2, spike ? 4.0 * r.threshold[3] : 0.0, SafetyEventKind::kResumed);
+    above = above || (t - t_off > 0.2 && std::abs(sup.resistance()[3]) > r.threshold[3]);
+  }
+  EXPECT_TRUE(above);
+  ASSERT_GT(resumed, 0.0);
+  const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
+  const double sent_late = kDt + 0.5 * 2.0 * r.threshold[3] / limits_.torque_rate;
+  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt);
 }
 
 TEST_F(Resistance, ResistanceThatOutlastsThePauseBudgetStopsTheSession) {

@@ -6,17 +6,20 @@
 // part is ρ = τ_applied − M̄(q) q̈ − C̄(q, q̇) q̇ − Ḡ(q): what the arm and the patient
 // push back with beyond the nominal model (friction, the model's errors, the passive arm — and a
 // patient resisting, or a spastic catch). Every controller gets it, not only adaptive-tde: it is
-// computed here from the state alone, on the torque the robot reports applying.
+// computed here from the state alone and the torque applied; the supervisor gives it the torque
+// it sent the tick before (what the drive applies, a tick late, to within its 0.5 ms current
+// loop, and to within the drive check's tolerance of what the robot reports).
 //
 // Like the TDE's, q̈ is never a second difference: q, q̇ and τ go through one first-order low-pass
 // each, and the filtered acceleration is the filtered velocity's exact derivative, (q̇ − q̇_f)/T_f.
 // With all three filtered alike, ρ is (to first order) the low-passed residual itself.
 //
-// A joint whose |ρ| stays above its threshold for `sustain_time` pauses the exercise; once every
-// joint has been below its threshold for `resume_time` (the hysteresis is in time: 0.15 s to
-// pause, a whole second to resume; a level below the threshold would keep a stiff arm paused,
-// whose passive spring and the disturbance it feels, held still, come within 1.3× of it), the exercise
-// resumes. Pauses add up to at most `pause_budget` per session: the next, or a pause that would
+// A joint resists when its |ρ| has stayed above its threshold for `sustain_time`: that pauses the
+// exercise; once no joint has resisted for `resume_time`, the exercise resumes (the hysteresis is
+// in time: 0.15 s to pause, a whole second to resume; a level below the threshold would keep a
+// stiff arm paused, whose passive spring and the disturbance it feels, held still, come within
+// 1.3× of it; and an excursion shorter than sustain_time, such as an encoder count flipping under
+// the hold, counts for neither). Pauses add up to at most `pause_budget` per session: the next, or a pause that would
 // outlast it, stops the session (the resistance did not subside). Real-time safe.
 #pragma once
 
@@ -74,7 +77,7 @@ class ResistanceMonitor {
   kinematics::Frames frames_;
   bool paused_ = false;
   double over_since_ = -1.0;  // −1: no joint above its threshold
-  double calm_since_ = -1.0;  // −1: not every joint below the release level
+  double calm_since_ = -1.0;  // −1: a joint resists (or the calm has not begun)
   double pause_start_ = 0.0;
   double used_ = 0.0;
   double last_pause_ = 0.0;
