@@ -22,7 +22,9 @@ LoopStats run_session_loop(SessionTick& tick, SessionIo io, std::int64_t max_tic
     stats.end_time = t;
     const bool go_on = io.pacer.await_next_tick(record);
     if (progress && k % report_every == 0) {
-      progress(static_cast<double>(k) / static_cast<double>(max_ticks));
+      // The task's own progress (pauses hold it), or the ticks' where a caller knows its count
+      // (a replay's rows).
+      progress(std::max(tick.progress(t), static_cast<double>(k) / static_cast<double>(max_ticks)));
     }
     if (!go_on || tick.finished(t)) {
       break;

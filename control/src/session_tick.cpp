@@ -139,6 +139,10 @@ double SessionTick::lag_at(double t_past) const noexcept {
   return ticks_ > 0 ? lag_history_[static_cast<std::size_t>(oldest % kLagHistory)].lag : 0.0;
 }
 
+double SessionTick::progress(double t) const noexcept {
+  return std::clamp((t - lag_) / (joint_end_ + config_.dt), 0.0, 1.0);
+}
+
 bool SessionTick::finished(double t) const noexcept {
   if (supervisor_.state() == SafetyState::kHolding || supervisor_.state() == SafetyState::kBraking) {
     return false;  // the stop sequence runs to its end

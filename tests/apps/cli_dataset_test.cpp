@@ -301,6 +301,24 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
 
 // A truth/ with no row at any capture time (one row, after the session): the figures it cannot
 // give are null, not a zero error.
+// A session paused for resistance replays exactly: the pauses are decided again from the recorded
+// states and the torque the replay itself sends (which is the recorded one), tick for tick, so
+// the would-be torque is the recorded one to the bit; the recording marks the pauses as events.
+TEST(Cli, AReplayOfASessionPausedForResistanceReproducesItsPauses) {
+  const std::string dir = fresh_dir("replay_paused");
+  const CliRun sim = run("sim --quiet --exercise elbow-flexion-fast --subject s1-spastic --controller ctc --camera off "
+                         "--out " + dir + "/sim --record " + dir + "/rec");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string events = slurp(dir + "/rec/events/data.csv");
+  ASSERT_NE(events.find("supervisor,paused (resistance)"), std::string::npos) << events;
+  EXPECT_NE(events.find("supervisor,resumed"), std::string::npos) << events;
+  const CliRun replay = run("replay " + dir + "/rec --quiet --out " + dir + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const nlohmann::json m = nlohmann::json::parse(slurp(dir + "/replay/metrics.json"));
+  EXPECT_EQ(m["replay"]["torque_rms_difference_nm"].get<double>(), 0.0);
+  EXPECT_EQ(m["replay"]["ticks"], nlohmann::json::parse(slurp(dir + "/sim/metrics.json"))["ticks"]);
+}
+
 TEST(Cli, ReplayScoresNothingAgainstATruthThatMissesEveryCapture) {
   const std::string base = fresh_dir("cli_replay_truthless");
   fs::create_directories(base);

@@ -44,10 +44,10 @@ TEST_F(ControlRealTime, EveryControllerUpdateAllocatesNothing) {
 }
 
 SessionTick make_tick(const TherapyTask& task, std::unique_ptr<Controller> controller, const NominalModel& nominal,
-                      double settle_time) {
+                      double settle_time, const SupervisorLimits& limits = {}) {
   SessionTickConfig config;
   config.settle_time = settle_time;
-  return SessionTick(task, std::move(controller), SafetySupervisor(nominal.model, SupervisorLimits{}),
+  return SessionTick(task, std::move(controller), SafetySupervisor(nominal.model, limits),
                      adaptive::CameraFusion(adaptive::FusionConfig{}),
                      adaptive::EstimatedKinematics(nominal.model, Isometry3::Identity()), config);
 }
@@ -112,6 +112,50 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
     EXPECT_EQ(tick.phases().phase(), SessionPhase::kExercising);
     EXPECT_TRUE(record.tau_sent.allFinite());
     EXPECT_TRUE(mailbox.prior().has_value());  // the loop published its prediction for the tracker
+  }
+}
+
+// Paused for resistance: the resistance estimate, the task's clock ramping to a stop and its lag
+// history, and the reference standing still, joint and Cartesian. Thresholds far below anything
+// the nominal model's mismatch leaves pause each session once the estimate has settled (0.27 s).
+TEST_F(ControlRealTime, APausedTickAllocatesNothing) {
+  SupervisorLimits limits;
+  limits.resistance.threshold = Vector7::Constant(1e-3);
+  const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1"));
+  const CartesianExercise reaching =
+      load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), nominal_.model);
+  const TherapyTask joint_task =
+      TherapyTask::joint(load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), nominal_.model));
+  for (const TherapyTask& task : {joint_task, TherapyTask::cartesian(reaching)}) {
+    const char* controller = task.is_cartesian() ? "adaptive-tde" : "ctc";
+    SessionTick tick = make_tick(
+        task, load_controller(testing::shipped_file("controllers", controller), nominal_, task, nominal_.model, 0.0005),
+        nominal_, 0.01, limits);
+    sim::SimulatedExoskeleton plant(nominal_.model, sim::PlantConfig{}, subject, 0.0005, task.rest(), 1);
+    plant.advance();
+    kinematics::Frames frames;
+    core::MeasurementMailbox mailbox;
+    SessionLog log;
+    TickRecord record;
+    int paused = 0;
+    AllocationGuard guard;
+    for (int k = 0; k < 2000; ++k) {
+      const double t = k * 0.0005;
+      if (task.is_cartesian() && k % 66 == 10) {
+        kinematics::forward_kinematics(nominal_.model, plant.read().q, frames);
+        core::PoseMeasurement m;
+        m.status = core::MeasurementStatus::kValid;
+        m.t_capture = t - 0.005;
+        m.T_cam_tag = frames.T_base_tool;
+        mailbox.post(m);
+      }
+      tick(t, plant, mailbox, log, record);
+      plant.advance();
+      paused += record.paused && record.task_rate == 0.0 ? 1 : 0;
+    }
+    EXPECT_EQ(guard.count(), 0) << controller;
+    EXPECT_GT(paused, 500) << controller << ": paused, and the task's clock stopped";
+    EXPECT_TRUE(record.tau_sent.allFinite());
   }
 }
 

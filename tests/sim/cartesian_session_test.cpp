@@ -167,6 +167,46 @@ TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostIn
   EXPECT_LT(a.chattering_nm, 1.03 * b.chattering_nm);
 }
 
+// The resistance rule on a Cartesian path: an elbow more spastic than s1-spastic's (a catch from
+// 15°/s, not 30°/s, of 4 N·m) catches during the reaches; each pause stops the path where it
+// was (the reference stands still, and never moves faster than the unpaused path does), the
+// path resumes from there and runs to its end.
+TEST(CartesianSession, ASpasticCatchPausesThePathWhichResumesWhereItStoppedAndRunsToItsEnd) {
+  SessionSetup setup = setup_for("reaching", "s1-spastic");
+  setup.subject.spasticity.threshold_speed = core::deg_to_rad(15.0);
+  setup.subject.spasticity.catch_torque = 4.0;
+  const SessionResult r = run(setup);
+  EXPECT_TRUE(r.finished);
+  EXPECT_FALSE(r.stopped);
+  int pauses = 0, resumes = 0;
+  for (const control::SafetyEvent& e : r.events) {
+    EXPECT_FALSE(control::stops_session(e.kind)) << control::to_string(e.kind) << " at " << e.t;
+    pauses += e.kind == control::SafetyEventKind::kResistancePause ? 1 : 0;
+    resumes += e.kind == control::SafetyEventKind::kResumed ? 1 : 0;
+  }
+  EXPECT_GE(pauses, 1);
+  EXPECT_EQ(resumes, pauses);
+  // The unpaused path's top speed, in the base frame (the calibration's rotation keeps lengths).
+  double v_max = 0.0;
+  for (double tau = 0.0; tau < setup.task.duration(); tau += 1e-3) {
+    v_max = std::max(v_max, setup.task.path_sample(tau).dq.norm());
+  }
+  const auto& records = r.log.records();
+  double still = 0.0;
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    const control::TickRecord& a = records[k - 1];
+    const control::TickRecord& b = records[k];
+    if (a.phase != control::SessionPhase::kExercising || b.phase != control::SessionPhase::kExercising) continue;
+    const double step = (b.x_ref - a.x_ref).norm();
+    if (a.task_rate == 0.0 && b.task_rate == 0.0) {
+      EXPECT_LT(step, 1e-12) << b.t;
+      still += b.t - a.t;
+    }
+    EXPECT_LE(step, v_max * setup.dt * (1.0 + 1e-6)) << b.t;
+  }
+  EXPECT_GT(still, 0.5);
+}
+
 TEST(CartesianSession, ABriefBlackoutRunsOnTheEncodersAndResumesTracking) {
   SessionSetup setup = setup_for("reaching", "s1");
   setup.camera.blackouts = {{5.0, 5.6}};  // longer than loss_timeout (0.3 s), shorter than 2 s more

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "exoservo/control/controller_file.hpp"
@@ -286,6 +287,24 @@ TEST(Session, ASpasticCatchPausesTheExerciseWhichThenResumesAndRunsToItsEnd) {
   EXPECT_NEAR(records.back().t - lag, unpaused_end, 1.5 * kDt);
   EXPECT_LT(static_cast<std::int64_t>(records.size()), control::session_max_ticks(s.task, c, s.supervisor));
   EXPECT_NEAR(records.back().q_ref[3], s.task.joint_sample(s.task.duration()).q[3], 1e-9);
+}
+
+// Progress (the command line's bar) is the task's: it never goes back, stands still while paused,
+// and has reached its end when the session does, not at the tick budget's pause allowance.
+TEST(Session, TheProgressFollowsTheTasksClockThroughPauses) {
+  SessionSetup s = setup_for("elbow-flexion-fast", "s1-spastic");
+  std::vector<double> reported;
+  const SessionResult r =
+      run_session(s, testing::controller_for(s, "ctc"), [&reported](double f) { reported.push_back(f); });
+  ASSERT_GT(reported.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_EQ(reported.back(), 1.0);
+  // The last report before the final one: within a report's interval (1/200 of the budget) of
+  // the end. The ticks' own fraction would be short of it by the unused pause budget.
+  EXPECT_GT(reported[reported.size() - 2], 0.98);
+  int pauses = 0;
+  for (const control::SafetyEvent& e : r.events) pauses += e.kind == control::SafetyEventKind::kResistancePause ? 1 : 0;
+  EXPECT_GE(pauses, 1);
 }
 
 TEST(Session, TheSameExerciseWithoutTheCatchDoesNotPause) {

@@ -67,6 +67,9 @@ class SessionTick {
   /// The reference has run its course (on the task's clock: pauses lengthen a session); never
   /// while the supervisor's stop sequence runs (it ends the session itself, once stopped).
   bool finished(double t) const noexcept;
+  /// How much of the planned session (its reference and settling) has run at t, 0–1, on the
+  /// task's clock: a pause holds it still rather than leaving the rest of the tick budget unused.
+  double progress(double t) const noexcept;
   /// An operator's stop or a lost link, between ticks: the supervisor's stop sequence.
   void request_stop(double t, SafetyEventKind cause) noexcept { supervisor_.request_stop(t, cause); }
 
@@ -105,7 +108,7 @@ class SessionTick {
   double last_t_ = std::numeric_limits<double>::quiet_NaN();
   double lag_changed_at_ = -std::numeric_limits<double>::infinity();  // the last tick the lag grew
   double path_start_lag_ = 0.0;  // lag_ when the Cartesian path started
-  double joint_end_ = 0.0;       // joint tasks: task time of the session's last tick
+  double joint_end_ = 0.0;       // task time of the planned last tick (where a joint task ends)
   struct LagSample {
     double t = 0.0;
     double lag = 0.0;
