@@ -58,6 +58,11 @@ int run_add_truth(const std::string& recording, const std::string& log) {
              "{:.3f} ms away); true joints against the encoders: median {:.3f}°, p95 {:.3f}°, max {:.3f}°\n",
              recording, r.rows, log, r.robot_clock_offset_s, r.largest_time_difference_s * 1000.0,
              r.joint_difference_median_deg, r.joint_difference_p95_deg, r.joint_difference_max_deg);
+  if (r.far_ticks > 0 || r.log_rows_dropped > 0) {
+    fmt::print("  note: {} ticks fell in gaps of the log (no row within 1 ms: the server late{}); their truth is "
+               "the nearest row\n",
+               r.far_ticks, r.log_rows_dropped > 0 ? fmt::format(", or {} rows its writer dropped", r.log_rows_dropped) : "");
+  }
   return kExitOk;
 }
 

@@ -47,18 +47,27 @@ ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
   const Vector7 ratio = rho_.cwiseAbs().cwiseQuotient(limits_.threshold);
   int joint = 0;
   const double worst = ratio.maxCoeff(&joint);
-  // A joint resists once it has stayed above its threshold for sustain_time, for both decisions:
-  // a shorter excursion (an encoder count flipping under the hold, which the filtered
-  // acceleration turns into a few N·m for some 20 ms) neither pauses the exercise nor keeps it
-  // paused.
-  if (worst > 1.0) {
-    if (over_since_ < 0.0) over_since_ = t;
-  } else {
-    over_since_ = -1.0;
+  // Some joint above its threshold, or none: a change that lasts less than glitch_time is no
+  // change (an encoder count flipping under the hold turns, through the filtered acceleration,
+  // into a few N·m for 10–20 ms; a patient's push may dip for as long). The level changes once
+  // the other side has held for glitch_time, and dates from when it began.
+  const bool above = worst > 1.0;
+  if (!decided_) {
+    decided_ = true;
+    above_ = above;
+    above_since_ = t;
+    level_since_ = t;
+  } else if (above != above_) {
+    above_ = above;
+    above_since_ = t;
   }
-  const bool resisting = over_since_ >= 0.0 && t - over_since_ >= limits_.sustain_time;
+  if (above_ != resisting_ && t - above_since_ >= limits_.glitch_time) {
+    resisting_ = above_;
+    level_since_ = above_since_;
+  }
   if (!paused_) {
-    if (!resisting) {
+    // Above now, and resisting (brief dips aside) for sustain_time.
+    if (!(resisting_ && above_ && t - level_since_ >= limits_.sustain_time)) {
       return Change::kNone;
     }
     joint_ = joint;
@@ -68,7 +77,6 @@ ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
     }
     paused_ = true;
     pause_start_ = t;
-    calm_since_ = -1.0;
     return Change::kPause;
   }
   if (used_ + (t - pause_start_) > limits_.pause_budget) {
@@ -76,14 +84,8 @@ ResistanceMonitor::Change ResistanceMonitor::decide(double t) noexcept {
     used_ = limits_.pause_budget;
     return Change::kExhausted;
   }
-  if (resisting) {
-    calm_since_ = -1.0;
-    return Change::kNone;
-  }
-  if (calm_since_ < 0.0) {
-    calm_since_ = t;
-  }
-  if (t - calm_since_ < limits_.resume_time) {
+  // Below now, and subsided (brief spikes aside) for resume_time.
+  if (!(!resisting_ && !above_ && t - level_since_ >= limits_.resume_time)) {
     return Change::kNone;
   }
   paused_ = false;

@@ -23,11 +23,15 @@ constexpr std::int64_t kCoverageSlackNs = 5'000'000;
 
 // Above this difference between the log's joint positions and the encoders, at the 95th
 // percentile of the ticks, the two are not the same arm (or not on the same clock): it is four
-// counts of the coarsest encoder (0.12°, 3072 counts/rev) and four times the motion between two
-// ticks of a 2 rad/s joint. A percentile, not the largest: an encoder fault, or a tick the
-// machine stalled, may stand out for a few ticks; a wrong log or clock differs wherever the arm
-// moves.
+// counts of the coarsest encoder (0.12°, 3072 counts/rev), where the same arm differs by one
+// count plus the motion between the state's time and the tick's (0.06° for a 2 rad/s joint over
+// one 0.5 ms cycle). A percentile, not the largest: an encoder fault, or a tick the machine
+// stalled, may stand out for a few ticks; a wrong log or clock differs wherever the arm moves.
 constexpr double kMismatchDeg = 0.5;
+
+// A tick whose nearest row is further than this (two server cycles) fell in a gap of the log:
+// the server was late by that much, or its writer dropped rows. Counted and reported.
+constexpr std::int64_t kFarNs = 1'000'000;
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -45,7 +49,12 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
                        meta.producer + (meta.producer == "sim" ? ", which has the simulator's own truth)" : ")"));
   }
   if (has_stream(recording, kTruth) || fs::exists(recording + "/" + kTruth)) {
-    throw DatasetError(recording + "/truth/: exists; nothing was overwritten");
+    bool counted = false;
+    for (const StreamCount& c : meta.streams) counted = counted || c.stream == kTruth;
+    throw DatasetError(recording + "/truth/: exists; nothing was overwritten" +
+                       std::string(counted ? ""
+                                           : " (meta.yaml does not count it: an earlier add-truth was interrupted "
+                                             "after writing it; remove truth/ and add it again)"));
   }
   if (!meta.robot_clock_offset_ns) {
     throw DatasetError(recording + "/meta.yaml: no robot_clock_offset_ns, which `run` writes when the recording "
@@ -57,6 +66,10 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
                        log_meta.producer + ")");
   }
   const std::int64_t offset = *meta.robot_clock_offset_ns;
+  AddTruthResult result;
+  for (const StreamCount& c : log_meta.streams) {
+    if (c.stream == kTruth) result.log_rows_dropped = c.dropped;
+  }
 
   // Both streams in time order, one pass: for each tick, the log's row nearest to it on the
   // robot's clock (the pair on either side of it is all that is held).
@@ -72,13 +85,16 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
   std::int64_t log_last = after.t_ns;
 
   const fs::path partial = fs::path(recording) / "truth.partial";
-  fs::remove_all(partial);  // a crashed earlier attempt's; never a stream (readers do not look at it)
-  fs::create_directories(partial);
+  std::error_code ec;
+  fs::remove_all(partial, ec);  // a crashed earlier attempt's; never a stream (readers do not look at it)
+  fs::create_directories(partial, ec);
+  if (ec) {
+    throw DatasetError(partial.string() + ": cannot be created (" + ec.message() + ")");
+  }
   const std::string partial_csv = (partial / "data.csv").string();
   std::ofstream out(partial_csv, std::ios::trunc | std::ios::binary);
   out << truth_header() << "\n";
 
-  AddTruthResult result;
   result.robot_clock_offset_s = from_ns(offset);
   std::vector<double> difference_deg;
   std::string buffer;
@@ -103,6 +119,7 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
             truth_log, from_ns(log_first), from_ns(log_last), from_ns(tick.t_ns), ticks.line(), from_ns(target)));
       }
       result.largest_time_difference_s = std::max(result.largest_time_difference_s, from_ns(distance));
+      result.far_ticks += distance > kFarNs ? 1 : 0;
       difference_deg.push_back((nearest.q - tick.q).cwiseAbs().maxCoeff() * 180.0 / M_PI);
       TruthRow row = nearest;
       row.t_ns = tick.t_ns;
@@ -132,11 +149,16 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
     }
   } catch (...) {
     out.close();
-    std::error_code ec;
     fs::remove_all(partial, ec);
     throw;
   }
-  fs::rename(partial, fs::path(recording) / kTruth);
+  // The stream, then its count: a crash between the two leaves truth/ uncounted, which a second
+  // add-truth names.
+  fs::rename(partial, fs::path(recording) / kTruth, ec);
+  if (ec) {
+    fs::remove_all(partial, ec);
+    throw DatasetError(recording + "/truth/: cannot be written (" + ec.message() + ")");
+  }
   meta.streams.push_back({kTruth, result.rows, 0});
   write_meta(recording, meta);
   return result;

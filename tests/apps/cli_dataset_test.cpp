@@ -299,8 +299,7 @@ TEST(Cli, ImportRefusesBadInputAndLeavesNothing) {
   fs::remove_all(base);
 }
 
-// A truth/ with no row at any capture time (one row, after the session): the figures it cannot
-// give are null, not a zero error.
+
 // A session paused for resistance replays exactly: the pauses are decided again from the recorded
 // states and the torque the replay itself sends (which is the recorded one), tick for tick, so
 // the would-be torque is the recorded one to the bit; the recording marks the pauses as events.
@@ -319,6 +318,8 @@ TEST(Cli, AReplayOfASessionPausedForResistanceReproducesItsPauses) {
   EXPECT_EQ(m["replay"]["ticks"], nlohmann::json::parse(slurp(dir + "/sim/metrics.json"))["ticks"]);
 }
 
+// A truth/ with no row at any capture time (one row, after the session): the figures it cannot
+// give are null, not a zero error.
 TEST(Cli, ReplayScoresNothingAgainstATruthThatMissesEveryCapture) {
   const std::string base = fresh_dir("cli_replay_truthless");
   fs::create_directories(base);

@@ -400,9 +400,9 @@ TEST_F(Resistance, BriefExcursionsWhilePausedDoNotKeepItPaused) {
   double resumed = -1.0;
   bool above = false;  // ρ went above the threshold during the calm: the excursions are real
   while (t < 5.0 && resumed < 0.0) {
-    // 30 ms at four times the threshold: through the low-pass 1.7 times it, above it for some
-    // 45 ms, less than a third of sustain_time.
-    const bool spike = t - t_off > 0.2 && std::fmod(t - t_off, 0.4) < 0.03;
+    // 20 ms at four times the threshold: through the low-pass 1.3 times it, above it for some
+    // 17 ms, a third of glitch_time.
+    const bool spike = t - t_off > 0.2 && std::fmod(t - t_off, 0.4) < 0.02;
     resumed = run(sup, t, t + kDt / 2, spike ? 4.0 * r.threshold[3] : 0.0, SafetyEventKind::kResumed);
     above = above || (t - t_off > 0.2 && std::abs(sup.resistance()[3]) > r.threshold[3]);
   }
@@ -411,6 +411,43 @@ TEST_F(Resistance, BriefExcursionsWhilePausedDoNotKeepItPaused) {
   const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
   const double sent_late = kDt + 0.5 * 2.0 * r.threshold[3] / limits_.torque_rate;
   EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt);
+}
+
+// A patient who pushes with brief letups: twice the threshold for 80 ms, nothing for 40 ms, over
+// and over. Through the low-pass ρ is above the threshold for at most 0.10 s at a time (less than
+// sustain_time) and dips below it for at most 20 ms (less than glitch_time): it pauses the
+// exercise, and keeps it paused while the pushing goes on.
+TEST_F(Resistance, ResistanceWithBriefLetupsPausesAndStaysPaused) {
+  SafetySupervisor sup(model_, limits_);
+  const ResistanceLimits& r = limits_.resistance;
+  double t = 0.0;
+  run(sup, t, 1.0, 0.0, SafetyEventKind::kResistancePause);
+  const double t_on = t;
+  double pause = -1.0, resumed = -1.0;
+  double longest_above = 0.0, longest_below = 0.0, since = t;
+  bool was_above = false;
+  while (t < 4.0) {
+    const bool pushing = std::fmod(t - t_on, 0.12) < 0.08;
+    const double tick = t;
+    run(sup, t, t + kDt / 2, pushing ? 2.0 * r.threshold[3] : 0.0, SafetyEventKind::kResistancePause);
+    const bool above = std::abs(sup.resistance()[3]) > r.threshold[3];
+    if (tick - t_on > 0.5 && above != was_above) {
+      (was_above ? longest_above : longest_below) = std::max(was_above ? longest_above : longest_below, tick - since);
+    }
+    if (above != was_above) since = tick;
+    was_above = above;
+  }
+  for (std::size_t i = 0; i < sup.event_count(); ++i) {
+    const SafetyEvent& e = sup.event(i);
+    if (e.kind == SafetyEventKind::kResistancePause && pause < 0.0) pause = e.t;
+    if (e.kind == SafetyEventKind::kResumed && resumed < 0.0) resumed = e.t;
+  }
+  EXPECT_GT(longest_below, 0.0) << "ρ does dip below the threshold";
+  EXPECT_LT(longest_below, r.glitch_time);
+  EXPECT_LT(longest_above, r.sustain_time);
+  EXPECT_GT(pause, 0.0);
+  EXPECT_LT(resumed, 0.0);
+  EXPECT_TRUE(sup.paused());
 }
 
 TEST_F(Resistance, ResistanceThatOutlastsThePauseBudgetStopsTheSession) {

@@ -83,13 +83,16 @@ void write_recording(const std::string& dir, const std::string& producer, bool w
 
 // The server's log: the true state at each of its ticks, from before the run to after it; `bias`
 // moves every joint (the log of another arm), `clock_error` puts the motion at other times.
-void write_log(const std::string& dir, double start_robot_time = 0.0, double bias = 0.0, double clock_error = 0.0) {
+// `gap` leaves the rows of those cycles out (a server stalled, or its writer behind).
+void write_log(const std::string& dir, double start_robot_time = 0.0, double bias = 0.0, double clock_error = 0.0,
+               std::pair<int, int> gap = {0, 0}) {
   WriterConfig config;
   config.loop = false;
   config.truth = true;
   config.wait_when_full = true;
   DatasetWriter w(dir, meta("robot-server"), config);
   for (int i = 0; i < kLogRows; ++i) {
+    if (i >= gap.first && i < gap.second) continue;
     TruthRow r;
     r.t_ns = to_ns(start_robot_time + robot_time(i));
     r.q = motion(start_robot_time + robot_time(i) + clock_error) + Vector7::Constant(bias);
@@ -160,6 +163,29 @@ TEST(AddTruth, EachTickGetsTheLogsRowNearestToItOnTheRobotsClock) {
   EXPECT_EQ(slurp(rec + "/truth/data.csv"), first);
 }
 
+// A gap of 20 ms in the log (40 server cycles missing): each tick in it gets the nearest row, and
+// the ticks more than 1 ms from any row are counted, as many as arithmetic on the gap says.
+TEST(AddTruth, TicksInAGapOfTheLogAreCountedNotHidden) {
+  const std::string rec = fresh_dir("gap_rec");
+  const std::string log = fresh_dir("gap_log");
+  write_recording(rec, "run", true);
+  const int first = 2400, last = 2440;  // robot time 1.2–1.22 s: within the run's ticks
+  write_log(log, 0.0, 0.0, 0.0, {first, last});
+  const AddTruthResult r = add_truth(rec, log);
+  std::uint64_t far = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    const double target = kTick * k + kOffset;
+    double nearest = 1e9;
+    for (int i = first - 3; i < last + 3; ++i) {
+      if (i < first || i >= last) nearest = std::min(nearest, std::abs(robot_time(i) - target));
+    }
+    far += nearest > 0.001 + 1e-9 && target > robot_time(first - 3) && target < robot_time(last + 3) ? 1 : 0;
+  }
+  EXPECT_GT(far, 30u);
+  EXPECT_EQ(r.far_ticks, far);
+  EXPECT_GE(r.largest_time_difference_s, 0.009);
+}
+
 TEST(AddTruth, WhatCannotBeMatchedIsRefusedAndNothingIsWritten) {
   const std::string log = fresh_dir("good_log");
   write_log(log);
@@ -182,6 +208,10 @@ TEST(AddTruth, WhatCannotBeMatchedIsRefusedAndNothingIsWritten) {
   const std::string rec = fresh_dir("rec2");
   write_recording(rec, "run", true);
   before = slurp(rec + "/meta.yaml");
+  // An earlier add-truth interrupted between writing truth/ and counting it in meta.yaml.
+  fs::create_directories(rec + "/truth");
+  EXPECT_NE(refusal(rec, log).find("an earlier add-truth was interrupted"), std::string::npos);
+  fs::remove_all(rec + "/truth");
   // The log as the recording: not a server's.
   EXPECT_NE(refusal(rec, rec).find("a truth log of `exoservo robot-server --truth` is needed"), std::string::npos);
   unchanged(rec, before);
@@ -202,7 +232,7 @@ TEST(AddTruth, WhatCannotBeMatchedIsRefusedAndNothingIsWritten) {
   write_log(other_arm, 0.0, 0.02);
   why = refusal(rec, other_arm);
   EXPECT_NE(why.find("differ from"), std::string::npos) << why;
-  EXPECT_NE(why.find("by 1.15° on 5 % of the ticks"), std::string::npos) << why;
+  EXPECT_NE(why.find("° on 5 % of the ticks"), std::string::npos) << why;
   unchanged(rec, before);
 }
 

@@ -3,7 +3,7 @@
 // The TDE of seed 001 (eq. 24) takes the unknown part H of the arm's dynamics as what the
 // measured motion leaves of the torque applied one tick ago. Eq. 24's Ĥ is an acceleration; as a
 // torque on the nominal model (−M̄ Ĥ, with the known part f of eq. 3 the nominal C̄ q̇ + Ḡ), that
-// part is ρ = τ_applied − M̄(q) q̈ − C̄(q, q̇) q̇ − Ḡ(q): what the arm and the patient
+// part is ρ = τ − M̄(q) q̈ − C̄(q, q̇) q̇ − Ḡ(q), τ the torque applied: what the arm and the patient
 // push back with beyond the nominal model (friction, the model's errors, the passive arm — and a
 // patient resisting, or a spastic catch). Every controller gets it, not only adaptive-tde: it is
 // computed here from the state alone and the torque applied; the supervisor gives it the torque
@@ -14,12 +14,12 @@
 // each, and the filtered acceleration is the filtered velocity's exact derivative, (q̇ − q̇_f)/T_f.
 // With all three filtered alike, ρ is (to first order) the low-passed residual itself.
 //
-// A joint resists when its |ρ| has stayed above its threshold for `sustain_time`: that pauses the
-// exercise; once no joint has resisted for `resume_time`, the exercise resumes (the hysteresis is
-// in time: 0.15 s to pause, a whole second to resume; a level below the threshold would keep a
-// stiff arm paused, whose passive spring and the disturbance it feels, held still, come within
-// 1.3× of it; and an excursion shorter than sustain_time, such as an encoder count flipping under
-// the hold, counts for neither). Pauses add up to at most `pause_budget` per session: the next, or a pause that would
+// Some joint's |ρ| above its threshold for `sustain_time` pauses the exercise; every joint's below
+// for `resume_time` resumes it. Either way a change shorter than `glitch_time` (50 ms) is not
+// one: an encoder count flipping under the hold spikes ρ for 10–20 ms, and a patient's push may
+// dip for as long. (The hysteresis is in time, 0.15 s to pause and a whole second to resume, not
+// in level: a level below the threshold would keep a stiff arm paused, whose passive spring and
+// the disturbance it feels, held still, come within 1.3× of it.) Pauses add up to at most `pause_budget` per session: the next, or a pause that would
 // outlast it, stops the session (the resistance did not subside). Real-time safe.
 #pragma once
 
@@ -40,6 +40,7 @@ struct ResistanceLimits {
   Vector7 threshold = (Vector7() << 6, 10, 4, 4, 2, 1.5, 1.5).finished();
   double sustain_time = 0.15;    ///< s above the threshold before the pause
   double resume_time = 1.0;      ///< s subsided before the exercise resumes
+  double glitch_time = 0.05;     ///< s: a crossing of the threshold undone within this is ignored
   double pause_budget = 10.0;    ///< s of pauses a session may have (at most 60); beyond, it stops
   double cutoff_hz = 3.0;        ///< the low-pass on q, q̇ and τ
 };
@@ -76,8 +77,11 @@ class ResistanceMonitor {
   Vector7 rho_ = Vector7::Constant(std::numeric_limits<double>::quiet_NaN());
   kinematics::Frames frames_;
   bool paused_ = false;
-  double over_since_ = -1.0;  // −1: no joint above its threshold
-  double calm_since_ = -1.0;  // −1: a joint resists (or the calm has not begun)
+  bool decided_ = false;       // the first decision (after the filters settled) has been taken
+  bool above_ = false;         // some joint above its threshold at the last state
+  double above_since_ = 0.0;   // since when above_ has held
+  bool resisting_ = false;     // above_, with changes shorter than glitch_time ignored
+  double level_since_ = 0.0;   // since when resisting_ has held (from the change's start)
   double pause_start_ = 0.0;
   double used_ = 0.0;
   double last_pause_ = 0.0;

@@ -11,10 +11,16 @@ namespace exoservo::datasets {
 
 struct AddTruthResult {
   std::uint64_t rows = 0;              ///< truth rows written: one per joint row
-  double robot_clock_offset_s = 0.0;   ///< the robot's clock minus the loop's (meta.yaml)
+  /// From meta.yaml: the robot time of the state each tick used, minus the tick's time (the
+  /// median over the ticks: the clocks' offset less the state's age at its tick).
+  double robot_clock_offset_s = 0.0;
   /// The largest distance between a tick and the truth row taken for it (the log's nearest), s:
   /// half a robot tick on a steady server, more where its cycle was late.
   double largest_time_difference_s = 0.0;
+  /// Ticks whose nearest row is more than two server cycles (1 ms) away: a gap in the log (the
+  /// server late, or its writer behind: `log_rows_dropped`, from its meta.yaml).
+  std::uint64_t far_ticks = 0;
+  std::uint64_t log_rows_dropped = 0;
   /// Per tick the largest |q_true − q_encoder| over the joints, deg: its median, 95th percentile
   /// and maximum (the encoders' resolution plus the motion between the state's time and the
   /// tick's, and any encoder fault).

@@ -30,9 +30,10 @@ struct DatasetMeta {
   /// Set only when the session closed cleanly; a killed recording stays false.
   bool complete = false;
   std::vector<StreamCount> streams;  ///< filled on close
-  /// `run` only: the robot's clock minus the loop's, the median over the session's ticks of the
-  /// state each used (so a `robot-server --truth` log can be put on the loop's clock:
-  /// `dataset add-truth`). Set on close; absent from a killed recording.
+  /// `run` only: the robot time of the state each tick used minus the tick's time, the median
+  /// over the session's ticks (the clocks' offset less the state's age at its tick; constant:
+  /// two clocks that drift are not followed), so that a `robot-server --truth` log can be put on
+  /// the loop's ticks (`dataset add-truth`). Set on close; absent from a killed recording.
   std::optional<std::int64_t> robot_clock_offset_ns;
 };
 
