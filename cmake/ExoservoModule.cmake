@@ -9,6 +9,12 @@ function(exoservo_warnings target)
   if(EXOSERVO_SANITIZERS)
     target_compile_options(${target} PRIVATE -fsanitize=${EXOSERVO_SANITIZERS} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)
+    # GCC's flow analysis through the sanitizers' instrumentation reports uninitialised reads that
+    # are not there (three times in Eigen's aliasing check, std::regex, a std::optional): the
+    # release build, the same code without the instrumentation, keeps the warning as an error.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     # PUBLIC: an instrumented static library needs the sanitizer runtime wherever it is linked,
     # including a downstream project using the installed package.
     target_link_options(${target} PUBLIC -fsanitize=${EXOSERVO_SANITIZERS})

@@ -36,6 +36,11 @@ ResistanceMonitor::Change ResistanceMonitor::update(const kinematics::RobotModel
   if (s.t - t_start_ < 5.0 * T) {
     return Change::kNone;
   }
+  // The estimate at its own rate (a tick's worth of slack, so that 2 kHz states give every 4th).
+  if (s.t - last_estimate_t_ < limits_.period - 0.5 * dt) {
+    return Change::kNone;
+  }
+  last_estimate_t_ = s.t;
   // Newton–Euler on the filtered signals, not the raw ones: the second difference of encoder
   // counts is noise, and the decision's time scale (sustain_time) is 0.15 s.
   kinematics::forward_kinematics(nominal, q_f_, frames_);

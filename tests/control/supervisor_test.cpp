@@ -365,14 +365,15 @@ TEST_F(Resistance, SustainedResistancePausesAndItsEndResumes) {
   // low-pass reaches the threshold at half the step (T ln 2); then it must be sustained.
   const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
   const double sent_late = kDt + 0.5 * 2.0 * r.threshold[3] / limits_.torque_rate;
-  EXPECT_NEAR(pause - t_on, sent_late + T * std::log(2.0) + r.sustain_time, 2 * kDt);
+  // Decided at each estimate (every `period`): within one of it.
+  EXPECT_NEAR(pause - t_on, sent_late + T * std::log(2.0) + r.sustain_time, 2 * kDt + r.period);
   EXPECT_EQ(sup.event(sup.event_count() - 1).joint, 3);
   EXPECT_EQ(sup.state(), SafetyState::kRunning);  // a pause is not a stop
   const double t_off = t;
   const double resumed = run(sup, t, 6.0, 0.0, SafetyEventKind::kResumed);
   ASSERT_GT(resumed, 0.0);
   // Below the threshold after T ln 2, then resume_time of calm.
-  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt);
+  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt + r.period);
   EXPECT_FALSE(sup.paused());
   EXPECT_EQ(sup.state(), SafetyState::kRunning);
 }
@@ -410,7 +411,7 @@ TEST_F(Resistance, BriefExcursionsWhilePausedDoNotKeepItPaused) {
   ASSERT_GT(resumed, 0.0);
   const double T = 1.0 / (2.0 * core::kPi * r.cutoff_hz);
   const double sent_late = kDt + 0.5 * 2.0 * r.threshold[3] / limits_.torque_rate;
-  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt);
+  EXPECT_NEAR(resumed - t_off, sent_late + T * std::log(2.0) + r.resume_time, 2 * kDt + r.period);
 }
 
 // A patient who pushes with brief letups: twice the threshold for 80 ms, nothing for 40 ms, over
@@ -458,7 +459,7 @@ TEST_F(Resistance, ResistanceThatOutlastsThePauseBudgetStopsTheSession) {
   ASSERT_GT(pause, 0.0);
   const double stop = run(sup, t, 4.0, 2.0 * limits_.resistance.threshold[3], SafetyEventKind::kResistanceStop);
   ASSERT_GT(stop, 0.0);
-  EXPECT_NEAR(stop - pause, limits_.resistance.pause_budget, 2 * kDt);
+  EXPECT_NEAR(stop - pause, limits_.resistance.pause_budget, 2 * kDt + limits_.resistance.period);
   EXPECT_NE(sup.state(), SafetyState::kRunning);
   EXPECT_TRUE(stops_session(SafetyEventKind::kResistanceStop));
   EXPECT_FALSE(stops_session(SafetyEventKind::kResistancePause));

@@ -43,6 +43,9 @@ struct ResistanceLimits {
   double glitch_time = 0.05;     ///< s: a crossing of the threshold undone within this is ignored
   double pause_budget = 10.0;    ///< s of pauses a session may have (at most 60); beyond, it stops
   double cutoff_hz = 3.0;        ///< the low-pass on q, q̇ and τ
+  /// s between two estimates (and decisions): the filters take every state, ρ's Newton–Euler
+  /// pass runs at 500 Hz, 160 times its 3 Hz band and 25 estimates within glitch_time.
+  double period = 0.002;
 };
 
 class ResistanceMonitor {
@@ -71,6 +74,7 @@ class ResistanceMonitor {
   bool started_ = false;
   double last_t_ = 0.0;
   double t_start_ = 0.0;
+  double last_estimate_t_ = -std::numeric_limits<double>::infinity();
   Vector7 q_f_ = Vector7::Zero();
   Vector7 dq_f_ = Vector7::Zero();
   Vector7 tau_f_ = Vector7::Zero();
