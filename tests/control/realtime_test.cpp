@@ -43,6 +43,18 @@ TEST_F(ControlRealTime, EveryControllerUpdateAllocatesNothing) {
   }
 }
 
+// A camera measurement now and then (every 66th tick), 5 ms old, of the hand where it is.
+void post_camera_now_and_then(int k, double t, const kinematics::RobotModel& model, sim::SimulatedExoskeleton& plant,
+                              kinematics::Frames& frames, core::MeasurementMailbox& mailbox) {
+  if (k % 66 != 10) return;
+  kinematics::forward_kinematics(model, plant.read().q, frames);
+  core::PoseMeasurement m;
+  m.status = core::MeasurementStatus::kValid;
+  m.t_capture = t - 0.005;
+  m.T_cam_tag = frames.T_base_tool;
+  mailbox.post(m);
+}
+
 SessionTick make_tick(const TherapyTask& task, std::unique_ptr<Controller> controller, const NominalModel& nominal,
                       double settle_time, const SupervisorLimits& limits = {}) {
   SessionTickConfig config;
@@ -97,14 +109,7 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
     AllocationGuard guard;
     for (int k = 0; k < 400; ++k) {
       const double t = k * 0.0005;
-      if (k % 66 == 10) {  // a camera measurement now and then, 5 ms old
-        kinematics::forward_kinematics(nominal_.model, plant.read().q, frames);
-        core::PoseMeasurement m;
-        m.status = core::MeasurementStatus::kValid;
-        m.t_capture = t - 0.005;
-        m.T_cam_tag = frames.T_base_tool;
-        mailbox.post(m);
-      }
+      post_camera_now_and_then(k, t, nominal_.model, plant, frames, mailbox);
       tick(t, plant, mailbox, log, record);
       plant.advance();
     }
@@ -141,13 +146,8 @@ TEST_F(ControlRealTime, APausedTickAllocatesNothing) {
     AllocationGuard guard;
     for (int k = 0; k < 2000; ++k) {
       const double t = k * 0.0005;
-      if (task.is_cartesian() && k % 66 == 10) {
-        kinematics::forward_kinematics(nominal_.model, plant.read().q, frames);
-        core::PoseMeasurement m;
-        m.status = core::MeasurementStatus::kValid;
-        m.t_capture = t - 0.005;
-        m.T_cam_tag = frames.T_base_tool;
-        mailbox.post(m);
+      if (task.is_cartesian()) {
+        post_camera_now_and_then(k, t, nominal_.model, plant, frames, mailbox);
       }
       tick(t, plant, mailbox, log, record);
       plant.advance();
