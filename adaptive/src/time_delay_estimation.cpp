@@ -7,7 +7,7 @@
 namespace exoservo::adaptive {
 
 TimeDelayEstimator::TimeDelayEstimator(double dt, double cutoff_hz)
-    : dt_(dt), a_(std::exp(-2.0 * core::kPi * cutoff_hz * dt)) {
+    : a_(std::exp(-2.0 * core::kPi * cutoff_hz * dt)) {
   if (!(dt > 0.0) || !(cutoff_hz > 0.0)) {
     throw InputError("time delay estimation: dt and the filter cutoff must be positive");
   }
@@ -22,24 +22,19 @@ RecursiveErrorEstimator::RecursiveErrorEstimator(double k4, double forgetting_ti
 
 void TimeDelayEstimator::reset() noexcept {
   first_ = true;
-  dq_previous_.setZero();
   ddq_filtered_.setZero();
   known_filtered_.setZero();
   H_hat_.setZero();
 }
 
-const Vector7& TimeDelayEstimator::update(const Vector7& dq, const Vector7& f_previous,
-                                          const Vector7& U_previous) noexcept {
+const Vector7& TimeDelayEstimator::update(const Vector7& ddq, const Vector7& f_previous,
+                                          const Vector7& U_applied) noexcept {
   if (first_) {
     first_ = false;
-    dq_previous_ = dq;
     return H_hat_;  // Ĥ = 0 until one tick of history exists
   }
-  // η̇2(t − t_d): the acceleration over the last tick, low-passed like f + U (see the header).
-  const Vector7 ddq = (dq - dq_previous_) / dt_;
-  dq_previous_ = dq;
   ddq_filtered_ = a_ * ddq_filtered_ + (1.0 - a_) * ddq;
-  known_filtered_ = a_ * known_filtered_ + (1.0 - a_) * (f_previous + U_previous);
+  known_filtered_ = a_ * known_filtered_ + (1.0 - a_) * (f_previous + U_applied);
   H_hat_ = ddq_filtered_ - known_filtered_;  // eq. (24)
   return H_hat_;
 }

@@ -248,10 +248,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   robotlink::UdpSocket socket({robot_address.is_loopback() ? robotlink::kLoopback : 0u, 0});
   core::SteadyClock clock;
   const std::int64_t stop_ticks = static_cast<std::int64_t>(std::ceil((config.supervisor.hold_time + 0.5) / config.dt));
-  control::SessionTickConfig tick_config;
-  tick_config.dt = config.dt;
-  tick_config.settle_time = config.cartesian_settle_s;
-  tick_config.settle_after = config.settle_s;
+  const control::SessionTickConfig tick_config = session_tick_config(config, robot, nominal.model);
   const std::int64_t max_ticks = control::session_max_ticks(task, tick_config, config.supervisor) + stop_ticks;
   robotlink::RobotClient client(socket, robot_address, clock,
                                 {request.state_timeout, static_cast<std::size_t>(max_ticks)});

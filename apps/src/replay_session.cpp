@@ -253,10 +253,7 @@ std::string run_replay(const ReplayRequest& request) {
   const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files, lens) : nullptr;
   const std::uint64_t ticks = validate_streams(request.dataset, has_images);
 
-  control::SessionTickConfig tick_config;
-  tick_config.dt = config.dt;
-  tick_config.settle_time = config.cartesian_settle_s;
-  tick_config.settle_after = config.settle_s;
+  const control::SessionTickConfig tick_config = session_tick_config(config, robot, nominal.model);
   // The patient's envelope as the session had it: the subject file's copy.
   const control::PatientEnvelope envelope = sim::load_subject(files.path("subject")).envelope;
   control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(kinematics::with_armature_of(nominal.model, robot), config.supervisor, envelope),

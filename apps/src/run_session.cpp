@@ -155,7 +155,7 @@ sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& 
     throw InputError("a Cartesian exercise needs the camera: --camera sim or ideal");
   }
   setup.fusion = config.fusion;
-  setup.tick.settle_time = config.cartesian_settle_s;
+  setup.tick = session_tick_config(config, robot, nominal.model);
   setup.seed = request.seed;
   setup.dt = config.dt;
   setup.settle_time = config.settle_s;
@@ -333,9 +333,9 @@ std::string summary_table(const RunOutcome& o) {
   }
   s += fmt::format(
       "  tool error RMS {:.2f} mm (max {:.2f}); RMS ‖τ‖ {:.2f} N·m; above 10 Hz {:.3f} N·m; chattering {:.4f} "
-      "N·m/tick\n",
+      "N·m/tick (command: {:.3f} N·m, {:.4f} N·m/tick)\n",
       m.cartesian_rms_m * 1000, m.cartesian_max_m * 1000, m.torque_rms_norm_nm, m.torque_high_frequency_rms_nm,
-      m.chattering_nm);
+      m.chattering_nm, m.command_high_frequency_rms_nm, m.command_chattering_nm);
   if (o.info.camera_frames > 0) {
     s += fmt::format("  camera: {} frames, {} poses ({:.0f} %), tool error as measured RMS {:.2f} mm\n",
                      o.info.camera_frames, o.info.camera_detections,

@@ -85,11 +85,14 @@ SessionConfig load_session_config(const std::string& path) {
   SessionConfig c;
   c.source = path;
   const ConfigNode loop = root.at("loop");
-  loop.allow_only({"rate_hz", "settle_s", "log_rate_hz"});
+  loop.allow_only({"rate_hz", "settle_s", "log_rate_hz", "observer_bandwidth_hz"});
   const double rate = loop.at("rate_hz").as_double_in(100.0, 20000.0);
   c.dt = 1.0 / rate;
   c.settle_s = loop.at("settle_s").as_double_in(0.0, 60.0);
   c.log_rate_hz = loop.at("log_rate_hz").as_double_in(1.0, rate);
+  if (const auto observer = loop.find("observer_bandwidth_hz")) {  // optional: older recordings lack it
+    c.observer_bandwidth_hz = observer->as_double_in(0.0, rate / (2.0 * core::kPi));
+  }
   c.plant = sim::parse_plant_config(root.at("plant"));
   c.nominal = parse_nominal(root.at("nominal"));
   c.supervisor = control::parse_supervisor_limits(root.at("supervisor"));
@@ -108,6 +111,17 @@ SessionConfig load_session_config(const std::string& path) {
   cartesian.allow_only({"settle_s"});
   c.cartesian_settle_s = cartesian.at("settle_s").as_double_in(0.0, 30.0);
   return c;
+}
+
+control::SessionTickConfig session_tick_config(const SessionConfig& config, const kinematics::RobotModel& robot,
+                                               const kinematics::RobotModel& nominal) {
+  control::SessionTickConfig tick;
+  tick.dt = config.dt;
+  tick.settle_time = config.cartesian_settle_s;
+  tick.settle_after = config.settle_s;
+  tick.observer.bandwidth_hz = config.observer_bandwidth_hz;
+  tick.observer.rotor_inertia = (kinematics::armature_of(robot) - kinematics::armature_of(nominal)).cwiseMax(0.0);
+  return tick;
 }
 
 control::NominalModel make_nominal_model(const kinematics::RobotModel& robot, const NominalSpec& spec) {

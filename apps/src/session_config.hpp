@@ -7,6 +7,7 @@
 
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/controller.hpp"
+#include "exoservo/control/session_tick.hpp"
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/sim/camera_rig.hpp"
@@ -30,6 +31,7 @@ struct SessionConfig {
   double dt = 0.0005;
   double settle_s = 1.0;
   double log_rate_hz = 500.0;
+  double observer_bandwidth_hz = 0.0;   ///< loop.observer_bandwidth_hz (adaptive/joint_observer.hpp)
   sim::PlantConfig plant;
   NominalSpec nominal;
   control::SupervisorLimits supervisor;
@@ -47,6 +49,11 @@ struct SessionConfig {
 sim::CameraMode parse_camera_mode(const std::string& option, const std::string& text);
 
 SessionConfig load_session_config(const std::string& path);
+
+/// The tick's settings from the session file, for a loop whose controllers know `nominal` of the
+/// robot file `robot`: the joint observer adds the rotor inertia the nominal model leaves out.
+control::SessionTickConfig session_tick_config(const SessionConfig& config, const kinematics::RobotModel& robot,
+                                               const kinematics::RobotModel& nominal);
 
 /// What the controllers know: the robot file's model, diagonal inertias if so configured, with
 /// the average subject's arm, and the nominal Coulomb friction.

@@ -149,6 +149,7 @@ void AdaptiveTdeController::reset(const ControlInput& in, const adaptive::Estima
   filter_.reset(sample_W_, sample_x_);
   tde_.reset();
   recursive_.reset();
+  M0_previous_.setIdentity();  // not read: Ĥ waits for one tick of history
   U_previous_.setZero();
   f_previous_.setZero();
 }
@@ -187,11 +188,15 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   Vector7 f = -bias;
   Eigen::LLT<core::Matrix7>(M0).solveInPlace(f);
 
-  const Vector7& H_hat = tde_.update(dq, f_previous_, U_previous_);             // (24)
+  // U as it reached the drives last tick: the torque the supervisor sent, through last tick's M̄.
+  const Vector7 U_applied =
+      g.tde_on_sent_torque ? Vector7(Eigen::LLT<core::Matrix7>(M0_previous_).solve(in.tau_sent)) : U_previous_;
+  const Vector7& H_hat = tde_.update(in.ddq, f_previous_, U_applied);  // (24)
   const Vector7 eps_hat = g.k4 > 0.0 ? recursive_.update(ref.s) : Vector7::Zero();  // (25)
   const Vector7 U =
       -task.J.transpose() * (g.k1 * err.e + g.k2 * err.e_dot + g.k3 * err.s_x) + ref.eta_r_ddot - f - H_hat - eps_hat;  // (23)
   tau = M0 * U;  // (27)
+  M0_previous_ = M0;
   U_previous_ = U;
   f_previous_ = f;
   return tau.allFinite() ? ControlStatus::kOk : ControlStatus::kNonFinite;

@@ -78,7 +78,7 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   file.name = root.at("name").as_string();
   const ConfigNode g = root.at("gains");
   g.allow_only({"k1", "k2", "k3", "beta", "k4", "k4_forgetting_time_s", "k_f", "lambda", "tde_cutoff_hz",
-                "null_space_gain", "armature_fraction"});
+                "null_space_gain", "armature_fraction", "tde_on_sent_torque"});
   AdaptiveTdeGains& gains = file.gains;
   gains.k1 = g.at("k1").as_double_in(1e-6, kMaxGain);
   gains.k2 = g.at("k2").as_double_in(1e-6, kMaxGain);
@@ -95,6 +95,9 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   gains.tde_cutoff_hz = g.at("tde_cutoff_hz").as_double_in(0.1, 1000.0);
   gains.null_space_gain = g.at("null_space_gain").as_double_in(0.0, 1000.0);
   gains.armature_fraction = g.at("armature_fraction").as_double_in(0.0, 1.5);
+  if (const auto sent = g.find("tde_on_sent_torque")) {
+    gains.tde_on_sent_torque = sent->as_bool();
+  }
   const ConfigNode b = root.at("adaptation_bounds");
   b.allow_only({"length_fraction", "tool_m"});
   file.length_bound_fraction = b.at("length_fraction").as_double_in(0.0, 0.9);

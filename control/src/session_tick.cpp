@@ -23,6 +23,9 @@ SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controlle
       fusion_(fusion),
       model_(std::move(model)),
       config_(config),
+      observer_(config.observer.bandwidth_hz > 0.0
+                    ? std::optional<adaptive::JointObserver>(std::in_place, config.dt, config.observer)
+                    : std::nullopt),
       phases_(task_.space(), config.settle_time, task_.duration()),
       q_hold_(task_.rest()),
       joint_end_(static_cast<double>(task_.max_ticks(config.settle_after, config.settle_time, config.dt) - 1) *
@@ -49,6 +52,7 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
                              TickRecord& record) noexcept {
   core::RobotState state = driver.read();
   state.t = t;
+  estimate_joint_motion(t, state);
   if (!driver.link_ok() && supervisor_.state() == SafetyState::kRunning) {
     supervisor_.request_stop(t, SafetyEventKind::kCommunication);  // the communication watchdog
   }
@@ -86,6 +90,10 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
     command = hold_torque(state);
   }
   const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk && !adaptation_fault_);
+  if (observer_) {
+    observer_->drive(model_.model(), model_.frames(), sent);
+  }
+  sent_previous_ = sent;
   if (supervisor_.state() == SafetyState::kBraking) {
     driver.engage_brakes();  // a sensor fault: no hold on a reading that cannot be trusted
   }
@@ -100,6 +108,21 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   fill_record(in, T_hat, command, sent, record);
   record.gamma_hat = gamma;
   model_.set_gamma(gamma);  // the adaptation's one write, for the next tick
+}
+
+// With an observer, every law, the hold and the supervisor read its velocity, not the driver's. A
+// repeated state (none arrived this tick) is corrected with as if new: a recording does not say
+// which ticks had one, and a replay must see what the loop saw; the cost is one tick of motion in
+// the residual, a count or less. Without one, the driver's velocity and its difference per tick.
+void SessionTick::estimate_joint_motion(double t, core::RobotState& state) noexcept {
+  if (observer_) {
+    observer_->update(t, state.q, true);
+    state.dq = observer_->velocity();
+    ddq_ = observer_->acceleration();
+    return;
+  }
+  ddq_ = ticks_ > 0 ? Vector7((state.dq - dq_previous_) / config_.dt) : Vector7::Zero();
+  dq_previous_ = state.dq;
 }
 
 // The task's clock follows the supervisor's pause: its rate ramps to 0 over pause_ramp_time (the
@@ -200,6 +223,8 @@ void SessionTick::check_encoders(double t, const ControlInput& in) noexcept {
 ControlInput SessionTick::control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept {
   ControlInput in;
   in.state = state;
+  in.ddq = ddq_;
+  in.tau_sent = sent_previous_;
   in.dt = config_.dt;
   in.T_cam_tool = T_hat;
   in.camera.anchor = fusion_.anchor();

@@ -117,6 +117,14 @@ RobotModel with_armature_of(const RobotModel& model, const RobotModel& robot_fil
   return out;
 }
 
+core::Vector7 armature_of(const RobotModel& model) noexcept {
+  core::Vector7 a = core::Vector7::Zero();
+  for (int j = 0; j < core::kDof && j < static_cast<int>(model.joints.size()); ++j) {
+    a[j] = model.joints[static_cast<std::size_t>(j)].armature;
+  }
+  return a;
+}
+
 Matrix3 solid_cylinder_inertia(double mass, double radius, double length, int axis) {
   const double axial = 0.5 * mass * radius * radius;
   const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;

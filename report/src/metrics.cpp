@@ -13,6 +13,37 @@ namespace {
 constexpr double kRadToDeg = 180.0 / core::kPi;
 constexpr double kHighFrequencyHz = 10.0;  // Metrics::torque_high_frequency_rms_nm
 
+// Chattering and the part above 10 Hz of one torque signal, sample by sample (Metrics says what
+// each is). A non-finite sample (a command the law could not compute) is left out.
+class TorqueQuality {
+ public:
+  explicit TorqueQuality(double dt) : low_pass_(std::exp(-2.0 * core::kPi * kHighFrequencyHz * dt)) {}
+  void add(const core::Vector7& tau) {
+    if (!tau.allFinite()) {
+      return;
+    }
+    if (n_ > 0) {
+      change_sq_ += (tau - previous_).squaredNorm();
+      low_ = low_pass_ * low_ + (1.0 - low_pass_) * tau;
+    } else {
+      low_ = tau;  // start the low-pass where the torque is, not at zero
+    }
+    high_sq_ += (tau - low_).squaredNorm();
+    previous_ = tau;
+    ++n_;
+  }
+  double chattering() const { return n_ > 1 ? std::sqrt(change_sq_ / static_cast<double>(n_ - 1)) : 0.0; }
+  double high_frequency() const { return n_ > 0 ? std::sqrt(high_sq_ / static_cast<double>(n_)) : 0.0; }
+
+ private:
+  double low_pass_;
+  core::Vector7 previous_ = core::Vector7::Zero();
+  core::Vector7 low_ = core::Vector7::Zero();
+  double change_sq_ = 0.0;
+  double high_sq_ = 0.0;
+  long n_ = 0;
+};
+
 nlohmann::json seven(const core::Vector7& v) {
   nlohmann::json a = nlohmann::json::array();
   for (int i = 0; i < core::kDof; ++i) {
@@ -68,10 +99,8 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
   double cart_meas_sq = 0.0;
   double orientation_sq = 0.0;
   double torque_sq = 0.0;
-  double change_sq = 0.0;
-  double high_sq = 0.0;
-  const double low_pass = std::exp(-2.0 * core::kPi * kHighFrequencyHz * info.dt);
-  core::Vector7 tau_low = core::Vector7::Zero();
+  TorqueQuality sent(info.dt);
+  TorqueQuality command(info.dt);
   long counted = 0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Row s = samples[k];
@@ -90,13 +119,8 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
     m.orientation_max_deg = std::max(m.orientation_max_deg, s.truth.orientation_error_rad * kRadToDeg);
     torque_sq += s.rec.tau_sent.squaredNorm();
     m.torque_max_abs_nm = m.torque_max_abs_nm.cwiseMax(s.rec.tau_sent.cwiseAbs());
-    if (counted > 1) {
-      change_sq += (s.rec.tau_sent - samples[k - 1].rec.tau_sent).squaredNorm();
-      tau_low = low_pass * tau_low + (1.0 - low_pass) * s.rec.tau_sent;
-    } else {
-      tau_low = s.rec.tau_sent;  // start the low-pass where the torque is, not at zero
-    }
-    high_sq += (s.rec.tau_sent - tau_low).squaredNorm();
+    sent.add(s.rec.tau_sent);
+    command.add(s.rec.tau_command);
   }
   m.cartesian_ticks = counted;
   const bool limits = info.torque_limits_nm.size() == 7 && info.workspace_lower_rad.size() == 7 &&
@@ -130,8 +154,10 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
   m.cartesian_rms_measured_m = std::sqrt(cart_meas_sq / n);
   m.orientation_rms_deg = std::sqrt(orientation_sq / n) * kRadToDeg;
   m.torque_rms_norm_nm = std::sqrt(torque_sq / n);
-  m.chattering_nm = counted > 1 ? std::sqrt(change_sq / (n - 1.0)) : 0.0;
-  m.torque_high_frequency_rms_nm = std::sqrt(high_sq / n);
+  m.chattering_nm = sent.chattering();
+  m.torque_high_frequency_rms_nm = sent.high_frequency();
+  m.command_chattering_nm = command.chattering();
+  m.command_high_frequency_rms_nm = command.high_frequency();
   if (info.cartesian) {
     const auto mean_over = [&](double a, double b) {
       double sum = 0.0;
@@ -214,7 +240,10 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
       {"chattering", m.chattering_nm},
       {"chattering_definition", "RMS over ticks of the norm of the change of the sent torque, N·m per tick"},
       {"high_frequency_rms_nm", m.torque_high_frequency_rms_nm},
-      {"high_frequency_definition", "RMS of the norm of the sent torque minus its first-order 10 Hz low-pass, N·m"}};
+      {"high_frequency_definition", "RMS of the norm of the sent torque minus its first-order 10 Hz low-pass, N·m"},
+      {"command_chattering", m.command_chattering_nm},
+      {"command_high_frequency_rms_nm", m.command_high_frequency_rms_nm},
+      {"command_definition", "the same two of the controller's command, before the supervisor's limits"}};
   nlohmann::ordered_json statuses = nlohmann::ordered_json::object();
   for (const auto& [status, count] : info.camera_statuses) {
     statuses[status] = count;

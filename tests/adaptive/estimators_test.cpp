@@ -71,22 +71,54 @@ double tde_error_after(double cutoff_hz, int ticks) {
   const double dt = 0.0005;
   TimeDelayEstimator tde(dt, cutoff_hz);
   const Vector7 H = (Vector7() << 7.0, -3.0, 2.0, 0.5, -1.0, 4.0, -6.0).finished();
-  Vector7 dq = Vector7::Zero();
+  Vector7 ddq = Vector7::Zero();  // the acceleration over the last tick
   Vector7 U = Vector7::Zero();
   for (int k = 0; k < ticks; ++k) {
-    const Vector7 H_hat = tde.update(dq, Vector7::Zero(), U);
+    const Vector7 H_hat = tde.update(ddq, Vector7::Zero(), U);
     U = -H_hat;
-    dq += dt * (U + H);  // the plant over the tick
+    ddq = U + H;  // the plant over the tick
   }
+  (void)dt;
   return (tde.H_hat() - H).norm() / H.norm();
 }
 
 TEST(TimeDelayEstimation, RecoversAConstantUnknownTorqueWithinAFewTicks) {
-  // Unfiltered (cutoff far above the tick rate's Nyquist): exact after two ticks of history.
+  // Unfiltered (cutoff far above the tick rate's Nyquist): exact once one tick of history exists.
   EXPECT_LT(tde_error_after(1e6, 3), 1e-9);
   // With the shipped 5 Hz low-pass: within 1 % after five filter time constants (0.16 s).
   EXPECT_LT(tde_error_after(5.0, static_cast<int>(5 * 0.0318 / 0.0005) + 1), 0.01);
   EXPECT_GT(tde_error_after(5.0, 20), 0.5);  // ... and not before: the filter is what takes time
+}
+
+// The plant η̇2 = U_applied + H, H a step at t = 0, regulated to rest by U = −10 s − Ĥ; the drives
+// take the command through a rate limit (the supervisor's, 1 N·m per tick in torque), which clips
+// for the first second. Fed the applied U, Ĥ is the low-passed H: it never passes H (a first-order
+// low-pass of a step does not overshoot). Fed the command instead, the clipped part is learnt as
+// H, subtracted from the next command, clipped again: Ĥ winds up past H.
+double tde_peak_under_rate_limit(bool feed_applied) {
+  const double dt = 0.0005;
+  const double rate_limit = 0.002;  // per tick: H = 4 takes 2000 ticks (1 s) to reach
+  TimeDelayEstimator tde(dt, 5.0);
+  const Vector7 H = Vector7::Constant(4.0);
+  Vector7 dq = Vector7::Zero();
+  Vector7 ddq = Vector7::Zero();
+  Vector7 U_command = Vector7::Zero();
+  Vector7 U_applied = Vector7::Zero();
+  double peak = 0.0;
+  for (int k = 0; k < 8000; ++k) {
+    const Vector7 H_hat = tde.update(ddq, Vector7::Zero(), feed_applied ? U_applied : U_command);
+    peak = std::max(peak, H_hat.maxCoeff());
+    U_command = -10.0 * dq - H_hat;
+    U_applied += (U_command - U_applied).cwiseMax(-rate_limit).cwiseMin(rate_limit);
+    ddq = U_applied + H;
+    dq += dt * ddq;
+  }
+  return peak / H[0];
+}
+
+TEST(TimeDelayEstimation, FedTheAppliedTorqueItDoesNotWindUpWhileALimiterClips) {
+  EXPECT_LE(tde_peak_under_rate_limit(true), 1.0 + 1e-9);
+  EXPECT_GT(tde_peak_under_rate_limit(false), 2.0);  // what feeding the command did
 }
 
 TEST(RecursiveEstimator, IsZeroOnStartAndIntegratesSWithForgetting) {
@@ -117,15 +149,17 @@ TEST(RecursiveEstimator, RemovesTheSteadyErrorOfTimeDelayEstimationOnARamp) {
     TimeDelayEstimator tde(dt, 5.0);
     RecursiveErrorEstimator recursive(k4, 0.5, dt);
     Vector7 dq = Vector7::Zero();
+    Vector7 ddq = Vector7::Zero();
     Vector7 U = Vector7::Zero();
     double late = 0.0;
     const int ticks = 8000;
     for (int k = 0; k < ticks; ++k) {
       const Vector7 H = Vector7::Constant(20.0 * k * dt);  // rad/s² rising at 20 /s³
       const Vector7 s = dq;                                // regulate the velocity to zero
-      const Vector7 H_hat = tde.update(dq, Vector7::Zero(), U);
+      const Vector7 H_hat = tde.update(ddq, Vector7::Zero(), U);
       U = -10.0 * s - H_hat - (k4 > 0 ? recursive.update(s) : Vector7::Zero());
-      dq += dt * (U + H);
+      ddq = U + H;
+      dq += dt * ddq;
       if (k >= ticks / 2) {
         late = std::max(late, s.cwiseAbs().maxCoeff());
       }

@@ -78,6 +78,7 @@ inline sim::SessionSetup session_setup(const std::string& exercise, const std::s
   s.camera.detector = vision::load_detector_config(shipped_file("vision", "default"));
   s.camera.T_base_cam =
       sim::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
+  s.tick.observer.rotor_inertia = kinematics::armature_of(s.robot);  // the nominal model has none
   return s;
 }
 

@@ -2,12 +2,17 @@
 // (eq. 25).
 //
 // TDE: with the robot written as η̇2 = U + f + H (eq. 3), the unknown H one tick ago is what the
-// measured acceleration leaves after the known parts: Ĥ(t) = η̇2(t − t_d) − f(t − t_d) − U(t − t_d).
-// The acceleration comes from the encoders' velocity estimate (a filtered difference in the
-// driver), differentiated again: far too noisy to use raw at 2 kHz. Both the acceleration and the
-// known part f + U go through the same first-order low-pass, so Ĥ is the low-passed H itself
-// (filtering only the acceleration would leave Ĥ lagging f + U by the filter's delay and feed that
-// lag back as a disturbance); the cutoff trades noise against how fast Ĥ follows a change.
+// acceleration leaves after the known parts: Ĥ(t) = η̇2(t − t_d) − f(t − t_d) − U(t − t_d).
+// Two choices the paper leaves open, both the caller's:
+//   - U(t − t_d): the torque that reached the drives (M̄⁻¹ τ_sent, after the supervisor's rate
+//     and torque limits) or the law's command; fed the command, a limiter that clips is learnt
+//     as part of H, added to the next command, clipped again, and winds up (tests/adaptive);
+//   - η̇2: the joint observer's acceleration (joint_observer.hpp) or the drive's velocity
+//     differenced per tick (the session file's loop.observer_bandwidth_hz says which).
+// Both the acceleration and the known part f + U go through the same first-order low-pass, so Ĥ
+// is the low-passed H itself (filtering only the acceleration would leave Ĥ lagging f + U by the
+// filter's delay and feed that lag back as a disturbance); the cutoff trades noise against how
+// fast Ĥ follows a change.
 //
 // Recursive estimator: ε̂(t) = ρ ε̂(t − t_d) + k4 s. The closed loop (26) is ṡ = … + ε − ε̂, so ε̂
 // must grow while s > 0; eq. (25) prints −k4 s, a sign that follows the appendix's definition of
@@ -32,16 +37,14 @@ class TimeDelayEstimator {
   TimeDelayEstimator(double dt, double cutoff_hz);
 
   void reset() noexcept;
-  /// Call once per tick with this tick's measured velocity, and the f and U the controller used
-  /// on the previous tick (zero before the first). Returns Ĥ(t).
-  const Vector7& update(const Vector7& dq, const Vector7& f_previous, const Vector7& U_previous) noexcept;
+  /// Call once per tick with the acceleration over the last tick, and the f and the applied U of
+  /// the previous tick. Returns Ĥ(t) (zero on the first call after reset: no history yet).
+  const Vector7& update(const Vector7& ddq, const Vector7& f_previous, const Vector7& U_applied) noexcept;
   const Vector7& H_hat() const noexcept { return H_hat_; }
 
  private:
-  double dt_;
   double a_;
   bool first_ = true;
-  Vector7 dq_previous_ = Vector7::Zero();
   Vector7 ddq_filtered_ = Vector7::Zero();
   Vector7 known_filtered_ = Vector7::Zero();
   Vector7 H_hat_ = Vector7::Zero();

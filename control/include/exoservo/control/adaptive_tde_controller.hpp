@@ -46,6 +46,10 @@ struct AdaptiveTdeGains {
   /// M̄ of τ = M̄ U (27) and f = M̄⁻¹(...) is the nominal M0 plus this fraction of the motors'
   /// reflected rotor inertia (catalogue values, AdaptiveTdeConfig::armature).
   double armature_fraction = 0.0;
+  /// U(t − t_d) of eq. (24): the torque the supervisor sent (after its limits) through M̄⁻¹, or
+  /// (false) the law's own command, which learns a clipping limiter as part of H
+  /// (time_delay_estimation.hpp). Off until the Cartesian results are redone with it (issue 14).
+  bool tde_on_sent_torque = false;
   kinematics::DampingPolicy damping{1e-3, 0.02};
 };
 
@@ -90,6 +94,7 @@ class AdaptiveTdeController final : public Controller {
   kinematics::Matrix35 sample_W_ = kinematics::Matrix35::Zero();
   Vector3 sample_x_ = Vector3::Zero();
   Vector3 sample_error_ = Vector3::Zero();  // x_cam − x_d at the sample's capture
+  core::Matrix7 M0_previous_ = core::Matrix7::Identity();  // M̄ of the last tick, for its applied U
   Vector7 U_previous_ = Vector7::Zero();
   Vector7 f_previous_ = Vector7::Zero();
   double manipulability_ = 0.0;

@@ -46,7 +46,11 @@ struct CameraSample {
 };
 
 struct ControlInput {
-  core::RobotState state;             ///< measured: t, q, dq, last applied tau
+  /// measured: t, q (the encoders), last applied tau; dq the loop's observer's (not the
+  /// driver's: adaptive/joint_observer.hpp)
+  core::RobotState state;
+  Vector7 ddq = Vector7::Zero();       ///< the observer's joint acceleration over the last tick, rad/s²
+  Vector7 tau_sent = Vector7::Zero();  ///< the torque the supervisor sent last tick (after its limits), N·m
   TrajectorySample joint_reference;   ///< q_d, q̇_d, q̈_d (joint tasks)
   CartesianReference cartesian_reference;  ///< (Cartesian tasks)
   Isometry3 T_cam_tool = Isometry3::Identity();  ///< the fused hand pose (camera frame)

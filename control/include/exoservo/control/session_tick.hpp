@@ -1,5 +1,5 @@
 // The one tick body of every session (`sim`, and `replay` and `run` to come). Each tick, in order:
-//   1. read the driver; take the camera's measurements from the mailbox into the fusion;
+//   1. read the driver; the joints' velocity and acceleration from its counts (the observer); take the camera's measurements from the mailbox into the fusion;
 //   2. evaluate the estimated model once at the measured joints (adaptive::EstimatedKinematics);
 //   3. fuse: the hand's pose now, from the last measurement and the joints' motion since;
 //   4. advance the phase machine (session_phase.hpp);
@@ -19,9 +19,11 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/adaptive/estimated_kinematics.hpp"
+#include "exoservo/adaptive/joint_observer.hpp"
 #include "exoservo/control/controller.hpp"
 #include "exoservo/control/robot_driver.hpp"
 #include "exoservo/control/session_phase.hpp"
@@ -39,6 +41,7 @@ struct SessionTickConfig {
   double pause_ramp_time = 0.3;                ///< s for the task's clock to stop or start again
   Vector7 hold_kp = Vector7::Constant(200.0);  ///< N·m/rad, joint hold while acquiring or lost
   Vector7 hold_kd = Vector7::Constant(20.0);   ///< N·m·s/rad
+  adaptive::JointObserverConfig observer;      ///< the joints' velocity and acceleration
 };
 
 /// The most ticks a session of `task` runs: its reference and settling, and the pauses the
@@ -75,6 +78,7 @@ class SessionTick {
 
  private:
   void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
+  void estimate_joint_motion(double t, core::RobotState& state) noexcept;
   void advance_task_clock(double t) noexcept;
   double lag_at(double t_past) const noexcept;
   ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
@@ -90,6 +94,10 @@ class SessionTick {
   adaptive::CameraFusion fusion_;
   adaptive::EstimatedKinematics model_;
   SessionTickConfig config_;
+  std::optional<adaptive::JointObserver> observer_;  // none: the driver's velocity
+  Vector7 dq_previous_ = Vector7::Zero();  // without an observer: the last tick's velocity
+  Vector7 ddq_ = Vector7::Zero();          // the acceleration over the last tick
+  Vector7 sent_previous_ = Vector7::Zero();  // what the supervisor sent last tick
   PhaseMachine phases_;
   Vector3 x0_ = Vector3::Zero();  // Cartesian: where the hand was first seen (camera frame)
   Matrix3 R0_ = Matrix3::Identity();

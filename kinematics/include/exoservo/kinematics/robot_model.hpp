@@ -84,6 +84,9 @@ RobotModel with_diagonal_inertias(const RobotModel& model);
 /// drives' datasheet value, which a link-only nominal model leaves out.
 RobotModel with_armature_of(const RobotModel& model, const RobotModel& robot_file);
 
+/// Each joint's reflected rotor inertia (Joint::armature), kg·m².
+core::Vector7 armature_of(const RobotModel& model) noexcept;
+
 /// Inertia tensor of a uniform solid cylinder of the given mass, radius and length, about its
 /// centre, with its axis along `axis` (0 = x, 1 = y, 2 = z).
 Matrix3 solid_cylinder_inertia(double mass, double radius, double length, int axis);

@@ -126,6 +126,10 @@ struct Metrics {
   /// person feels as vibration rather than as motion (voluntary arm motion and the therapy paths
   /// stay below a few hertz), N·m.
   double torque_high_frequency_rms_nm = 0.0;
+  /// The same two of the controller's command, before the supervisor's rate and torque limits:
+  /// the sent torque's figures alone would read the limiter, not the law.
+  double command_chattering_nm = 0.0;
+  double command_high_frequency_rms_nm = 0.0;
   // Safety figures over every tick (the fault matrix's columns): what was sent and where the arm
   // really went.
   long nan_commands = 0;                    ///< ticks whose sent torque held NaN or inf

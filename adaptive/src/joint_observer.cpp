@@ -1,0 +1,85 @@
+#include "exoservo/adaptive/joint_observer.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/dynamics.hpp"
+
+namespace exoservo::adaptive {
+namespace {
+
+using Matrix3 = Eigen::Matrix3d;
+
+// Ackermann's formula for the current-estimate observer: e_k = (A − L C A) e_{k−1} is the
+// predictor observer of the pair (A, C A), so L = φ(A) O⁻¹ [0 0 1]ᵀ with O = [CA; CA²; CA³] and
+// φ(z) = (z − p)³.
+Vector3 observer_gain(double T, double pole) {
+  Matrix3 A;
+  A << 1.0, T, 0.5 * T * T, 0.0, 1.0, T, 0.0, 0.0, 1.0;
+  const Eigen::RowVector3d C(1.0, 0.0, 0.0);
+  const Eigen::RowVector3d CA = C * A;
+  Matrix3 O;
+  O << CA, CA * A, CA * A * A;
+  const Matrix3 shifted = A - pole * Matrix3::Identity();
+  return shifted * shifted * shifted * O.inverse() * Vector3::UnitZ();
+}
+
+}  // namespace
+
+JointObserver::JointObserver(double dt, const JointObserverConfig& config)
+    : dt_(dt), rotor_inertia_(config.rotor_inertia) {
+  const double omega = 2.0 * core::kPi * config.bandwidth_hz;
+  if (!(dt > 0.0) || !(omega > 0.0) || !(omega * dt <= 1.0)) {
+    throw InputError("joint observer: the bandwidth must be positive and at most 1/(2π·tick) (" +
+                     std::to_string(1.0 / (2.0 * core::kPi * dt)) + " Hz)");
+  }
+  if (!(rotor_inertia_.array() >= 0.0).all()) {
+    throw InputError("joint observer: the rotor inertia must not be negative");
+  }
+  L_ = observer_gain(dt, std::exp(-omega * dt));
+}
+
+void JointObserver::reset(double t, const Vector7& q) noexcept {
+  started_ = true;
+  t_ = t;
+  q_ = q;
+  dq_.setZero();
+  d_.setZero();
+  a_model_.setZero();
+}
+
+void JointObserver::update(double t, const Vector7& q_encoder, bool fresh) noexcept {
+  if (!started_) {
+    if (q_encoder.allFinite()) {
+      reset(t, q_encoder);
+    }
+    return;
+  }
+  const double h = t - t_;
+  if (h > 0.0) {
+    t_ = t;
+    const Vector7 acceleration = a_model_ + d_;
+    q_ += h * dq_ + 0.5 * h * h * acceleration;
+    dq_ += h * acceleration;
+  }
+  if (!fresh || !q_encoder.allFinite()) {
+    return;
+  }
+  const Vector7 r = q_encoder - q_;
+  q_ += L_[0] * r;
+  dq_ += L_[1] * r;
+  d_ += L_[2] * r;
+}
+
+void JointObserver::drive(const kinematics::RobotModel& model, const kinematics::Frames& frames,
+                          const Vector7& tau_sent) noexcept {
+  core::Matrix7 M = kinematics::mass_matrix(model, frames);
+  M.diagonal() += rotor_inertia_;
+  // C q̇ + G in one Newton–Euler pass (inverse dynamics at q̈ = 0).
+  Vector7 a = tau_sent - kinematics::inverse_dynamics(model, frames, dq_, Vector7::Zero());
+  Eigen::LLT<core::Matrix7>(M).solveInPlace(a);
+  a_model_ = a.allFinite() ? a : Vector7::Zero();  // never carry a NaN into the next prediction
+}
+
+}  // namespace exoservo::adaptive
