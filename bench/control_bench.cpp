@@ -1,9 +1,13 @@
 // The adaptive visual TDE controller's update() and adapt() with the model evaluation (FK, Jacobian and its
 // derivative, pseudo-inverse and its derivative, M0 and the bias, TDE, adaptation): issue 5's goal
 // is a median of at most 10 µs. Read the median of --benchmark_repetitions; beside it, the
-// joint-space SMC of issue 3 (the same machine, the same run) for scale.
+// joint-space SMC of issue 3 (the same machine, the same run) for scale. The `observer` cases add
+// what the tick does with the joint observer on (adaptive/joint_observer.hpp: its update from the
+// counts and its drive from the sent torque) and feed TDE the sent torque: issue 14's goal is a
+// median of at most 5 µs for the three together.
 #include <benchmark/benchmark.h>
 
+#include "exoservo/adaptive/joint_observer.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "sim_defaults.hpp"
 
@@ -11,13 +15,15 @@ namespace {
 
 using namespace exoservo;
 
-void BM_AdaptiveTdeUpdate(benchmark::State& state, control::CartesianTask task) {
+void BM_AdaptiveTdeUpdate(benchmark::State& state, control::CartesianTask task, bool with_observer) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const control::NominalModel nominal = testing::default_nominal(robot);
   control::CartesianExercise exercise =
       control::load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), robot);
-  const control::AdaptiveTdeFile file =
+  control::AdaptiveTdeFile file =
       control::load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
+  file.gains.tde_on_sent_torque = with_observer;
+  adaptive::JointObserver observer(0.0005, {8.0, kinematics::armature_of(robot)});
   control::AdaptiveTdeController controller(
       nominal, control::adaptive_tde_config(file, nominal, robot, task, exercise.rest, 0.0005));
   // The tick's work for the law: one evaluation of the estimated model, the law (23, 27) and the
@@ -36,21 +42,34 @@ void BM_AdaptiveTdeUpdate(benchmark::State& state, control::CartesianTask task) 
   in.cartesian_reference.R = model.T_cam_tool().linear();
   in.camera.anchor = &anchor;
   controller.reset(in, model);
-  core::Vector7 tau;
+  core::Vector7 tau = core::Vector7::Zero();
   kinematics::Vector5 gamma = model.gamma();
+  observer.reset(0.0, in.state.q);
   long k = 0;
   for (auto _ : state) {
     in.state.q[3] = exercise.rest[3] + 1e-4 * static_cast<double>(k % 100);  // a moving arm
-    anchor.t_capture = static_cast<double>((k++) / 66) / 30.0;               // a new frame at 30 Hz
+    anchor.t_capture = static_cast<double>(k / 66) / 30.0;                  // a new frame at 30 Hz
+    ++k;
+    if (with_observer) {
+      observer.update(0.0005 * static_cast<double>(k), in.state.q, true);
+      in.state.dq = observer.velocity();
+      in.ddq = observer.acceleration();
+      in.tau_sent = tau;
+    }
     model.evaluate(in.state.q);
     benchmark::DoNotOptimize(controller.update(in, model, tau));
+    if (with_observer) {
+      observer.drive(model.model(), model.frames(), tau);
+    }
     controller.adapt(in, model, gamma);
     model.set_gamma(gamma);
     benchmark::DoNotOptimize(tau);
   }
 }
-BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, position_3d, control::CartesianTask::kPosition);
-BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, pose_6d, control::CartesianTask::kPose);
+BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, position_3d, control::CartesianTask::kPosition, false);
+BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, pose_6d, control::CartesianTask::kPose, false);
+BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, position_3d_observer, control::CartesianTask::kPosition, true);
+BENCHMARK_CAPTURE(BM_AdaptiveTdeUpdate, pose_6d_observer, control::CartesianTask::kPose, true);
 
 void BM_SmcUpdate(benchmark::State& state) {
   const kinematics::RobotModel robot = testing::shipped_robot();

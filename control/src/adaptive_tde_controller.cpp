@@ -193,8 +193,13 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
       g.tde_on_sent_torque ? Vector7(Eigen::LLT<core::Matrix7>(M0_previous_).solve(in.tau_sent)) : U_previous_;
   const Vector7& H_hat = tde_.update(in.ddq, f_previous_, U_applied);  // (24)
   const Vector7 eps_hat = g.k4 > 0.0 ? recursive_.update(ref.s) : Vector7::Zero();  // (25)
+  // (23), with k3 on ŝ_x in the task or on s in the joints (AdaptiveTdeGains::k3_joint_space).
   const Vector7 U =
-      -task.J.transpose() * (g.k1 * err.e + g.k2 * err.e_dot + g.k3 * err.s_x) + ref.eta_r_ddot - f - H_hat - eps_hat;  // (23)
+      g.k3_joint_space
+          ? Vector7(-task.J.transpose() * (g.k1 * err.e + g.k2 * err.e_dot) - g.k3 * ref.s + ref.eta_r_ddot - f - H_hat -
+                    eps_hat)
+          : Vector7(-task.J.transpose() * (g.k1 * err.e + g.k2 * err.e_dot + g.k3 * err.s_x) + ref.eta_r_ddot - f -
+                    H_hat - eps_hat);
   tau = M0 * U;  // (27)
   M0_previous_ = M0;
   U_previous_ = U;

@@ -78,7 +78,7 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   file.name = root.at("name").as_string();
   const ConfigNode g = root.at("gains");
   g.allow_only({"k1", "k2", "k3", "beta", "k4", "k4_forgetting_time_s", "k_f", "lambda", "tde_cutoff_hz",
-                "null_space_gain", "armature_fraction", "tde_on_sent_torque"});
+                "null_space_gain", "armature_fraction", "tde_on_sent_torque", "k3_space"});
   AdaptiveTdeGains& gains = file.gains;
   gains.k1 = g.at("k1").as_double_in(1e-6, kMaxGain);
   gains.k2 = g.at("k2").as_double_in(1e-6, kMaxGain);
@@ -98,6 +98,13 @@ AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {
   if (const auto sent = g.find("tde_on_sent_torque")) {
     gains.tde_on_sent_torque = sent->as_bool();
   }
+  if (const auto space = g.find("k3_space")) {  // task (default) or joint: adaptive_tde_controller.hpp
+    const std::string where = space->as_string();
+    if (where != "task" && where != "joint") {
+      space->fail("expected task or joint, got '" + where + "'");
+    }
+    gains.k3_joint_space = where == "joint";
+  }
   const ConfigNode b = root.at("adaptation_bounds");
   b.allow_only({"length_fraction", "tool_m"});
   file.length_bound_fraction = b.at("length_fraction").as_double_in(0.0, 0.9);
@@ -115,7 +122,7 @@ std::unique_ptr<Controller> load_controller(const std::string& path, const Nomin
   if (cartesian != task.is_cartesian()) {
     throw InputError("controller '" + path + "' is a " + (cartesian ? "Cartesian" : "joint-space") +
                      " law and exercise '" + task.name() + "' is a " + (cartesian ? "joint-space" : "Cartesian") +
-                     " exercise: use " + (cartesian ? "pid, ctc or smc" : "adaptive-tde or adaptive-tde-norec"));
+                     " exercise: use " + (cartesian ? "pid, ctc or smc" : "adaptive-tde, adaptive-tde-norec or adaptive-tde-fixed"));
   }
   if (!cartesian) {
     return load_joint_controller(path, nominal);

@@ -91,10 +91,12 @@ TEST(TimeDelayEstimation, RecoversAConstantUnknownTorqueWithinAFewTicks) {
 }
 
 // The plant η̇2 = U_applied + H, H a step at t = 0, regulated to rest by U = −10 s − Ĥ; the drives
-// take the command through a rate limit (the supervisor's, 1 N·m per tick in torque), which clips
-// for the first second. Fed the applied U, Ĥ is the low-passed H: it never passes H (a first-order
-// low-pass of a step does not overshoot). Fed the command instead, the clipped part is learnt as
-// H, subtracted from the next command, clipped again: Ĥ winds up past H.
+// take the command through a rate limit (as the supervisor's torque-rate limit does, here 0.002
+// per tick on U), which clips for the first second. What this shows is the windup of feeding the
+// command: the clipped part is learnt as H, subtracted from the next command, clipped again, and
+// Ĥ runs past H. Fed the applied U, Ĥ is the low-passed H by construction (eq. 24 is then exact
+// on this plant) and never passes it; that half checks the estimator's filter, not the wiring of
+// the sent torque into the law, which the sessions exercise.
 double tde_peak_under_rate_limit(bool feed_applied) {
   const double dt = 0.0005;
   const double rate_limit = 0.002;  // per tick: H = 4 takes 2000 ticks (1 s) to reach

@@ -32,6 +32,11 @@ TEST(JointObserver, PlacesTheErrorPolesWhereTheBandwidthSays) {
     EXPECT_NEAR(F.trace(), 3 * p, 1e-9) << hz;
     EXPECT_NEAR(c2, 3 * p * p, 1e-9) << hz;
     EXPECT_NEAR(F.determinant(), p * p * p, 1e-9) << hz;
+    // ... and L is the closed form of that placement (worked out by hand from F's coefficients).
+    const double q = 1.0 - p;
+    EXPECT_NEAR(L[0], 1.0 - p * p * p, 1e-12) << hz;
+    EXPECT_NEAR(L[1], 3.0 * q * q * (1.0 + p) / (2.0 * T), 1e-9 * L[1]) << hz;
+    EXPECT_NEAR(L[2], q * q * q / (T * T), 1e-9 * L[2]) << hz;
   }
 }
 

@@ -56,9 +56,10 @@ void post_camera_now_and_then(int k, double t, const kinematics::RobotModel& mod
 }
 
 SessionTick make_tick(const TherapyTask& task, std::unique_ptr<Controller> controller, const NominalModel& nominal,
-                      double settle_time, const SupervisorLimits& limits = {}) {
+                      double settle_time, const SupervisorLimits& limits = {}, double observer_hz = 0.0) {
   SessionTickConfig config;
   config.settle_time = settle_time;
+  config.observer.bandwidth_hz = observer_hz;
   return SessionTick(task, std::move(controller), SafetySupervisor(nominal.model, limits),
                      adaptive::CameraFusion(adaptive::FusionConfig{}),
                      adaptive::EstimatedKinematics(nominal.model, Isometry3::Identity()), config);
@@ -91,13 +92,19 @@ TEST_F(ControlRealTime, TheTickBodyAndThePlantStepAllocateNothing) {
 // phases.
 TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing) {
   const CartesianExercise ex = load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), nominal_.model);
+  // Also with the options of issue 14 on: the joint observer, TDE on the sent torque, k3 in the joints.
+  for (const bool options : {false, true})
   for (const CartesianTask kind : {CartesianTask::kPosition, CartesianTask::kPose}) {
     CartesianExercise exercise = ex;
     exercise.task = kind;
     const TherapyTask task = TherapyTask::cartesian(exercise);
-    SessionTick tick = make_tick(
-        task, load_controller(testing::shipped_file("controllers", "adaptive-tde"), nominal_, task, nominal_.model, 0.0005),
-        nominal_, 0.01);
+    AdaptiveTdeFile file = load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
+    file.gains.tde_on_sent_torque = options;
+    file.gains.k3_joint_space = options;
+    SessionTick tick = make_tick(task,
+                                 std::make_unique<AdaptiveTdeController>(
+                                     nominal_, adaptive_tde_config(file, nominal_, nominal_.model, kind, exercise.rest, 0.0005)),
+                                 nominal_, 0.01, {}, options ? 8.0 : 0.0);
     sim::PlantConfig plant_config;
     const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1"));
     sim::SimulatedExoskeleton plant(nominal_.model, plant_config, subject, 0.0005, exercise.rest, 1);
@@ -113,7 +120,7 @@ TEST_F(ControlRealTime, TheCartesianTickAndTheAdaptiveControllerAllocateNothing)
       tick(t, plant, mailbox, log, record);
       plant.advance();
     }
-    EXPECT_EQ(guard.count(), 0) << (kind == CartesianTask::kPose ? "pose" : "position");
+    EXPECT_EQ(guard.count(), 0) << (kind == CartesianTask::kPose ? "pose" : "position") << (options ? ", options" : "");
     EXPECT_EQ(tick.phases().phase(), SessionPhase::kExercising);
     EXPECT_TRUE(record.tau_sent.allFinite());
     EXPECT_TRUE(mailbox.prior().has_value());  // the loop published its prediction for the tracker

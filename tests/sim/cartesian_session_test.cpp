@@ -142,6 +142,26 @@ TEST(CartesianSession, TheNullSpacePullKeepsTheFreeJointsAndTheElbowSwivelFromDr
   EXPECT_GT(swivel_change_over_the_session(free), 3.0 * swivel_change_over_the_session(pulled));
 }
 
+// What adapting the kinematics (eq. 22) buys (issue 14, item 4): with the true upper-arm and
+// forearm lengths up to ±20 % off the robot file, the same law with γ̂ frozen at the nominal
+// kinematics (adaptive-tde-fixed) tracks worse, on every seed (the uncertainty is drawn per seed;
+// docs/results.md, "Does the adaptation matter", has the rendered-camera table). Only the sign is
+// claimed, seed by seed: the size varies with the draw (0.1 to 1.1 mm there).
+TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOff) {
+  for (int seed : {1, 2, 3}) {
+    SessionSetup setup = setup_for("reaching", "s1");
+    setup.uncertainty.length_fraction = 0.2;
+    setup.seed = static_cast<std::uint64_t>(seed);
+    const SessionResult adapted = run(setup, "adaptive-tde");
+    const SessionResult frozen = run(setup, "adaptive-tde-fixed");
+    ASSERT_TRUE(adapted.finished && frozen.finished) << seed;
+    EXPECT_EQ(frozen.log.records().back().gamma_hat, kinematics::kinematic_parameters(setup.nominal_model)) << seed;
+    EXPECT_LT(true_rms_error(adapted), true_rms_error(frozen)) << seed;
+    std::printf("seed %d: true RMS error %.2f mm adapted, %.2f mm frozen\n", seed, 1e3 * true_rms_error(adapted),
+                1e3 * true_rms_error(frozen));
+  }
+}
+
 // Eq. (25) estimates the time-delay error TDE leaves (here mostly the lag of its 5 Hz filter) and
 // cancels it, so the arm tracks better. Issue 5 also expects it to smooth the torque; on this
 // plant it does not: ε̂ integrates s and adds a little of s's noise (docs/results.md, "Recursive

@@ -101,7 +101,7 @@ Comparison compare(double bandwidth_hz) {
     const core::RobotState state = plant.read();
     observer.update(t, state.q, true);
     const Vector7 v = plant.true_velocity();
-    if (k > 0 && k < 12000) {
+    if (k > 0) {
       v_true.push_back(v);
       v_observer.push_back(observer.velocity());
       v_filter.push_back(state.dq);
@@ -145,7 +145,7 @@ void print(const char* what, const Scores& s) {
               s.lag_ms);
 }
 
-// The shipped bandwidth (config/sim/default.yaml, loop.observer_bandwidth_hz).
+// The bandwidth docs/results.md measures on `reaching` (docs/experiments/session-observer-8hz.yaml).
 TEST(JointObserver, IsLessNoisyAndLaterFreeThanTheFilteredDifferenceOnTheMuJoCoPlant) {
   const Comparison c = compare(8.0);
   ASSERT_LT(c.worst_tracking, 0.05) << "joint " << c.worst_joint + 1;  // the harness held the arm on its path
@@ -155,7 +155,7 @@ TEST(JointObserver, IsLessNoisyAndLaterFreeThanTheFilteredDifferenceOnTheMuJoCoP
   print("acceleration, differenced twice", c.difference_acceleration);
   // The filter's lag is its first-order time constant, 1/(2π·20 Hz) = 8.0 ms (physics: the test
   // measures that, within the half tick of the difference and a tick of search resolution).
-  EXPECT_NEAR(c.filter_velocity.lag_ms, 1000.0 / (2.0 * core::kPi * 20.0), 1.0);
+  EXPECT_NEAR(c.filter_velocity.lag_ms, 1000.0 / (2.0 * core::kPi * testing::default_plant().velocity_filter_hz), 1.0);
   // The observer integrates the model's acceleration: it lags by the command path's delay (one
   // tick, and the drive's 0.5 ms lag), not by a filter.
   EXPECT_LE(c.observer_velocity.lag_ms, 1.5);

@@ -12,8 +12,9 @@
 // Dimensions. k1, k2, k3 act on task-space vectors (e_x, ė̂_x, ŝ_x), so they are m×m with m the
 // task's dimension (3 for the hand position, 6 for its pose). §4.1's "k3 = 18 I_{7×7}" cannot
 // multiply the 6-D ŝ_x of eq. (23); it is read as 18 I_m, which is also what the Lyapunov
-// derivation (33: −ŝ_xᵀ k3 ŝ_x) uses. The joint-space damping it may have meant is provided by
-// the null-space term below and by k4's recursive action on s.
+// derivation (33: −ŝ_xᵀ k3 ŝ_x) uses. The other reading, k3 as joint-space damping on s (which
+// then also damps Ĵ's null space), is the option AdaptiveTdeGains::k3_joint_space
+// (`k3_space: joint` in a controller file); docs/results.md compares the two.
 //
 // Redundancy. The arm has 7 joints: the 6-D task leaves one degree (the elbow's swivel about the
 // shoulder–wrist line), the 3-D task four. ν = k_n (q_posture − q), projected by N = I − Ĵ⁺Ĵ,
@@ -50,6 +51,10 @@ struct AdaptiveTdeGains {
   /// (false) the law's own command, which learns a clipping limiter as part of H
   /// (time_delay_estimation.hpp). Off until the Cartesian results are redone with it (issue 14).
   bool tde_on_sent_torque = false;
+  /// Where k3 acts in (23): on the task's ŝ_x through Ĵᵀ (false: the reading above), or on the
+  /// joints' sliding vector s as a 7×7 k3 I (true: §4.1's "k3 = 18 I_{7×7}" read literally, which
+  /// also damps s in Ĵ's null space, where eq. 25 alone would integrate it).
+  bool k3_joint_space = false;
   kinematics::DampingPolicy damping{1e-3, 0.02};
 };
 

@@ -46,10 +46,10 @@ struct CameraSample {
 };
 
 struct ControlInput {
-  /// measured: t, q (the encoders), last applied tau; dq the loop's observer's (not the
-  /// driver's: adaptive/joint_observer.hpp)
+  /// measured: t, q (the encoders), last applied tau; dq the driver's velocity, or the loop's
+  /// joint observer's when the session turns it on (adaptive/joint_observer.hpp)
   core::RobotState state;
-  Vector7 ddq = Vector7::Zero();       ///< the observer's joint acceleration over the last tick, rad/s²
+  Vector7 ddq = Vector7::Zero();  ///< the acceleration over the last tick (observer, or dq differenced), rad/s²
   Vector7 tau_sent = Vector7::Zero();  ///< the torque the supervisor sent last tick (after its limits), N·m
   TrajectorySample joint_reference;   ///< q_d, q̇_d, q̈_d (joint tasks)
   CartesianReference cartesian_reference;  ///< (Cartesian tasks)
