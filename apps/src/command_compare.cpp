@@ -52,21 +52,24 @@ const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7
 
 std::string markdown_table(const std::vector<RunOutcome>& runs) {
   std::string md =
-      "| exercise | subject | controller | max \\|error\\| deg (joint) | RMS error deg (same joint) | tool RMS mm | "
-      "tool RMS mm, tracking | RMS ‖τ‖ N·m | chattering N·m/tick | stopped |\n|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+      "| exercise | subject | controller | max \\|error\\| deg (joint) | RMS error deg (same joint) | "
+      "measured max \\|error\\| deg (joint) | tool RMS mm | tool RMS mm, tracking | RMS ‖τ‖ N·m | chattering N·m/tick | "
+      "stopped |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const RunOutcome& r : runs) {
     const report::Metrics& m = r.metrics;
     const int j = m.worst_moving_joint;
     if (r.info.cartesian) {  // no joint reference: the joint columns do not apply
-      md += fmt::format("| {} | {} | {} | - | - | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n", r.info.exercise,
+      md += fmt::format("| {} | {} | {} | - | - | - | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n", r.info.exercise,
                         r.info.subject, r.info.controller, m.cartesian_rms_m * 1000.0, m.tracking.rms_m * 1000.0,
                         m.torque_rms_norm_nm, m.chattering_nm, r.info.stopped ? "yes" : "no");
       continue;
     }
-    md += fmt::format("| {} | {} | {} | {:.3f} ({}) | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n",
+    const int jm = m.worst_moving_measured_joint;
+    md += fmt::format("| {} | {} | {} | {:.3f} ({}) | {:.3f} | {:.3f} ({}) | {:.2f} | {:.2f} | {:.3f} | {:.4f} | {} |\n",
                       r.info.exercise, r.info.subject, r.info.controller, m.worst_moving_max_abs_error_deg,
                       j >= 0 ? r.info.joint_names[static_cast<std::size_t>(j)] : "-", j >= 0 ? m.rms_error_deg[j] : 0.0,
-                      m.cartesian_rms_m * 1000.0, m.tracking.rms_m * 1000.0, m.torque_rms_norm_nm, m.chattering_nm,
+                      m.worst_moving_measured_max_abs_error_deg,
+                      jm >= 0 ? r.info.joint_names[static_cast<std::size_t>(jm)] : "-", m.cartesian_rms_m * 1000.0, m.tracking.rms_m * 1000.0, m.torque_rms_norm_nm, m.chattering_nm,
                       r.info.stopped ? "yes" : "no");
   }
   return md;
@@ -138,6 +141,8 @@ std::string json_table(const std::vector<RunOutcome>& runs) {
     if (!r.info.cartesian) {  // a Cartesian task has no joint reference (report/README.md)
       run["worst_moving_joint"] = m.worst_moving_joint + 1;
       run["worst_moving_max_abs_error_deg"] = m.worst_moving_max_abs_error_deg;
+      run["worst_moving_measured_joint"] = m.worst_moving_measured_joint + 1;
+      run["worst_moving_measured_max_abs_error_deg"] = m.worst_moving_measured_max_abs_error_deg;
       run["max_abs_error_deg"] = max_abs;
       run["rms_error_deg"] = rms;
     }

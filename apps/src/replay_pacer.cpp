@@ -131,7 +131,6 @@ bool ReplayPacer::start() {
 
 bool ReplayPacer::await_next_tick(const control::TickRecord& done) {
   compare(done);
-  capture(row_.joints.t_ns);
   if (!ticks_.next(row_)) {
     if (ended_) {  // the loop went on: fewer whole ticks than counted (a row changed meanwhile)
       throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than counted before the replay");
@@ -141,10 +140,7 @@ bool ReplayPacer::await_next_tick(const control::TickRecord& done) {
   }
   clock_.set(loop_time(row_.joints.t_ns, dt_));
   driver_.set(row_.joints, clock_.now());
-  while (!scheduled_.empty() && scheduled_.front().first <= row_.joints.t_ns) {
-    mailbox_.post(scheduled_.front().second);
-    scheduled_.pop_front();
-  }
+  deliver(row_.joints.t_ns);
   return true;
 }
 
@@ -169,37 +165,28 @@ void ReplayPacer::compare(const control::TickRecord& done) {
   }
 }
 
-// The recorded measurements captured by this tick, in capture order (they are stored by arrival:
-// read a second ahead so that none captured earlier is still unread).
-void ReplayPacer::capture(std::int64_t now_ns) {
-  datasets::MeasurementRow m;
-  while (!measurements_done_ && (ahead_.empty() || ahead_.back().t_arrival_ns <= now_ns + 1000000000LL)) {
-    if (measurements_.next(m)) {
-      ahead_.push_back(m);
-      next_capture_ns_ = std::min(next_capture_ns_, to_ns(m.measurement.t_capture));
-    } else {
-      measurements_done_ = true;
+// The recorded measurements that have arrived by this tick (they are stored by arrival), measured
+// again with the loop's newest prediction as the tracker's prior, and posted, oldest first.
+void ReplayPacer::deliver(std::int64_t now_ns) {
+  while (!measurements_done_) {
+    if (!next_) {
+      datasets::MeasurementRow m;
+      if (!measurements_.next(m)) {
+        measurements_done_ = true;
+        return;
+      }
+      next_ = m;
     }
-  }
-  // The second read ahead holds some 30 measurements: scanned only when one is due (at 30 Hz,
-  // not on each of the 2000 ticks a second).
-  if (now_ns < next_capture_ns_) {
-    return;
-  }
-  next_capture_ns_ = std::numeric_limits<std::int64_t>::max();
-  for (auto it = ahead_.begin(); it != ahead_.end();) {
-    const std::int64_t capture_ns = to_ns(it->measurement.t_capture);
-    if (capture_ns > now_ns) {
-      next_capture_ns_ = std::min(next_capture_ns_, capture_ns);
-      ++it;
-      continue;
+    if (next_->t_arrival_ns > now_ns) {
+      return;
     }
-    schedule(*it, capture_ns);
-    it = ahead_.erase(it);
+    mailbox_.post(measure(*next_));
+    next_.reset();
   }
 }
 
-void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_t capture_ns) {
+core::PoseMeasurement ReplayPacer::measure(const datasets::MeasurementRow& recorded) {
+  const std::int64_t capture_ns = to_ns(recorded.measurement.t_capture);
   core::PoseMeasurement replayed = recorded.measurement;
   replayed.t_capture = loop_time(capture_ns, dt_);
   if (const std::optional<vision::Image> image = frames_ ? frames_->at(capture_ns) : std::nullopt) {
@@ -207,9 +194,10 @@ void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_
     frame.image = *image;
     frame.t_capture = replayed.t_capture;
     frame.sequence = recorded.measurement.sequence;
-    // As the live rig does: the loop's newest prediction, unless the loop stopped publishing.
+    // As the rig and a live tracker do: the loop's newest prediction, unless the loop stopped
+    // publishing (the loop's clock, not the stamp).
     const std::optional<core::PosePrior> prior = mailbox_.prior();
-    const bool fresh = prior && replayed.t_capture - prior->t <= core::PosePrior::kMaxAge;
+    const bool fresh = prior && clock_.now() - prior->t <= core::PosePrior::kMaxAge;
     replayed = tracker_->track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
     ++figures_.frames_tracked;
     figures_.tracked_valid += replayed.valid() ? 1 : 0;
@@ -231,12 +219,12 @@ void ReplayPacer::schedule(const datasets::MeasurementRow& recorded, std::int64_
   if (figures_.truth.any) {
     score_against_truth(replayed, recorded.measurement, capture_ns);
   }
-  scheduled_.emplace_back(recorded.t_arrival_ns, replayed);  // the recorded arrival delay
+  return replayed;
 }
 
 void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
                                       std::int64_t capture_ns) {
-  // The truth at the tick the image was captured in (capture times are on the tick grid in `sim`).
+  // The truth at the first tick at or after the image's stamp (its capture, to the stamp's noise).
   if (truth_row_.t_ns < capture_ns && !truth_->next_at_or_after(capture_ns, truth_row_)) {
     return;  // a killed recording's truth may end before its last measurements
   }

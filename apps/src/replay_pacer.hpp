@@ -126,9 +126,10 @@ struct ReplayFigures {
   } truth;
 };
 
-/// Between ticks: compare the tick with the recording, run the tracker on the frames captured at
-/// this tick (or replay the recorded measurements where there is no image or no tracker), move
-/// the recorded encoders and the clock on, and post what has arrived.
+/// Between ticks: compare the tick with the recording, move the recorded encoders and the clock
+/// on, and post the measurements that have arrived by then, the tracker run again on their frames
+/// at their arrival, as the rig and a live tracker run it (or the recorded measurements where there
+/// is no image or no tracker).
 class ReplayPacer final : public control::TickPacer {
  public:
   /// `tracker` nullptr: the recorded measurements are replayed.
@@ -140,8 +141,8 @@ class ReplayPacer final : public control::TickPacer {
 
  private:
   void compare(const control::TickRecord& done);
-  void capture(std::int64_t now_ns);
-  void schedule(const datasets::MeasurementRow& recorded, std::int64_t capture_ns);
+  void deliver(std::int64_t now_ns);
+  core::PoseMeasurement measure(const datasets::MeasurementRow& recorded);
   void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
                            std::int64_t capture_ns);
 
@@ -160,9 +161,7 @@ class ReplayPacer final : public control::TickPacer {
   RecordedTick row_;
   std::optional<datasets::StreamReader<datasets::TruthRow>> truth_;  ///< scoring only
   datasets::TruthRow truth_row_;
-  std::deque<datasets::MeasurementRow> ahead_;
-  std::int64_t next_capture_ns_ = std::numeric_limits<std::int64_t>::max();  ///< the earliest in ahead_
-  std::deque<std::pair<std::int64_t, core::PoseMeasurement>> scheduled_;
+  std::optional<datasets::MeasurementRow> next_;  ///< read, not yet arrived
 };
 
 }  // namespace exoservo::apps

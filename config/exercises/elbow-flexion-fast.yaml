@@ -6,8 +6,14 @@
 name: elbow-flexion-fast
 description: "Elbow flexion/extension from 90°, faster (max 60°/s): Rahman et al. Fig. 6"
 space: joint
-profile: cubic
+# Minimum jerk (quintic, rest to rest at each waypoint: every one here is a turn), its
+# acceleration bounded: the cubic's short last move (110° → 90° at 60°/s) decelerated the falling
+# forearm at 480°/s² with a step at its start, and with gravity near its largest at 90° that asked
+# a heavy or hypertonic arm's elbow for more than its 15 N·m (docs/safety.md, "Feasible
+# exercises"). The long moves' peaks are 66–85°/s², under the bound; the last move takes 1.07 s.
+profile: quintic
 max_velocity_deg_s: 60
+max_acceleration_deg_s2: 100
 repetitions: 2
 dwell_s: 0.5
 rest_deg: [30, 20, 0, 90, 0, -5, 0]

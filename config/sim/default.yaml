@@ -29,7 +29,7 @@ plant:
     # (EC90 flat 12 pole pairs, ratio 120; EC45 flat 8 pole pairs, ratios 160/160/100/64/64).
     counts_per_rev: [8640, 8640, 7680, 7680, 4800, 3072, 3072]
     velocity_filter_hz: 20     # backward difference through a first-order low-pass
-    zero_offset_deg: 0         # each encoder's zero off its link's by up to ± this (homing), seeded
+    zero_offset_deg: 0.3       # each encoder's zero off its link's by up to ± this (homing), seeded
   human_passive: true          # the subject's passive joint stiffness and damping
   spasticity: true             # as the subject file says (only spastic subjects have it)
   disturbance:                 # external torque noise, off by default
@@ -37,13 +37,12 @@ plant:
     std_nm: [0.5, 0.5, 0.3, 0.3, 0.1, 0.05, 0.05]
     bandwidth_hz: 2
   end_stop_margin_deg: 5       # mechanical stops beyond the Table 2 workspace
-  # The less friendly plant (issue 14, item 7; docs/simulation.md): encoder zero offsets (0.3°),
-  # DH twist errors (0.2°), the tags on a compliant cuff, and the camera's latency jitter and stamp
-  # noise (config/vision/). Built and tested, off here until the resistance thresholds and the
-  # fast elbow exercise are re-derived on it: docs/experiments/session-less-friendly.yaml has it on.
-  dh_twist_error_deg: 0        # each joint axis's twist α off the drawing by up to ± this, seeded
+  # The less friendly plant (issue 14, item 7; docs/simulation.md): encoder zero offsets (above),
+  # DH twist errors, the tags on a compliant cuff, and the camera's latency jitter and stamp noise
+  # (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier plant from this file.
+  dh_twist_error_deg: 0.2      # each joint axis's twist α off the drawing by up to ± this, seeded
   cuff:                        # the tags' cuff on soft tissue: a mass on a spring-damper to the hand
-    enabled: false
+    enabled: true
     mass_kg: 0.15              # cuff and tag plate
     stiffness_n_per_m: 3000    # Schiebl et al. 2025: arm-cuff interfaces 2.1–4.5 N/mm
     damping_ratio: 0.3

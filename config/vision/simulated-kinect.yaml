@@ -11,10 +11,10 @@ simulated_camera:
   blur_sigma_px: 0.7
   noise_std: 2.0
   latency_s: 0.075             # Kinect v1 RGB: 60–90 ms from exposure to the host
-  # Each frame's latency within latency_s ± this (uniform), and its stamp's error (standard
-  # deviation): off here, on in docs/experiments/simulated-kinect-jittery.yaml (issue 14, item 7).
-  latency_jitter_s: 0
-  timestamp_noise_s: 0
+  # Each frame's latency within latency_s ± this (uniform: 60–90 ms), and its stamp's error
+  # (standard deviation): the less friendly plant's timing (issue 14, item 7; docs/simulation.md).
+  latency_jitter_s: 0.015
+  timestamp_noise_s: 0.002
   drop_probability: 0.01
   occlusion_probability: 0.0
   occlusion_max_fraction: 0.5

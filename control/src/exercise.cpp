@@ -53,7 +53,8 @@ Vector7 parse_posture_deg(const ConfigNode& node, const kinematics::RobotModel& 
 }
 
 Exercise parse_exercise(const ConfigNode& root, const kinematics::RobotModel& model) {
-  root.allow_only({"name", "description", "space", "profile", "max_velocity_deg_s", "repetitions", "dwell_s",
+  root.allow_only({"name", "description", "space", "profile", "max_velocity_deg_s", "max_acceleration_deg_s2",
+                   "repetitions", "dwell_s",
                    "rest_deg", "waypoints", "calibration"});
   Exercise ex;
   ex.source = root.file();
@@ -78,6 +79,12 @@ Exercise parse_exercise(const ConfigNode& root, const kinematics::RobotModel& mo
     profile.fail("profile must be 'cubic' or 'quintic'");
   }
   ex.max_speed = deg_to_rad(root.at("max_velocity_deg_s").as_double_in(1.0, 180.0));
+  if (const auto a = root.find("max_acceleration_deg_s2")) {
+    if (ex.profile != Profile::kQuintic) {
+      a->fail("max_acceleration_deg_s2 needs profile: quintic (its moves are rest to rest; the cubic spline's are not)");
+    }
+    ex.max_acceleration = deg_to_rad(a->as_double_in(1.0, 10000.0));
+  }
   ex.repetitions = root.at("repetitions").as_int_in(1, 100);
   ex.dwell = root.has("dwell_s") ? root.at("dwell_s").as_double_in(0.0, 60.0) : 0.0;
 
@@ -130,7 +137,8 @@ JointTrajectory exercise_trajectory(const Exercise& exercise) {
     }
   }
   via.push_back({exercise.rest, 0.0});
-  return JointTrajectory(exercise.rest, via, exercise.max_speed, exercise.profile);
+  return JointTrajectory(exercise.rest, via, exercise.max_speed, exercise.profile, SpeedNorm::kMaxComponent,
+                         exercise.max_acceleration);
 }
 
 std::vector<int> moving_joints(const Exercise& exercise) {

@@ -82,13 +82,17 @@ std::vector<Eigen::Matrix<double, N, 1>> spline_velocities(const std::vector<Eig
 
 template <int N>
 PolynomialTrajectory<N>::PolynomialTrajectory(const Vector& start, const std::vector<PathPoint<N>>& via,
-                                              double max_speed, Profile profile, SpeedNorm norm)
+                                              double max_speed, Profile profile, SpeedNorm norm,
+                                              double max_acceleration)
     : norm_(norm) {
   if (via.empty()) {
     throw InputError("trajectory: at least one via point is needed");
   }
   if (!(max_speed > 0.0) || !std::isfinite(max_speed)) {
     throw InputError("trajectory: peak speed must be positive and finite, got " + std::to_string(max_speed));
+  }
+  if (!(max_acceleration > 0.0)) {
+    throw InputError("trajectory: peak acceleration must be positive, got " + std::to_string(max_acceleration));
   }
   if (!start.allFinite()) {
     throw InputError("trajectory: start posture is not finite");
@@ -98,18 +102,30 @@ PolynomialTrajectory<N>::PolynomialTrajectory(const Vector& start, const std::ve
       throw InputError("trajectory: a via point is not finite or has a negative dwell");
     }
   }
-  // First guess: each move takes the time a rest-to-rest profile needs at max_speed.
-  const double shape = profile == Profile::kQuintic ? 1.875 : 1.5;  // peak / mean speed
+  // First guess: each move takes the time a rest-to-rest profile needs at max_speed. For the
+  // quintic (minimum jerk, q = q0 + Δ (10 s³ − 15 s⁴ + 6 s⁵)) it is exact: peak speed 1.875 Δ/T,
+  // peak acceleration 10/√3 Δ/T² at s = (3 − √3)/6; a move whose acceleration that would exceed
+  // takes the time that meets it.
+  const bool quintic = profile == Profile::kQuintic;
+  const double shape = quintic ? 1.875 : 1.5;  // peak / mean speed
+  const double acceleration_shape = 10.0 / std::sqrt(3.0);
   std::vector<double> lengths;
   Vector from = start;
   for (const PathPoint<N>& p : via) {
     const double excursion = speed(p.q - from);
-    lengths.push_back(std::max(shape * excursion / max_speed, 1e-3));
+    double length = shape * excursion / max_speed;
+    if (quintic) {
+      length = std::max(length, std::sqrt(acceleration_shape * excursion / max_acceleration));
+    }
+    lengths.push_back(std::max(length, 1e-3));
     from = p.q;
   }
   build(start, via, lengths, profile);
-  // Uniform time scaling makes the peak speed exact.
-  const double peak = peak_speed();
+  // The cubic spline's via velocities make its peak speed differ from the guess: uniform time
+  // scaling makes it exact. The quintic's guess is exact already; scaled all the same (by the
+  // sampled peak's rounding) where no acceleration bound is set, as it always was, and not where
+  // one is, whose moves' lengths it would shorten past the bound.
+  const double peak = quintic && std::isfinite(max_acceleration) ? 0.0 : peak_speed();
   if (peak > 0.0) {
     const double scale = peak / max_speed;
     for (double& length : lengths) {

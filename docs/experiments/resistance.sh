@@ -7,6 +7,9 @@
 # spastic subject s1-spastic with and without its catch (the plant's spasticity off: hypertonia
 # only). Prints the largest sustained |ρ| per joint and the run it came from. Needs python3-numpy.
 set -euo pipefail
+# The analysis at the end needs numpy: find out now, not after the runs.
+${PYTHON:-python3} -c 'import numpy' 2>/dev/null ||
+  { echo "resistance.sh: ${PYTHON:-python3} has no numpy (apt-get install python3-numpy; PYTHON=/usr/bin/python3)" >&2; exit 2; }
 exo=${EXO:-build/release/apps/exoservo}
 out=${1:-runs/resistance}
 mkdir -p "$out"

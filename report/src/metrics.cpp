@@ -135,6 +135,8 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
     const core::Vector7 e = s.rec.q_ref - s.truth.q;  // DESIGN.md: reference minus actual
     sum_sq += e.cwiseAbs2();
     m.max_abs_error_deg = m.max_abs_error_deg.cwiseMax(e.cwiseAbs() * kDegreesPerRadian);
+    m.measured_max_abs_error_deg =
+        m.measured_max_abs_error_deg.cwiseMax((s.rec.q_ref - s.rec.q).cwiseAbs() * kDegreesPerRadian);
     const double ex = (s.truth.x_ref - s.truth.x).norm();
     cart_sq += ex * ex;
     m.cartesian_max_m = std::max(m.cartesian_max_m, ex);
@@ -240,6 +242,10 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
       m.worst_moving_max_abs_error_deg = m.max_abs_error_deg[j];
       m.worst_moving_joint = j;
     }
+    if (m.measured_max_abs_error_deg[j] >= m.worst_moving_measured_max_abs_error_deg) {
+      m.worst_moving_measured_max_abs_error_deg = m.measured_max_abs_error_deg[j];
+      m.worst_moving_measured_joint = j;
+    }
   }
   return m;
 }
@@ -267,7 +273,10 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
                   {"max_abs_error_deg", seven(m.max_abs_error_deg)},
                   {"moving", moving},
                   {"worst_moving_max_abs_error_deg", m.worst_moving_max_abs_error_deg},
-                  {"worst_moving_joint", m.worst_moving_joint + 1}};
+                  {"worst_moving_joint", m.worst_moving_joint + 1},
+                  {"measured_max_abs_error_deg", seven(m.measured_max_abs_error_deg)},
+                  {"worst_moving_measured_max_abs_error_deg", m.worst_moving_measured_max_abs_error_deg},
+                  {"worst_moving_measured_joint", m.worst_moving_measured_joint + 1}};
   }
   const auto position_error = [](const PositionError& e) {
     return nlohmann::ordered_json{{"rms_error_m", e.rms_m}, {"max_error_m", e.max_m}, {"seconds", e.seconds}};

@@ -1,6 +1,7 @@
 #include "exoservo/sim/camera_rig.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "exoservo/core/error.hpp"
 
@@ -38,7 +39,7 @@ void CameraRig::use_tracker_intrinsics(const vision::CameraModel& camera) {
   }
 }
 
-void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::MeasurementMailbox& mailbox) {
+void CameraRig::capture(double t, const core::Isometry3& T_base_ee) {
   if (config_.mode == CameraMode::kOff || t + 1e-12 < next_capture_) {
     return;
   }
@@ -58,41 +59,31 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
   double stamp = t;
   if (config_.simulated.timestamp_noise_s > 0.0) {
     stamp += config_.simulated.timestamp_noise_s * std::normal_distribution<double>(0.0, 1.0)(timing_rng_);
+    // In whole nanoseconds, as a driver's stamp and a dataset hold it (datasets::to_ns), so that a
+    // recording replays to the bit.
+    // Not before the session's clock starts (the frame at t = 0 is the session's first).
+    stamp = std::max(0.0, static_cast<double>(std::llround(stamp * 1e9)) * 1e-9);
   }
-  core::PoseMeasurement m;
-  const bool blocked = within(config_.blackouts);
-  if (blocked) {
-    m.t_capture = stamp;
+  InFlight f;
+  f.captured = t;
+  f.flip = within(config_.faults.flips);
+  core::PoseMeasurement& m = f.measurement;
+  m.t_capture = stamp;
+  if (within(config_.blackouts)) {
     m.status = core::MeasurementStatus::kNoTags;
   } else if (config_.mode == CameraMode::kIdeal) {
     m = camera_->ideal(T_cam_ee, stamp);
     m.T_cam_tag.translation().z() *= ideal_scale_;  // a focal-length error biases depth only
-  } else if (const std::optional<vision::Frame> frame = camera_->render(T_cam_ee, stamp)) {
+  } else if (std::optional<vision::Frame> frame = camera_->render(T_cam_ee, stamp)) {
     if (frame_sink_) {
       frame_sink_(*frame);
     }
-    // The loop's newest prediction, unless the loop has stopped publishing: a stale prior would
-    // steer the tracker's region of interest to where the hand was.
-    const std::optional<core::PosePrior> prior = mailbox.prior();
-    const bool fresh = prior && t - prior->t <= core::PosePrior::kMaxAge;  // the loop's clock, not the stamp
-    m = tracker_->track(*frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+    f.frame = std::move(frame);  // tracked on arrival at the host, as a live tracker does
   } else {
-    m.t_capture = stamp;
     m.status = core::MeasurementStatus::kDropped;
-  }
-  ++status_counts_[static_cast<std::size_t>(m.status)];
-  if (m.status == core::MeasurementStatus::kDropped) {
+    ++status_counts_[static_cast<std::size_t>(m.status)];
     return;  // nothing arrives
   }
-  if (m.valid() && within(config_.faults.flips)) {
-    // The planar ambiguity's other solution: the tag's normal mirrored about the line of sight,
-    // at the same position (what a tracker with nothing to decide by may report).
-    const core::Vector3 v = -m.T_cam_tag.translation().normalized();
-    const core::Vector3 n = m.T_cam_tag.linear().col(2);
-    const core::Vector3 mirrored = 2.0 * n.dot(v) * v - n;
-    m.T_cam_tag.linear() = Eigen::Quaterniond::FromTwoVectors(n, mirrored).toRotationMatrix() * m.T_cam_tag.linear();
-  }
-  detections_ += m.valid() ? 1 : 0;
   const double late = within(config_.faults.latency_spikes) ? config_.faults.latency_spike_s : 0.0;
   double latency = config_.simulated.latency_s + late;
   if (config_.simulated.latency_jitter_s > 0.0) {
@@ -100,11 +91,36 @@ void CameraRig::capture(double t, const core::Isometry3& T_base_ee, core::Measur
   }
   // One stream: a frame never overtakes the one before it.
   last_arrival_ = std::max(last_arrival_, t + latency);
-  in_flight_.push_back({last_arrival_, t, m});
+  f.arrival = last_arrival_;
+  in_flight_.push_back(std::move(f));
+}
+
+void CameraRig::measure(double t, InFlight& f, core::MeasurementMailbox& mailbox) {
+  core::PoseMeasurement& m = f.measurement;
+  if (f.frame) {
+    // The loop's newest prediction when the frame reaches the tracker, unless the loop has stopped
+    // publishing: a stale prior would steer the tracker's region of interest to where the hand
+    // was. Tracking on arrival, with the prior of that tick, is what replay can repeat to the bit:
+    // a recording holds the arrival exactly, and the capture only as the (noisy) stamp.
+    const std::optional<core::PosePrior> prior = mailbox.prior();
+    const bool fresh = prior && t - prior->t <= core::PosePrior::kMaxAge;  // the loop's clock, not the stamp
+    m = tracker_->track(*f.frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+  }
+  if (m.valid() && f.flip) {
+    // The planar ambiguity's other solution: the tag's normal mirrored about the line of sight,
+    // at the same position (what a tracker with nothing to decide by may report).
+    const core::Vector3 v = -m.T_cam_tag.translation().normalized();
+    const core::Vector3 n = m.T_cam_tag.linear().col(2);
+    const core::Vector3 mirrored = 2.0 * n.dot(v) * v - n;
+    m.T_cam_tag.linear() = Eigen::Quaterniond::FromTwoVectors(n, mirrored).toRotationMatrix() * m.T_cam_tag.linear();
+  }
+  ++status_counts_[static_cast<std::size_t>(m.status)];
+  detections_ += m.valid() ? 1 : 0;
 }
 
 void CameraRig::deliver(double t, core::MeasurementMailbox& mailbox) {
   while (!in_flight_.empty() && in_flight_.front().arrival <= t + 1e-12) {
+    measure(t, in_flight_.front(), mailbox);
     latencies_ms_.push_back((t - in_flight_.front().captured) * 1000.0);
     mailbox.post(in_flight_.front().measurement);
     in_flight_.pop_front();

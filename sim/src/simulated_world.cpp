@@ -47,7 +47,7 @@ bool SimulatedWorld::await_next_tick(const control::TickRecord& done) {
     plant_.set_applied_torque(J.topRows<3>().transpose() * pull);
     cuff_->advance(x_hand, v_hand, world_.model.gravity);
   }
-  camera_.capture(done.t, T_base_tags, mailbox_);
+  camera_.capture(done.t, T_base_tags);
   if (link_ != nullptr) {
     link_->before_step(done.t);
   }

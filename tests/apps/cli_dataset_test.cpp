@@ -94,7 +94,7 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_EQ(r["torque_rms_difference_nm"].get<double>(), 0.0);
   // Scored against the simulator's truth: the replayed measurements are the recorded ones, so
   // their errors are too, and the RMS is the one computed here from the files themselves
-  // (measurements/ against truth/ at the tick of capture). The camera's scale error
+  // (measurements/ against truth/ at the first tick at or after each stamp). The camera's scale error
   // (uncertainty.camera_scale: the true focal length 0.5 % longer than the intrinsics say) alone
   // would shorten every depth by 0.5 % of ~0.74 m, 3.7 mm: the error is of that order, not zero.
   const nlohmann::json truth = r["against_truth"];
@@ -116,7 +116,10 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
     double sq = 0.0;
     std::size_t n = 0;
     for (const auto& [t, p] : recorded_positions(kSample)) {
-      const std::array<double, 3>& q = true_positions.at(t);
+      // The truth at the first tick at or after the stamp (the capture, to the stamp's noise).
+      const auto at = true_positions.lower_bound(t);
+      ASSERT_NE(at, true_positions.end());
+      const std::array<double, 3>& q = at->second;
       sq += (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
       ++n;
     }

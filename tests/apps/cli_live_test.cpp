@@ -9,12 +9,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -34,35 +37,54 @@ using testing::slurp;
 using namespace testing;  // live_helpers.hpp
 
 // The server's truth log put on the run's recording (dataset add-truth): each tick's true joints
-// are what its encoders read, to one count of the encoder (its resolution, from the session file
-// the recording keeps) plus the motion over two robot ticks (the state's age at the tick, and the
-// log's row nearest to it, each up to one). A virtual machine may stall either process, so 99 %
-// of the ticks, not all, must be within it. Then the recording checks, exports its true
-// trajectory and replays with the truth scored.
+// are what its encoders read, less the encoder's zero offset (a constant per joint, within the
+// session file's plant.encoder.zero_offset_deg: the homing error the plant draws), to one count of
+// the encoder (its resolution, from the session file the recording keeps) plus the motion over two
+// robot ticks (the state's age at the tick, and the log's row nearest to it, each up to one). A
+// virtual machine may stall either process, so 99 % of the ticks, not all, must be within it. Then
+// the recording checks, exports its true trajectory and replays with the truth scored.
 void expect_truth_matches_the_encoders(const std::string& rec, const std::string& truth_log) {
   const CliRun add = run("dataset add-truth " + rec + " " + truth_log);
   ASSERT_EQ(add.exit_code, 0) << add.out << add.err;
   const YAML::Node session = YAML::Load(YAML::LoadFile(rec + "/meta.yaml")["files"]["session"].as<std::string>());
   const std::vector<double> counts = session["plant"]["encoder"]["counts_per_rev"].as<std::vector<double>>();
+  const double zero_offset_bound = session["plant"]["encoder"]["zero_offset_deg"].as<double>() * M_PI / 180.0;
   ASSERT_EQ(counts.size(), 7u);
   datasets::StreamReader<datasets::JointRow> joints(rec, datasets::kJoints);
   datasets::StreamReader<datasets::TruthRow> truth(rec, datasets::kTruth);
   datasets::JointRow encoders;
   datasets::TruthRow row;
-  int rows = 0, within = 0;
+  std::vector<std::array<double, 7>> difference, slack;
   while (joints.next(encoders)) {
     ASSERT_TRUE(truth.next(row)) << "a truth row for every tick";
     ASSERT_EQ(row.t_ns, encoders.t_ns);
-    bool ok = true;
+    std::array<double, 7> d{}, e{};
     for (int j = 0; j < 7; ++j) {
-      const double resolution = 2.0 * M_PI / counts[static_cast<std::size_t>(j)];
-      ok = ok && std::abs(row.q[j] - encoders.q[j]) <= resolution + std::abs(encoders.dq[j]) * 0.001 + 1e-12;
+      const auto i = static_cast<std::size_t>(j);
+      d[i] = encoders.q[j] - row.q[j];
+      e[i] = 2.0 * M_PI / counts[i] + std::abs(encoders.dq[j]) * 0.001 + 1e-12;
     }
-    within += ok ? 1 : 0;
-    ++rows;
+    difference.push_back(d);
+    slack.push_back(e);
   }
-  EXPECT_GT(rows, 1000);
-  EXPECT_GE(within, 0.99 * rows) << within << " of " << rows << " ticks within a count and two ticks of motion";
+  const std::size_t rows = difference.size();
+  ASSERT_GT(rows, 1000u);
+  std::array<double, 7> offset{};
+  for (std::size_t j = 0; j < 7; ++j) {  // each joint's offset: its median difference
+    std::vector<double> column;
+    for (const auto& d : difference) column.push_back(d[j]);
+    std::nth_element(column.begin(), column.begin() + static_cast<std::ptrdiff_t>(rows / 2), column.end());
+    offset[j] = column[rows / 2];
+    EXPECT_LE(std::abs(offset[j]), zero_offset_bound + 2.0 * M_PI / counts[j]) << "joint " << j + 1;
+  }
+  std::size_t within = 0;
+  for (std::size_t k = 0; k < rows; ++k) {
+    bool ok = true;
+    for (std::size_t j = 0; j < 7; ++j) ok = ok && std::abs(difference[k][j] - offset[j]) <= slack[k][j];
+    within += ok ? 1 : 0;
+  }
+  EXPECT_GE(within, 0.99 * static_cast<double>(rows))
+      << within << " of " << rows << " ticks within a count and two ticks of motion of the zero offset";
 
   EXPECT_EQ(run("dataset check " + rec).exit_code, 0);
   const CliRun tum = run("dataset export " + rec + " --tum " + rec + "-true.tum --truth");

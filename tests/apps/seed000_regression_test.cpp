@@ -1,14 +1,20 @@
 // Seed 000's joint-space figures, as `exoservo compare` gives them, held to their spread over
 // seeds, and the orders the paper reports (docs/results.md, Seed 000) held on every draw.
 //
-// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-17
-// with, for each seed N,
+// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-21
+// on the less friendly plant with, for each seed N,
 //   exoservo compare --exercises elbow-flexion-slow,elbow-forearm --controllers smc,ctc,pid
 //       --subjects s1 --seed N --out DIR
-// (the worst moving joint's largest error, deg: on elbow-flexion-slow SMC 0.537 ± 0.036, CTC
-// 0.300 ± 0.035, PID 1.114 ± 0.025, at the elbow; on elbow-forearm SMC 3.910 ± 0.307 and CTC
-// 1.962 ± 0.126 at the forearm, PID 0.854 ± 0.023 at the elbow). The orders below held on all
-// eight draws. Re-measure them when the loop or the plant changes on purpose.
+// The worst moving joint's largest error, deg, measured (reference − encoders: what the paper's
+// figures are) and true (reference − the true joint: it also holds the encoder's zero offset, up to
+// 0.3°, drawn per seed):
+//   elbow-flexion-slow, the elbow: SMC 0.529 ± 0.030 measured, 0.550 ± 0.079 true; CTC 0.341 ±
+//   0.022, 0.444 ± 0.120; PID 1.196 ± 0.032, 1.261 ± 0.177;
+//   elbow-forearm: SMC 3.949 ± 0.323, 3.930 ± 0.335 and CTC 1.964 ± 0.178, 1.856 ± 0.284 at the
+//   forearm; PID 0.929 ± 0.030, 0.993 ± 0.177 at the elbow.
+// The orders below held on all eight draws in the measured error; in the true one the offsets
+// reorder the slow elbow's CTC and SMC on three of eight. Re-measure them when the loop or the
+// plant changes on purpose.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,16 +28,20 @@ namespace exoservo::testing {
 namespace {
 
 struct Expected {
-  Spread max_error_deg;
-  int worst_joint;  // 1-based: 4 elbow, 5 forearm
+  Spread measured_max_error_deg;
+  Spread true_max_error_deg;
+  int worst_joint;  // 1-based: 4 elbow, 5 forearm (the same for both figures on every draw)
 };
 
 TEST(Seed000Regression, TheElbowFiguresStayWithinTheirSpreadAndThePapersOrdersHold) {
   const std::map<std::string, Expected> expected = {
-      {"elbow-flexion-slow/smc", {{0.537, 0.036}, 4}}, {"elbow-flexion-slow/ctc", {{0.300, 0.035}, 4}},
-      {"elbow-flexion-slow/pid", {{1.114, 0.025}, 4}}, {"elbow-forearm/smc", {{3.910, 0.307}, 5}},
-      {"elbow-forearm/ctc", {{1.962, 0.126}, 5}},      {"elbow-forearm/pid", {{0.854, 0.023}, 4}}};
-  std::map<std::string, double> sum;
+      {"elbow-flexion-slow/smc", {{0.529, 0.030}, {0.550, 0.079}, 4}},
+      {"elbow-flexion-slow/ctc", {{0.341, 0.022}, {0.444, 0.120}, 4}},
+      {"elbow-flexion-slow/pid", {{1.196, 0.032}, {1.261, 0.177}, 4}},
+      {"elbow-forearm/smc", {{3.949, 0.323}, {3.930, 0.335}, 5}},
+      {"elbow-forearm/ctc", {{1.964, 0.178}, {1.856, 0.284}, 5}},
+      {"elbow-forearm/pid", {{0.929, 0.030}, {0.993, 0.177}, 4}}};
+  std::map<std::string, double> sum, true_sum;
   for (int seed : {1, 2}) {
     const std::string dir = fresh_dir("seed000_s" + std::to_string(seed));
     const CliRun r = run("compare --exercises elbow-flexion-slow,elbow-forearm --controllers smc,ctc,pid --subjects s1 "
@@ -47,12 +57,17 @@ TEST(Seed000Regression, TheElbowFiguresStayWithinTheirSpreadAndThePapersOrdersHo
       const Expected& e = expected.at(key);
       EXPECT_FALSE(run_figures["stopped"].get<bool>()) << key;
       EXPECT_EQ(run_figures["worst_moving_joint"].get<int>(), e.worst_joint) << key;
-      error[key] = run_figures["worst_moving_max_abs_error_deg"].get<double>();
+      EXPECT_EQ(run_figures["worst_moving_measured_joint"].get<int>(), e.worst_joint) << key;
+      error[key] = run_figures["worst_moving_measured_max_abs_error_deg"].get<double>();
+      const double true_error = run_figures["worst_moving_max_abs_error_deg"].get<double>();
       sum[key] += error[key];
-      e.max_error_deg.expect_within(error[key], key, seed);
+      true_sum[key] += true_error;
+      e.measured_max_error_deg.expect_within(error[key], key + ", measured", seed);
+      e.true_max_error_deg.expect_within(true_error, key + ", true", seed);
     }
-    // The slow elbow: the model-based laws below PID, CTC below SMC (here; the paper has SMC
-    // lowest). The multi-joint exercise: PID better than CTC, as the paper singles out, SMC worst.
+    // In the measured error, as the paper's. The slow elbow: the model-based laws below PID, CTC
+    // below SMC (here; the paper has SMC lowest). The multi-joint exercise: PID better than CTC,
+    // as the paper singles out, SMC worst.
     EXPECT_LT(error["elbow-flexion-slow/ctc"], error["elbow-flexion-slow/smc"]) << seed;
     EXPECT_LT(error["elbow-flexion-slow/smc"], error["elbow-flexion-slow/pid"]) << seed;
     EXPECT_LT(error["elbow-forearm/pid"], error["elbow-forearm/ctc"]) << seed;
@@ -60,7 +75,9 @@ TEST(Seed000Regression, TheElbowFiguresStayWithinTheirSpreadAndThePapersOrdersHo
   }
   // The two draws' mean, held to the eight's mean within four standard errors (SD/√2).
   for (const auto& [key, e] : expected) {
-    Spread{e.max_error_deg.mean, e.max_error_deg.sd / std::sqrt(2.0)}.expect_within(sum[key] / 2.0, key + ", mean of seeds 1–2", 0);
+    const auto standard_error = [](const Spread& s) { return Spread{s.mean, s.sd / std::sqrt(2.0)}; };
+    standard_error(e.measured_max_error_deg).expect_within(sum[key] / 2.0, key + ", measured, mean of seeds 1–2", 0);
+    standard_error(e.true_max_error_deg).expect_within(true_sum[key] / 2.0, key + ", true, mean of seeds 1–2", 0);
   }
 }
 

@@ -1,13 +1,13 @@
 // Seed 001's reaching figures on the rendered camera, as `exoservo compare` gives them, held to the
 // spread they show over seeds: a regression moves a figure out of what the plant's draws explain.
 //
-// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-17
-// with, for each seed N,
+// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-21
+// on the less friendly plant with, for each seed N,
 //   exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
 //       --subjects s1 --seed N --out DIR
-// (tracking-phase true RMS error, mm: adaptive-tde 2.38 ± 0.17, adaptive-tde-norec 2.83 ± 0.53;
-// adaptive-tde's base-frame error 3.42 ± 0.71 mm, its sent torque above 10 Hz 3.30 ± 0.05 N·m and
-// chattering 1.079 ± 0.014 N·m/tick; norec over adaptive-tde 1.19 on average, 0.98 to 1.48).
+// (tracking-phase true RMS error, mm: adaptive-tde 1.99 ± 0.18, adaptive-tde-norec 2.57 ± 0.55;
+// adaptive-tde's base-frame error 3.21 ± 0.55 mm, its sent torque above 10 Hz 3.26 ± 0.04 N·m and
+// chattering 1.080 ± 0.012 N·m/tick; norec over adaptive-tde 1.29 on average, 1.07 to 1.63).
 // Re-measure them when the loop or the plant changes on purpose (docs/results.md, Seed 001).
 #include <gtest/gtest.h>
 
@@ -23,11 +23,11 @@ namespace exoservo::testing {
 namespace {
 
 TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
-  const Spread tde_error_mm{2.380, 0.173};
-  const Spread norec_error_mm{2.831, 0.525};
-  const Spread tde_base_error_mm{3.415, 0.713};
-  const Spread tde_fast_torque_nm{3.296, 0.050};
-  const Spread tde_chattering_nm{1.079, 0.014};
+  const Spread tde_error_mm{1.993, 0.182};
+  const Spread norec_error_mm{2.570, 0.545};
+  const Spread tde_base_error_mm{3.213, 0.547};
+  const Spread tde_fast_torque_nm{3.260, 0.042};
+  const Spread tde_chattering_nm{1.080, 0.012};
   double ratio_sum = 0.0;
   double tde_sum = 0.0;
   const int seeds[] = {1, 2, 3};
@@ -56,7 +56,7 @@ TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
     tde_sum += tde_mm;
     std::printf("seed %d: adaptive-tde %.2f mm, norec %.2f mm\n", seed, tde_mm, norec_mm);
   }
-  // The recursive estimator lowers the error on average over draws (one draw in eight it does not);
+  // The recursive estimator lowers the error on average over draws (on this plant on all eight);
   // without it the two laws are the same and the ratio is exactly 1.
   EXPECT_GT(ratio_sum / 3.0, 1.0);
   // The three draws' mean, held to the eight's mean within four standard errors (SD/√3): a

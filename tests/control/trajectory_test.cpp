@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "exoservo/core/error.hpp"
 
 namespace exoservo::control {
@@ -116,6 +119,37 @@ TEST(Trajectory, HoldsTheEndsOutsideItsTimeRange) {
   EXPECT_EQ(traj.sample(-1.0).q, traj.sample(0.0).q);
   EXPECT_EQ(traj.sample(traj.duration() + 5.0).q, traj.sample(traj.duration()).q);
   EXPECT_EQ(traj.sample(traj.duration() + 5.0).dq, Vector7::Zero());
+}
+
+// The acceleration bound, checked on the position alone (second central differences of sample().q,
+// not the polynomial's own ddq): the short move is slowed to meet it exactly, the long ones keep
+// the peak speed and stay under it.
+TEST(Trajectory, QuinticMovesKeepTheirPeakAccelerationWithinTheBound) {
+  const double speed = 1.0, bound = 2.0;  // rad/s, rad/s²
+  const std::vector<ViaPoint> path = {{posture(0.3, 0.0), 0.0}, {posture(1.8, 0.0), 0.0}, {posture(1.6, 0.0), 0.0}};
+  const JointTrajectory free(posture(1.5, 0.0), path, speed, Profile::kQuintic);
+  const JointTrajectory bounded(posture(1.5, 0.0), path, speed, Profile::kQuintic, SpeedNorm::kMaxComponent, bound);
+  const auto peak_acceleration = [](const JointTrajectory& traj, double from, double to) {
+    const double h = 1e-4;
+    double peak = 0.0;
+    for (double t = from + h; t < to - h; t += 1e-3) {
+      const double a = (traj.sample(t + h).q[3] - 2.0 * traj.sample(t).q[3] + traj.sample(t - h).q[3]) / (h * h);
+      peak = std::max(peak, std::abs(a));
+    }
+    return peak;
+  };
+  const auto moves = bounded.moves();
+  ASSERT_EQ(moves.size(), 3u);
+  // The last move, 0.2 rad: unbounded it would peak at 10/√3 · 0.2 / (1.875 · 0.2)² ≈ 8.2 rad/s².
+  EXPECT_GT(peak_acceleration(free, free.moves().back().first, free.moves().back().second), 4.0 * bound);
+  EXPECT_NEAR(peak_acceleration(bounded, moves.back().first, moves.back().second), bound, 1e-3 * bound);
+  for (std::size_t k = 0; k + 1 < moves.size(); ++k) {
+    EXPECT_LT(peak_acceleration(bounded, moves[k].first, moves[k].second), bound) << "move " << k;
+    EXPECT_NEAR(moves[k].second - moves[k].first, free.moves()[k].second - free.moves()[k].first, 1e-12);
+  }
+  EXPECT_NEAR(bounded.peak_speed(), speed, 1e-4 * speed);
+  EXPECT_THROW(JointTrajectory(Vector7::Zero(), kPath, 1.0, Profile::kQuintic, SpeedNorm::kMaxComponent, 0.0),
+               InputError);
 }
 
 TEST(Trajectory, RejectsBadInput) {

@@ -54,7 +54,7 @@ TEST(CameraRig, FramesComeAtTheCameraRateAndArriveAfterTheLatency) {
   for (int k = 0; k <= 2000; ++k) {  // one second
     const double t = k * dt;
     camera.deliver(t, mailbox);
-    camera.capture(t, hand(), mailbox);
+    camera.capture(t, hand());
     if (const auto* m = mailbox.take(taken) ? &taken : nullptr) {
       ++arrivals;
       EXPECT_NEAR(t - m->t_capture, 0.075, dt);  // Kinect latency of the default config
@@ -78,7 +78,7 @@ TEST(CameraRig, RenderedFramesAreTrackedFromThePlantsPose) {
   for (int k = 0; k <= 1000; ++k) {
     const double t = k * dt;
     camera.deliver(t, mailbox);
-    camera.capture(t, hand(), mailbox);
+    camera.capture(t, hand());
     if (const auto* m = mailbox.take(taken) ? &taken : nullptr; m && m->valid()) {
       ++valid;
       const Isometry3 truth = camera.config().T_base_cam.inverse() * hand();
@@ -114,7 +114,7 @@ TEST(CameraRig, FaultsFreezeTheViewFlipThePoseAndDelayArrivals) {
   for (int k = 0; k <= 3000; ++k) {
     const double t = k * dt;
     camera.deliver(t, mailbox);
-    camera.capture(t, hand_at(t), mailbox);
+    camera.capture(t, hand_at(t));
     while (mailbox.take(m)) {  // two may arrive in one tick (a late one and its successor)
       ASSERT_TRUE(m.valid());
       const double tc = m.t_capture;
@@ -179,7 +179,7 @@ Vector3 mean_bias(CameraMode mode, double k, const Isometry3& T_base_hand) {
   for (int tick = 0; tick <= 2000; ++tick) {
     const double t = tick * 0.0005;
     camera.deliver(t, mailbox);
-    camera.capture(t, T_base_hand, mailbox);
+    camera.capture(t, T_base_hand);
     while (mailbox.take(m)) {
       if (m.valid()) {
         sum += m.T_cam_tag.translation() - truth.translation();
@@ -223,7 +223,7 @@ TEST(CameraRig, LatencyJittersOverItsRangeInOrderAndTheStampsAreNoisy) {
   for (int k = 0; k <= 20000; ++k) {  // ten seconds, 300 frames
     const double t = k * dt;
     camera.deliver(t, mailbox);
-    camera.capture(t, hand(), mailbox);
+    camera.capture(t, hand());
     while (mailbox.take(taken)) {
       EXPECT_GT(taken.t_capture, last_stamp) << "in order";
       last_stamp = taken.t_capture;
@@ -263,7 +263,7 @@ TEST(CameraRig, LatencyJittersOverItsRangeInOrderAndTheStampsAreNoisy) {
 TEST(CameraRig, OffMeansNoFrames) {
   CameraRig camera(rig(CameraMode::kOff), 3);
   core::MeasurementMailbox mailbox;
-  camera.capture(0.0, hand(), mailbox);
+  camera.capture(0.0, hand());
   camera.deliver(1.0, mailbox);
   EXPECT_EQ(camera.frames(), 0);
   core::PoseMeasurement m;

@@ -225,14 +225,11 @@ TEST(PlantConfig, TheLessFriendlyPlantReadsFromTheSessionFileAndIsOffWhereItIsAb
   EXPECT_DOUBLE_EQ(shipped.cuff_mass_kg, tests.cuff_mass_kg);
   EXPECT_DOUBLE_EQ(shipped.cuff_stiffness_n_per_m, tests.cuff_stiffness_n_per_m);
   EXPECT_DOUBLE_EQ(shipped.cuff_damping_ratio, tests.cuff_damping_ratio);
-  // On: the less friendly plant's session file (docs/experiments/session-less-friendly.yaml).
-  const PlantConfig on = parse_plant_config(
-      core::ConfigNode::load_file(std::string(EXOSERVO_SOURCE_DIR) + "/docs/experiments/session-less-friendly.yaml")
-          .at("plant"));
-  EXPECT_DOUBLE_EQ(on.encoder_zero_offset, core::deg_to_rad(0.3));
-  EXPECT_DOUBLE_EQ(on.twist_error, core::deg_to_rad(0.2));
-  EXPECT_TRUE(on.cuff);
-  EXPECT_DOUBLE_EQ(on.cuff_stiffness_n_per_m, 3000.0);
+  // The shipped file has the less friendly plant on (issue 14, item 7).
+  EXPECT_DOUBLE_EQ(shipped.encoder_zero_offset, core::deg_to_rad(0.3));
+  EXPECT_DOUBLE_EQ(shipped.twist_error, core::deg_to_rad(0.2));
+  EXPECT_TRUE(shipped.cuff);
+  EXPECT_DOUBLE_EQ(shipped.cuff_stiffness_n_per_m, 3000.0);
 
   const std::string base = R"(
 full_inertia: true

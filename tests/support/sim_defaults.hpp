@@ -7,6 +7,7 @@
 
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/core/config_node.hpp"
+#include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/anthropometrics.hpp"
 #include "exoservo/sim/session.hpp"
 #include "exoservo/vision/camera_file.hpp"
@@ -23,6 +24,10 @@ inline sim::PlantConfig default_plant() {
   c.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
   c.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
   c.velocity_filter_hz = 20;
+  // The less friendly plant (issue 14, item 7): homing, machining and the cuff on soft tissue.
+  c.encoder_zero_offset = core::deg_to_rad(0.3);
+  c.twist_error = core::deg_to_rad(0.2);
+  c.cuff = true;
   return c;
 }
 

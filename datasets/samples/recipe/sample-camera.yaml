@@ -1,7 +1,6 @@
-# The sample's simulated Kinect v1: the shipped one (config/vision/simulated-kinect.yaml) without
-# sensor noise and with a plain background, so that its PNGs compress to a few kB (noise makes
-# each 160 kB): the sample stays under 5 MB. Everything else, blur and distortion included, is the
-# shipped camera's.
+# The sample's simulated Kinect v1 (written by record.sh from config/vision/simulated-kinect.yaml):
+# no sensor noise and a plain background, so that its PNGs compress to a few kB (noise makes
+# each 160 kB) and the sample stays under 5 MB. Everything else is the shipped camera's.
 simulated_camera:
   distortion: true
   supersampling: 4
@@ -14,6 +13,10 @@ simulated_camera:
   blur_sigma_px: 0.7
   noise_std: 0.0
   latency_s: 0.075             # Kinect v1 RGB: 60–90 ms from exposure to the host
+  # Each frame's latency within latency_s ± this (uniform: 60–90 ms), and its stamp's error
+  # (standard deviation): the less friendly plant's timing (issue 14, item 7; docs/simulation.md).
+  latency_jitter_s: 0.015
+  timestamp_noise_s: 0.002
   drop_probability: 0.01
   occlusion_probability: 0.0
   occlusion_max_fraction: 0.5

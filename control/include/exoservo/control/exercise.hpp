@@ -2,6 +2,7 @@
 // One YAML file each in config/exercises/ (the files document the format).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct Exercise {
   std::string source;  ///< file it came from
   Profile profile = Profile::kCubic;
   double max_speed = 0.0;  ///< peak joint speed, rad/s
+  /// Peak joint acceleration of a quintic exercise's moves, rad/s² (infinite: none).
+  double max_acceleration = std::numeric_limits<double>::infinity();
   int repetitions = 1;
   double dwell = 0.0;              ///< s at each waypoint
   Vector7 rest = Vector7::Zero();  ///< start and end posture, rad

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <utility>
+#include <limits>
 #include <vector>
 
 #include "exoservo/core/types.hpp"
@@ -44,10 +45,13 @@ class PolynomialTrajectory {
  public:
   using Vector = Eigen::Matrix<double, N, 1>;
 
-  /// From `start` through `via` (at least one), with the given peak speed (> 0). Throws
-  /// InputError on a non-positive speed, a non-finite point or an empty path.
+  /// From `start` through `via` (at least one), with the given peak speed (> 0). Quintic (rest to
+  /// rest) moves also keep their peak acceleration within `max_acceleration` (a move too short to
+  /// reach the peak speed within it takes longer instead); the cubic spline ignores it. Throws
+  /// InputError on a non-positive speed or acceleration, a non-finite point or an empty path.
   PolynomialTrajectory(const Vector& start, const std::vector<PathPoint<N>>& via, double max_speed, Profile profile,
-                       SpeedNorm norm = SpeedNorm::kMaxComponent);
+                       SpeedNorm norm = SpeedNorm::kMaxComponent,
+                       double max_acceleration = std::numeric_limits<double>::infinity());
 
   double duration() const noexcept { return duration_; }
   /// Reference at time t (s); before 0 and after the end it holds the end points. Real-time safe.

@@ -119,6 +119,9 @@ struct Metrics {
   long ticks = 0;
   core::Vector7 rms_error_deg = core::Vector7::Zero();  ///< reference − true, per joint
   core::Vector7 max_abs_error_deg = core::Vector7::Zero();
+  /// Reference − measured (the encoders): the error the controller sees and the papers report (a
+  /// real robot has no other); it misses the encoders' zero offsets, which the true error holds.
+  core::Vector7 measured_max_abs_error_deg = core::Vector7::Zero();
   double cartesian_rms_m = 0.0;
   double cartesian_max_m = 0.0;
   double cartesian_rms_measured_m = 0.0;
@@ -165,6 +168,9 @@ struct Metrics {
   /// The largest max_abs_error_deg over the exercise's moving joints, and which joint (0-based).
   double worst_moving_max_abs_error_deg = 0.0;
   int worst_moving_joint = -1;
+  /// The same over measured_max_abs_error_deg (its joint may differ).
+  double worst_moving_measured_max_abs_error_deg = 0.0;
+  int worst_moving_measured_joint = -1;
   // Cartesian sessions.
   std::vector<double> gamma_hat_start;  ///< γ̂ when the loop first measured (the nominal model)
   std::vector<double> gamma_hat_final;

@@ -1,7 +1,7 @@
 // The simulated camera hooked to the plant: it exposes a frame of the hand at the camera's rate
-// from the plant's true tool pose, the tracker measures it (with the loop's latest prediction,
-// read from the mailbox, as the pose prior), and the measurement is posted to the loop's mailbox
-// the camera's latency later. It runs on the loop's thread between ticks; a live camera and
+// from the plant's true tool pose; the camera's latency later the frame reaches the host, the
+// tracker measures it (with the loop's latest prediction, read from the mailbox, as the pose
+// prior), and the measurement is posted to the loop's mailbox. It runs on the loop's thread between ticks; a live camera and
 // tracker use the same mailbox from their own threads.
 #pragma once
 
@@ -56,11 +56,12 @@ class CameraRig {
   CameraRig(CameraRigConfig config, std::uint64_t seed);
 
   /// Call every tick with the true tool (end-effector) pose in the base frame; exposes a frame
-  /// when one is due, with the loop's newest prediction in `mailbox` as the tracker's prior.
-  void capture(double t, const core::Isometry3& T_base_ee, core::MeasurementMailbox& mailbox);
+  /// when one is due.
+  void capture(double t, const core::Isometry3& T_base_ee);
   /// Called with each rendered frame (a recording's cam0/ stream).
   void set_frame_sink(std::function<void(const vision::Frame&)> sink) { frame_sink_ = std::move(sink); }
-  /// Posts every measurement that has arrived by t to the mailbox, oldest first.
+  /// Tracks every frame that has reached the host by t, with the loop's newest prediction in
+  /// `mailbox` as the tracker's prior, and posts the measurements to the mailbox, oldest first.
   void deliver(double t, core::MeasurementMailbox& mailbox);
   /// Renders with the rig's (true) intrinsics but measures with these (the calibration file's).
   void use_tracker_intrinsics(const vision::CameraModel& camera);
@@ -83,8 +84,11 @@ class CameraRig {
   struct InFlight {
     double arrival;
     double captured;  // the true capture time (the measurement's stamp may be off)
-    core::PoseMeasurement measurement;
+    core::PoseMeasurement measurement;  // the stamp, and the status unless a frame is to be tracked
+    std::optional<vision::Frame> frame;  // rendered: tracked on arrival
+    bool flip = false;                   // captured in a flip window
   };
+  void measure(double t, InFlight& f, core::MeasurementMailbox& mailbox);
   CameraRigConfig config_;
   std::unique_ptr<vision::SimulatedCamera> camera_;
   std::unique_ptr<vision::TagTracker> tracker_;
