@@ -11,6 +11,9 @@ space: joint
 # forearm at 480°/s² with a step at its start, and with gravity near its largest at 90° that asked
 # a heavy or hypertonic arm's elbow for more than its 15 N·m (docs/safety.md, "Feasible
 # exercises"). The long moves' peaks are 66–85°/s², under the bound; the last move takes 1.07 s.
+# Rahman et al. generated their references with cubic polynomials: this departs from them (the
+# exercise lasts 13.7 s instead of 11.0), and the bound, not minimum jerk, is what the hypertonic
+# arm needed; 100°/s² is the round value that clears every shipped subject, not a torque budget.
 profile: quintic
 max_velocity_deg_s: 60
 max_acceleration_deg_s2: 100

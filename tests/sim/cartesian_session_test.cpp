@@ -188,7 +188,9 @@ TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOf
 // estimator", measures it band by band). What is checked is what eq. (25) buys, and that its price
 // stays within its spread: over seeds 1–8 on s2 (ideal camera, the shipped plant) the ratio with to
 // without is 1.072 ± 0.032 for the torque above 10 Hz and 1.008 ± 0.007 for the chattering, so the
-// bounds are the mean + 4 SD; the error ratio is 0.89 ± 0.08, below 1 on every draw.
+// bounds are the mean + 4 SD; the error ratio is 0.89 ± 0.08, below 1 on every draw (`exoservo
+// compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec --subjects s2
+// --camera ideal --seed N`, N = 1…8, 2026-12-21). Lower is the claim checked for the error.
 TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostInFastTorque) {
   const SessionSetup setup = setup_for("reaching", "s2");
   const SessionResult with = run(setup, "adaptive-tde");

@@ -21,8 +21,9 @@ namespace exoservo::core {
 
 /// What the loop predicts of the hand, for the tracker (its region of interest and pose guess).
 struct PosePrior {
-  /// A prediction older than this (its loop time to the frame's capture) does not steer the
-  /// tracker, s: every tracker feeding a loop (the simulated rig, the replay, the live camera).
+  /// A prediction older than this (on the loop's clock, when the tracker takes the frame) does not
+  /// steer the tracker, s: every tracker feeding a loop (the simulated rig, the replay, the live
+  /// camera).
   static constexpr double kMaxAge = 0.1;
   double t = 0.0;                                ///< loop time of the prediction, s
   Isometry3 T_cam_tool = Isometry3::Identity();  ///< predicted hand (tool = bundle) pose, camera frame

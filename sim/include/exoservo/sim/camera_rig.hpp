@@ -73,6 +73,8 @@ class CameraRig {
   void set_ideal_scale(double scale) noexcept { ideal_scale_ = scale; }
 
   const CameraRigConfig& config() const noexcept { return config_; }
+  /// Frames exposed. Those still in flight when a session ends reach neither the host nor
+  /// status_counts() (a few at most: latency × rate).
   int frames() const noexcept { return frames_; }
   int detections() const noexcept { return detections_; }
   /// Measurements by status (index: core::MeasurementStatus), dropped frames included.
