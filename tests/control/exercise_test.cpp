@@ -109,6 +109,8 @@ TEST(Exercise, BadFilesAreRejectedWithClearMessages) {
   for (const Case& c : {Case{"{elbow: 20}", "{ellbow: 20}", "waypoints[0].ellbow: unknown joint 'ellbow'"},
                         Case{"profile: cubic", "profile: linear", "profile: profile must be 'cubic' or 'quintic'"},
                         Case{"max_velocity_deg_s: 30", "max_velocity_deg_s: 500", "max_velocity_deg_s: out of range"},
+                        Case{"max_velocity_deg_s: 30", "max_velocity_deg_s: 30\nmax_acceleration_deg_s2: 100",
+                             "max_acceleration_deg_s2 needs profile: quintic"},
                         Case{"repetitions: 1\n", "", "repetitions: missing key"},
                         Case{"space: joint", "space: joint\ncolour: red", "colour: unknown key"},
                         Case{"space: joint", "space: cartesian", "only 'joint' exercises"},

@@ -69,6 +69,30 @@ TEST(Metrics, FollowTheDefinitionsOfBrahmiSection43) {
   EXPECT_EQ(m.tick_us_max, 100.0);
 }
 
+// The measured error is the reference against the encoders, the true one against the true joint:
+// an encoder whose reading equals the reference while the true joint sits 0.005 rad below it (its
+// zero offset) shows the offset in the true error only.
+TEST(Metrics, TheMeasuredJointErrorIsAgainstTheEncodersAndMissesTheirZeroOffset) {
+  Log log;
+  for (int k = 0; k < 100; ++k) {
+    Tick s;
+    s.rec.t = s.truth.t = k * 0.001;
+    s.rec.phase = control::SessionPhase::kExercising;
+    s.rec.q_ref[3] = 0.5;
+    s.rec.q[3] = 0.5;             // the encoder reads the reference ...
+    s.truth.q[3] = 0.5 - 0.005;   // ... 0.005 rad above the true joint (its zero offset)
+    s.rec.q[4] = 0.2;             // joint 5: the law's error as measured, 0.2 rad
+    s.truth.q[4] = 0.2;
+    log.push(s);
+  }
+  const Metrics m = compute_metrics(log, info());
+  EXPECT_NEAR(m.max_abs_error_deg[3], core::rad_to_deg(0.005), 1e-12);
+  EXPECT_EQ(m.measured_max_abs_error_deg[3], 0.0);
+  EXPECT_NEAR(m.measured_max_abs_error_deg[4], core::rad_to_deg(0.2), 1e-12);
+  EXPECT_EQ(m.worst_moving_measured_joint, 3);  // the one moving joint of info()
+  EXPECT_EQ(m.worst_moving_measured_max_abs_error_deg, 0.0);
+}
+
 TEST(Metrics, JsonHasTheDesignSchema) {
   const RunInfo i = info();
   const nlohmann::json j = nlohmann::json::parse(metrics_json(compute_metrics(synthetic_log(10), i), i));
