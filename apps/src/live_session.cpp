@@ -128,11 +128,18 @@ void brake(robotlink::RobotClient& client, const core::SteadyClock& clock) noexc
   }
 }
 
-std::string stop_cause(const LiveFigures& f, bool supervisor_stopped, bool robot_braked) {
+// The first event that stopped the session is its cause: an operator's Ctrl-C during a stop the
+// supervisor had already begun (its hold) does not make the stop the operator's.
+std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked) {
   if (f.link_lost) return "the robot's state stopped arriving";
   if (robot_braked) return "the robot's watchdog braked it";
+  for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
+    const control::SafetyEventKind kind = supervisor.event(i).kind;
+    if (control::stops_session(kind)) {
+      return kind == control::SafetyEventKind::kOperatorStop ? "operator stop (SIGINT/SIGTERM)" : "the safety supervisor";
+    }
+  }
   if (f.operator_stop) return "operator stop (SIGINT/SIGTERM)";
-  if (supervisor_stopped) return "the safety supervisor";
   return f.finished ? "the exercise finished" : "the session's tick limit";
 }
 
@@ -418,7 +425,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
   j["link"] = link_json(client);
   const bool robot_braked = (client.last_state().faults & robotlink::fault::kWatchdog) != 0;
-  j["live"] = {{"stop_cause", stop_cause(figures, supervisor.stopped(), robot_braked)},
+  j["live"] = {{"stop_cause", stop_cause(figures, supervisor, robot_braked)},
                {"tick_lateness_ms_p50", ms(report::percentile(figures.lateness, 50))},
                {"tick_lateness_ms_p99", ms(report::percentile(figures.lateness, 99))},
                {"tick_lateness_ms_p999", ms(report::percentile(figures.lateness, 99.9))},

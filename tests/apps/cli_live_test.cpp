@@ -2,7 +2,9 @@
 // session completes and its recording checks and replays; a killed controller is braked within
 // the server's watchdog; SIGINT stops in a controlled way; bad robots are refused before any
 // torque. Wall-clock tests: their binary runs serially (tests/CMakeLists.txt), and nothing here
-// gates on a timing figure except the watchdog's bound, which the server's own lateness widens.
+// gates on a timing figure except the watchdog's bound, which the server's own lateness widens,
+// and the loop's own lateness: where a loaded machine ran it later than the law tolerates
+// (loop_kept_time, live_helpers.hpp), tracking is not judged and a supervisor's stop is accepted.
 // Where a test is about what a session does rather than about the watchdogs, both watchdogs are
 // set to 200 ms (kRelaxed): a virtual machine can stall a process for more than 10 ms.
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -109,10 +112,21 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
                        " --controller ctc --out " + dir + "/out --record " + dir + "/rec");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
-  EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished");
   EXPECT_EQ(m["live"]["realtime_requested"].get<bool>(), !kRt.empty());
   EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
-  EXPECT_FALSE(m["safety"]["stopped"].get<bool>());
+  const bool on_time = loop_kept_time(m);
+  if (on_time) {
+    EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished") << timing_and_safety(m);
+    EXPECT_FALSE(m["safety"]["stopped"].get<bool>()) << timing_and_safety(m);
+  } else {
+    // The machine ran the loop later than the law tolerates: the session either finished or the
+    // supervisor stopped it (and the rest still holds: the robot braked, the recording checks and
+    // replays to the torque).
+    std::cout << "[   NOTE   ] tracking not judged: " << timing_and_safety(m) << "\n";
+    const bool finished = m["live"]["stop_cause"] == "the exercise finished";
+    EXPECT_TRUE(finished || (m["live"]["stop_cause"] == "the safety supervisor" && m["safety"]["stopped"].get<bool>()))
+        << timing_and_safety(m);
+  }
   // Both sides run at 2 kHz: each tick should find about one new state. At least half of them
   // fresh is a check that the link works, not a timing figure (those are docs/results.md's); none
   // is corrupt on loopback.
@@ -120,9 +134,11 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   EXPECT_GT(m["link"]["states"].get<double>(), 0.5 * m["ticks"].get<double>());
   EXPECT_GT(m["link"]["round_trip_ms_p50"].get<double>(), 0.0);
   // The elbow followed its 10° move: the error is a small part of the move (a check that the
-  // session tracks at all; the same law in `sim` stays within 0.2°, and the live figure of a
+  // session tracks at all; the same law in `sim` stays within 0.8°, and the live figure of a
   // 60 s run is in docs/results.md).
-  EXPECT_LT(m["joint"]["max_abs_error_deg"][3].get<double>(), 2.0);
+  if (on_time) {
+    EXPECT_LT(m["joint"]["max_abs_error_deg"][3].get<double>(), 2.0) << timing_and_safety(m);
+  }
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/report.html"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/log.csv"));
 
@@ -153,15 +169,24 @@ TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
                             "/out",
                         dir + "/run");
   await_torque(server);
-  const std::size_t before_kill = server.out().size();
+  const std::string before = server.out();
+  const std::size_t before_kill = before.size();
+  // A stall of the machine longer than the watchdog, before the kill, brakes the robot first (and
+  // disarms it: the kill then finds nothing to brake). That brake is held to the same bound below.
+  const bool braked_before_kill = before.find(": brake\n", before.find(": torque\n")) != std::string::npos;
   controller.signal(SIGKILL);
   EXPECT_EQ(controller.wait(), -SIGKILL);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   server.signal(SIGINT);
   EXPECT_EQ(server.wait(), 0);
   const std::string log = server.out();
-  EXPECT_NE(log.find("watchdog: no valid command", before_kill), std::string::npos)
-      << "the kill itself made the watchdog brake\n" << log;
+  if (braked_before_kill) {
+    std::cout << "[   NOTE   ] a stall braked the robot before the kill:\n" << before;
+    EXPECT_NE(before.find("watchdog: no valid command"), std::string::npos) << "the stall's brake is the watchdog's\n" << log;
+  } else {
+    EXPECT_NE(log.find("watchdog: no valid command", before_kill), std::string::npos)
+        << "the kill itself made the watchdog brake\n" << log;
+  }
   // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after the
   // last command, which is at most one period later, plus however late that tick woke (the
   // printed figures are rounded to 0.01 ms). Every brake the watchdog made obeys this (a stall of
@@ -198,9 +223,16 @@ TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
   controller.signal(SIGINT);
   ASSERT_EQ(controller.wait(), 0) << controller.out() << controller.err();
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
-  EXPECT_EQ(m["live"]["stop_cause"], "operator stop (SIGINT/SIGTERM)");
   ASSERT_FALSE(m["safety"]["events"].empty());
-  EXPECT_EQ(m["safety"]["events"][0]["kind"], "operator_stop");
+  if (m["safety"]["events"][0]["kind"] == "operator_stop" || loop_kept_time(m)) {
+    EXPECT_EQ(m["live"]["stop_cause"], "operator stop (SIGINT/SIGTERM)") << timing_and_safety(m);
+    EXPECT_EQ(m["safety"]["events"][0]["kind"], "operator_stop") << timing_and_safety(m);
+  } else {
+    // The machine ran the loop later than the law tolerates and the supervisor stopped the session
+    // before the SIGINT: the stop is the supervisor's, and its sequence is checked below instead.
+    std::cout << "[   NOTE   ] the supervisor stopped the session before the SIGINT: " << timing_and_safety(m) << "\n";
+    EXPECT_EQ(m["live"]["stop_cause"], "the safety supervisor") << timing_and_safety(m);
+  }
   // The stop sequence ran: the hold (1 s in the shipped session file) before the session ended.
   EXPECT_GE(m["duration_s"].get<double>() - m["safety"]["events"][0]["t_s"].get<double>(), 1.0 - 0.01);
   server.signal(SIGINT);

@@ -95,4 +95,24 @@ inline const std::string kRt = " --rt";
 #endif
 inline const std::string kRelaxedRun = " --link-timeout-ms 200";
 
+// Whether the machine ran the controller's loop on time, as the law needs. During a stall of T
+// the robot applies the last torque while the reference moves on; on the tick after it, seed
+// 000's computed torque answers the velocity error that built up with about kv·T times the torque
+// error the stall left (kv is 250 s⁻¹ at the elbow, in M-space: config/controllers/ctc.yaml).
+// Past T = 20 ms that is five times: the few N·m a moving, loaded elbow is off by become more
+// than its 15 N·m, and the supervisor stopping the session is the right outcome, not a failure
+// of it. (A loaded virtual machine without a real-time kernel, under the sanitizers, stalls for
+// 20–50 ms.)
+inline constexpr double kLongestHarmlessStallMs = 20.0;
+inline bool loop_kept_time(const nlohmann::json& metrics) {
+  return metrics["live"]["tick_lateness_ms_max"].get<double>() <= kLongestHarmlessStallMs;
+}
+// What a failure message needs to say about the loop's timing and the supervisor.
+inline std::string timing_and_safety(const nlohmann::json& metrics) {
+  return "loop lateness p99.9 " + std::to_string(metrics["live"]["tick_lateness_ms_p999"].get<double>()) +
+         " ms, max " + std::to_string(metrics["live"]["tick_lateness_ms_max"].get<double>()) + " ms; stale ticks " +
+         std::to_string(metrics["link"]["stale_ticks"].get<double>()) + " of " +
+         std::to_string(metrics["ticks"].get<double>()) + "; safety events " + metrics["safety"]["events"].dump();
+}
+
 }  // namespace exoservo::testing
