@@ -69,7 +69,7 @@ void BM_CartesianUpdate(benchmark::State& state, control::CartesianTask task, La
     model.evaluate(in.state.q);
     benchmark::DoNotOptimize(controller.update(in, model, tau));
     if (with_observer) {
-      observer.drive(model.model(), model.frames(), tau);
+      observer.drive(model.mass_matrix(), model.bias(observer.velocity()), tau);
     }
     controller.adapt(in, model, true, gamma);
     model.set_gamma(gamma);

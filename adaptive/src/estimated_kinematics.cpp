@@ -1,5 +1,7 @@
 #include "exoservo/adaptive/estimated_kinematics.hpp"
 
+#include "exoservo/kinematics/dynamics.hpp"
+
 namespace exoservo::adaptive {
 
 EstimatedKinematics::EstimatedKinematics(const kinematics::RobotModel& model, const Isometry3& T_cam_base)
@@ -14,6 +16,25 @@ void EstimatedKinematics::evaluate(const Vector7& q) noexcept {
   q_ = q;
   kinematics::forward_kinematics(model_, lengths_, q, frames_);
   T_cam_tool_ = T_cam_base_ * frames_.T_base_tool;
+  M_valid_ = false;
+  bias_valid_ = false;
+}
+
+const core::Matrix7& EstimatedKinematics::mass_matrix() const noexcept {
+  if (!M_valid_) {
+    M_ = kinematics::mass_matrix(model_, frames_);
+    M_valid_ = true;
+  }
+  return M_;
+}
+
+const Vector7& EstimatedKinematics::bias(const Vector7& dq) const noexcept {
+  if (!bias_valid_ || dq != bias_dq_) {
+    bias_ = kinematics::inverse_dynamics(model_, frames_, dq, Vector7::Zero());
+    bias_dq_ = dq;
+    bias_valid_ = true;
+  }
+  return bias_;
 }
 
 AnchorKinematics EstimatedKinematics::anchor_at(const Vector7& q, const Vector7& dq) const noexcept {

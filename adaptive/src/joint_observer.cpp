@@ -72,12 +72,10 @@ void JointObserver::update(double t, const Vector7& q_encoder, bool fresh) noexc
   d_ += L_[2] * r;
 }
 
-void JointObserver::drive(const kinematics::RobotModel& model, const kinematics::Frames& frames,
-                          const Vector7& tau_sent) noexcept {
-  core::Matrix7 M = kinematics::mass_matrix(model, frames);
+void JointObserver::drive(const core::Matrix7& mass_matrix, const Vector7& bias, const Vector7& tau_sent) noexcept {
+  core::Matrix7 M = mass_matrix;
   M.diagonal() += rotor_inertia_;
-  // C q̇ + G in one Newton–Euler pass (inverse dynamics at q̈ = 0).
-  Vector7 a = tau_sent - kinematics::inverse_dynamics(model, frames, dq_, Vector7::Zero());
+  Vector7 a = tau_sent - bias;
   Eigen::LLT<core::Matrix7>(M).solveInPlace(a);
   a_model_ = a.allFinite() ? a : Vector7::Zero();  // never carry a NaN into the next prediction
 }

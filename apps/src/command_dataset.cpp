@@ -27,7 +27,7 @@ int run_check(const std::string& dir) {
     fmt::print(stderr, "{}: {} problem(s)\n", dir, result.problems.size());
     return kExitBadInput;
   }
-  fmt::print("{}: a valid {} dataset\n", dir, datasets::kFormat);
+  fmt::print("{}: a valid {} dataset\n", dir, datasets::read_meta(dir).format);
   return kExitOk;
 }
 

@@ -38,6 +38,7 @@ class Recording::LoopRecorder final : public control::Recorder {
     row.tau_command = r.tau_command;
     row.tau_sent = r.tau_sent;
     row.supervisor = supervisor_state(r.safety);
+    row.fresh = r.fresh;
     writer_.joints(row);
     datasets::EstimateRow estimate;
     estimate.t_ns = row.t_ns;

@@ -86,6 +86,7 @@ class ReplayDriver final : public control::RobotDriver {
     state_.t = t;
     state_.q = row.q;
     state_.dq = row.dq;
+    state_.fresh = row.fresh;  // a live recording's stale ticks: the observer and supervisor skip them as live
     if (first_) {
       // What the robot applied before the session is not recorded, but the supervisor's soft start
       // sent exactly that at the first tick: the replay starts from the same torque.

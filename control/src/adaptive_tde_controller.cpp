@@ -75,10 +75,11 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   manipulability_ = ref.manipulability;
 
   // Known dynamics on the estimated model: f = M̄⁻¹ (−C0 q̇ − G0) (3).
-  core::Matrix7 M0 = kinematics::mass_matrix(model.model(), model.frames());
+  core::Matrix7 M0 = model.mass_matrix();
   M0.diagonal() += armature_extra_;
-  // C0 q̇ + G0 in one Newton–Euler pass (inverse dynamics at q̈ = 0): half the cost of the two apart.
-  const Vector7 bias = kinematics::inverse_dynamics(model.model(), model.frames(), dq, Vector7::Zero());
+  // C0 q̇ + G0 in one Newton–Euler pass (inverse dynamics at q̈ = 0): half the cost of the two
+  // apart, and shared with the joint observer's drive (EstimatedKinematics::bias).
+  const Vector7& bias = model.bias(dq);
   // Solved in place on a plain vector: Eigen then substitutes column by column instead of running
   // its blocked matrix kernels on an expression (a third of the solve's time).
   Vector7 f = -bias;

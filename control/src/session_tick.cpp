@@ -91,7 +91,7 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
   }
   const Vector7 sent = supervisor_.filter(state, command, status == ControlStatus::kOk && !adaptation_fault_);
   if (observer_) {
-    observer_->drive(model_.model(), model_.frames(), sent);
+    observer_->drive(model_.mass_matrix(), model_.bias(observer_->velocity()), sent);
   }
   sent_previous_ = sent;
   if (supervisor_.state() == SafetyState::kBraking) {
@@ -112,12 +112,12 @@ void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMai
 }
 
 // With an observer, every law, the hold and the supervisor read its velocity, not the driver's. A
-// repeated state (none arrived this tick) is corrected with as if new: a recording does not say
-// which ticks had one, and a replay must see what the loop saw; the cost is one tick of motion in
-// the residual, a count or less. Without one, the driver's velocity and its difference per tick.
+// repeated state (none arrived this tick: a live link's stale tick) is no measurement, and the
+// observer only predicts; a recording keeps which ticks had one (joints/data.csv's `fresh`), so a
+// replay sees what the loop saw. Without one, the driver's velocity and its difference per tick.
 void SessionTick::estimate_joint_motion(double t, core::RobotState& state) noexcept {
   if (observer_) {
-    observer_->update(t, state.q, true);
+    observer_->update(t, state.q, state.fresh);
     state.dq = observer_->velocity();
     ddq_ = observer_->acceleration();
     return;
@@ -283,6 +283,7 @@ void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, co
   r.dq_ref = in.joint_reference.dq;
   r.q = in.state.q;
   r.dq = in.state.dq;
+  r.fresh = in.state.fresh;
   r.tau_command = command;
   r.tau_sent = sent;
   r.R_ref = in.cartesian_reference.R;

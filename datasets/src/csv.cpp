@@ -75,7 +75,7 @@ void append(std::string& out, const JointRow& r) {
   put7(out, r.tau_sent);
   out += ',';
   out += to_string(r.supervisor);
-  out += '\n';
+  out += r.fresh ? ",1\n" : ",0\n";
 }
 
 void append(std::string& out, const MeasurementRow& r) {
@@ -121,7 +121,7 @@ void append(std::string& out, const EstimateRow& r) {
 }
 
 
-Reader::Reader(const std::string& path, std::string name, const std::string& header)
+Reader::Reader(const std::string& path, std::string name, const std::string& current, const std::string& earlier)
     : in_(path), name_(std::move(name)) {
   if (!in_) {
     throw DatasetError(name_ + ": missing (cannot open " + path + ")");
@@ -130,10 +130,11 @@ Reader::Reader(const std::string& path, std::string name, const std::string& hea
   if (!std::getline(in_, first)) {
     throw DatasetError(name_ + ": empty (no header line)");
   }
-  if (first != header) {
+  if (first != current && (earlier.empty() || first != earlier)) {
     throw DatasetError(name_ + " line 1: the header is not " + std::string(kFormat) + "'s:\n  found    " + first +
-                       "\n  expected " + header);
+                       "\n  expected " + current + (earlier.empty() ? "" : "\n  (or " + std::string(kFormatV1) + "'s " + earlier + ")"));
   }
+  const std::string& header = first;
   std::size_t start = 0;
   for (std::size_t i = 0; i <= header.size(); ++i) {
     if (i == header.size() || header[i] == ',') {
@@ -226,6 +227,13 @@ JointRow parse_joint(const Reader& r) {
   }
   if (!known) {
     r.fail(29, "'" + std::string(s) + "' is not a supervisor state (running, holding, braking, stopped)");
+  }
+  if (r.columns() > 30) {  // /2's `fresh`; a /1 recording's ticks read as fresh
+    const std::string_view f = r.text(30);
+    if (f != "1" && f != "0") {
+      r.fail(30, "'" + std::string(f) + "' is not 1 (a new state) or 0 (the last one repeated)");
+    }
+    row.fresh = f == "1";
   }
   return row;
 }

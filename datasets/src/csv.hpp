@@ -22,8 +22,9 @@ void append(std::string& out, const EstimateRow& r);
 class Reader {
  public:
   /// Opens `path` (shown in messages as `name`) and checks its header. Throws DatasetError when
-  /// the file is missing or its header is not `header`.
-  Reader(const std::string& path, std::string name, const std::string& header);
+  /// the file is missing or its header is neither `current` nor `earlier` (an earlier version's,
+  /// still read; empty: none). columns() tells which it was.
+  Reader(const std::string& path, std::string name, const std::string& current, const std::string& earlier = {});
   /// Reads the next complete row; false at the end. A last line without its newline (a recording
   /// killed mid-write) is not returned: truncated_tail() says so.
   bool next();

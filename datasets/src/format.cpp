@@ -51,10 +51,12 @@ EventRow make_event(std::int64_t t_ns, const char* kind, const char* detail) noe
   return e;
 }
 
-std::string joints_header() {
+std::string joints_header_v1() {
   return "#timestamp [ns]" + seven("q", "rad") + seven("dq", "rad_s") + seven("tau_cmd", "nm") +
          seven("tau_sent", "nm") + ",supervisor";
 }
+
+std::string joints_header() { return joints_header_v1() + ",fresh"; }
 
 std::string measurements_header() {
   return "#timestamp [ns],t_capture_ns,sequence,status,tx_m,ty_m,tz_m,qx,qy,qz,qw,reprojection_px,"

@@ -108,10 +108,11 @@ DatasetMeta read_meta(const std::string& dir) {
         {"format", "exoservo_version", "created_utc", "producer", "seed", "camera", "complete", "robot_clock_offset_ns",
          "streams", "files"});
     const core::ConfigNode format = root.at("format");
-    if (format.as_string() != kFormat) {
-      format.fail(std::string("this build reads ") + kFormat + " only");
+    if (format.as_string() != kFormat && format.as_string() != kFormatV1) {
+      format.fail(std::string("this build reads ") + kFormat + " and " + kFormatV1 + " only");
     }
     DatasetMeta meta;
+    meta.format = format.as_string();
     meta.exoservo_version = root.at("exoservo_version").as_string();
     meta.created_utc = root.at("created_utc").as_string();
     const core::ConfigNode producer = root.at("producer");

@@ -128,7 +128,7 @@ struct StreamReader<Row>::Impl {
   }
   Impl(const std::string& dir, const char* stream)
       : reader(dir + "/" + stream + "/data.csv", fs::path(dir).filename().string() + "/" + stream + "/data.csv",
-               header_of(stream)) {}
+               header_of(stream), std::string(stream) == kJoints ? joints_header_v1() : std::string()) {}
 };
 
 template <typename Row>

@@ -54,7 +54,8 @@ TEST(JointObserver, RecoversTheVelocityAndAnUnknownAccelerationOfAKnownModel) {
   for (int k = 1; k <= 4000; ++k) {  // 2 s
     kinematics::forward_kinematics(model, q, frames);
     const Vector7 tau = Vector7::Constant(std::sin(k * T));
-    observer.drive(model, frames, tau);
+    observer.drive(kinematics::mass_matrix(model, frames),
+                   kinematics::inverse_dynamics(model, frames, observer.velocity(), Vector7::Zero()), tau);
     // The plant: the model's acceleration under the same torque plus d, exactly integrated over T.
     const Vector7 a = kinematics::forward_dynamics(model, frames, dq, tau) + d_true;
     q += T * dq + 0.5 * T * T * a;

@@ -65,6 +65,7 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_LT(folder_bytes(kSample), 5'000'000u);
   const CliRun check = run("dataset check " + kSample);
   ASSERT_EQ(check.exit_code, 0) << check.err;
+  // The sample was recorded in the format's first version (before `fresh`), and is still read.
   EXPECT_NE(check.out.find("a valid exoservo.dataset/1 dataset"), std::string::npos) << check.out;
   const CliRun info = run("dataset info " + kSample);
   ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -374,8 +375,8 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
       {"unknown-key", [&](const std::string& d) { replace_in(d + "/meta.yaml", "seed:", "colour: red\nseed:"); },
        "colour"},
       {"version",
-       [&](const std::string& d) { replace_in(d + "/meta.yaml", "exoservo.dataset/1", "exoservo.dataset/2"); },
-       "exoservo.dataset/1 only"},
+       [&](const std::string& d) { replace_in(d + "/meta.yaml", "exoservo.dataset/1", "exoservo.dataset/9"); },
+       "exoservo.dataset/2 and exoservo.dataset/1 only"},
       {"backwards",
        [&](const std::string& d) {
          // The 20th measurement (line 21) arrives at 1 ns, before the 19th.

@@ -115,6 +115,51 @@ TEST(SessionTick, TheEncoderCheckTakesNoEvidenceFromRepeatedStates) {
   }
 }
 
+// With the joint observer, a repeated state (none arrived: `fresh` false) is no measurement: the
+// observer predicts through it. The shoulder moves at a constant 0.2 rad/s under a law that
+// carries the arm's weight (the model's acceleration is then only C·q̇/M, a few hundredths of a
+// rad/s², under 10⁻³ rad/s over the 20 ms below), so the prediction keeps the velocity; the same
+// repeated readings taken as new tell the observer the arm has stopped. 0.3 s of elbow-flexion-
+// slow moves the elbow's reference 1°, short of the encoder check's 2°.
+TEST(SessionTick, TheObserverPredictsThroughRepeatedStates) {
+  const kinematics::RobotModel model = testing::robot_with_subject();
+  const Exercise exercise = load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), model);
+  SessionTickConfig config;
+  config.observer.bandwidth_hz = 8.0;
+  constexpr double kSpeed = 0.2;
+  for (const bool flagged : {true, false}) {
+    SessionTick tick(TherapyTask::joint(exercise), std::make_unique<WeightLaw>(), SafetySupervisor(model, SupervisorLimits{}),
+                     adaptive::CameraFusion(adaptive::FusionConfig{}),
+                     adaptive::EstimatedKinematics(model, core::Isometry3::Identity()), config);
+    StillRobot robot;
+    kinematics::Frames f;
+    kinematics::forward_kinematics(model, exercise.rest, f);
+    robot.state.tau = kinematics::gravity_torque(model, f);
+    core::MeasurementMailbox mailbox;
+    SessionLog log;
+    TickRecord record;
+    int k = 0;
+    for (; k < 600; ++k) {  // 0.3 s of fresh states on the ramp
+      robot.state.q = exercise.rest;
+      robot.state.q[0] += kSpeed * k * 0.0005;
+      robot.state.fresh = true;
+      tick(k * 0.0005, robot, mailbox, log, record);
+    }
+    ASSERT_NEAR(record.dq[0], kSpeed, 0.01 * kSpeed) << "the observer has the ramp";
+    for (const int last = k + 40; k < last; ++k) {  // 20 ms of the last state repeated
+      robot.state.fresh = !flagged;
+      tick(k * 0.0005, robot, mailbox, log, record);
+    }
+    EXPECT_EQ(tick.supervisor().event_count(), 0u);
+    if (flagged) {
+      EXPECT_NEAR(record.dq[0], kSpeed, 0.01 * kSpeed);
+      EXPECT_FALSE(record.fresh);
+    } else {
+      EXPECT_LT(record.dq[0], 0.9 * kSpeed) << "repeated readings taken as new: the arm seems to stop";
+    }
+  }
+}
+
 // A law that carries the arm's weight plus a step of 5 N·m on the first joint from tick 200, and
 // keeps what the tick tells its adapt(): whether the command went out as computed.
 class StepLaw final : public Controller {

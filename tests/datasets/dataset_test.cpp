@@ -44,6 +44,7 @@ JointRow joint_row(int k) {
     r.tau_sent[j] = std::cos(0.01 * k - j);
   }
   r.supervisor = k < 10 ? SupervisorState::kRunning : SupervisorState::kHolding;
+  r.fresh = k % 4 != 3;  // a live link's stale ticks
   return r;
 }
 
@@ -129,6 +130,7 @@ TEST(Dataset, WhatTheWriterWritesReadsBackExactly) {
     EXPECT_EQ(row.tau_command, expected.tau_command);
     EXPECT_EQ(row.tau_sent, expected.tau_sent);
     EXPECT_EQ(row.supervisor, expected.supervisor);
+    EXPECT_EQ(row.fresh, expected.fresh);
   }
   EXPECT_EQ(k, kRows);
   // Counted without parsing, across the counter's 1 MiB reads.
@@ -276,6 +278,49 @@ std::string first_problem(const std::string& dir) {
   return r.problems.empty() ? "" : r.problems.front();
 }
 
+// exoservo.dataset/1 (before joints/data.csv's `fresh`) is still read, every tick as fresh: what
+// `sim` recorded then was, and a /1 live recording did not say (datasets/README.md).
+TEST(Dataset, AnEarlierVersionsRecordingReadsWithEveryTickFresh) {
+  const std::string dir = fresh_dir("version1");
+  {
+    DatasetWriter w(dir, meta(), full_config());
+    for (int k = 0; k < 10; ++k) {
+      w.joints(joint_row(k));
+    }
+    w.frame(0, 0, image(0));
+    w.close();
+  }
+  // Made /1 as /1 wrote it: the header and each row without the last column, the meta's version.
+  const auto rewrite = [](const std::string& path, const auto& edit) {
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    std::ofstream(path, std::ios::trunc) << edit(text);
+  };
+  rewrite(dir + "/joints/data.csv", [](const std::string& text) {
+    std::string out;
+    for (std::size_t at = 0, eol = 0; (eol = text.find('\n', at)) != std::string::npos; at = eol + 1) {
+      const std::string line = text.substr(at, eol - at);
+      out += line.substr(0, line.rfind(',')) + "\n";
+    }
+    return out;
+  });
+  rewrite(dir + "/meta.yaml", [](std::string text) {
+    return text.replace(text.find("exoservo.dataset/2"), 18, "exoservo.dataset/1");
+  });
+  EXPECT_EQ(read_meta(dir).format, "exoservo.dataset/1");
+  const CheckResult checked = check_dataset(dir);
+  EXPECT_TRUE(checked.ok()) << (checked.problems.empty() ? "" : checked.problems.front());
+  StreamReader<JointRow> joints(dir, kJoints);
+  JointRow row;
+  int k = 0;
+  while (joints.next(row)) {
+    EXPECT_EQ(row.q, joint_row(k++).q);
+    EXPECT_TRUE(row.fresh);
+  }
+  EXPECT_EQ(k, 10);
+}
+
 TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   // A field that is not a number.
   std::string dir = spoiled("garbage", [](const std::string& d) {
@@ -283,7 +328,7 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
     for (int i = 0; i < 28; ++i) {
       row += i == 2 ? ",abc" : ",0";
     }
-    append(d + "/joints/data.csv", row + ",running\n");
+    append(d + "/joints/data.csv", row + ",running,1\n");
   });
   std::string p = first_problem(dir);
   EXPECT_NE(p.find("joints/data.csv line 12, column 4 (q3_rad): 'abc' is not a finite number"), std::string::npos)
@@ -291,7 +336,17 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   // A row with a column missing.
   dir = spoiled("short", [](const std::string& d) { append(d + "/joints/data.csv", "1,2,3\n"); });
   p = first_problem(dir);
-  EXPECT_NE(p.find("joints/data.csv line 12: 3 columns, expected 30"), std::string::npos) << p;
+  EXPECT_NE(p.find("joints/data.csv line 12: 3 columns, expected 31"), std::string::npos) << p;
+  // A tick neither fresh nor repeated.
+  dir = spoiled("fresh", [](const std::string& d) {
+    std::string row = std::to_string(500000LL * 10);
+    for (int i = 0; i < 28; ++i) {
+      row += ",0";
+    }
+    append(d + "/joints/data.csv", row + ",running,yes\n");
+  });
+  p = first_problem(dir);
+  EXPECT_NE(p.find("joints/data.csv line 12, column 31 (fresh): 'yes' is not 1"), std::string::npos) << p;
   // Time going backwards.
   dir = spoiled("backwards", [](const std::string& d) {
     JointRow r = joint_row(1);
@@ -299,7 +354,7 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
     for (int i = 0; i < 28; ++i) {
       row += ",0";
     }
-    append(d + "/joints/data.csv", row + ",running\n");
+    append(d + "/joints/data.csv", row + ",running,1\n");
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("line 12, column 1 (#timestamp [ns]): time goes backwards"), std::string::npos) << p;
@@ -319,7 +374,7 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
     for (int i = 0; i < 28; ++i) {
       row += ",0";
     }
-    append(d + "/joints/data.csv", row + ",running\n");
+    append(d + "/joints/data.csv", row + ",running,1\n");
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("joints/data.csv line 12: the same tick twice"), std::string::npos) << p;
@@ -344,11 +399,11 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   dir = spoiled("version", [](const std::string& d) {
     std::ifstream in(d + "/meta.yaml");
     std::string text((std::istreambuf_iterator<char>(in)), {});
-    text.replace(text.find("exoservo.dataset/1"), 18, "exoservo.dataset/9");
+    text.replace(text.find("exoservo.dataset/2"), 18, "exoservo.dataset/9");
     std::ofstream(d + "/meta.yaml", std::ios::trunc) << text;
   });
   p = first_problem(dir);
-  EXPECT_NE(p.find("exoservo.dataset/1 only"), std::string::npos) << p;
+  EXPECT_NE(p.find("exoservo.dataset/2 and exoservo.dataset/1 only"), std::string::npos) << p;
   EXPECT_THROW(read_meta(dir), DatasetError);
   // A truncated tail is tolerated and reported, not an error.
   dir = spoiled("tail", [](const std::string& d) { append(d + "/joints/data.csv", "5000000,0.1,0.2"); });

@@ -129,7 +129,8 @@ Comparison compare(double bandwidth_hz) {
                                                      ddq_ref + 400.0 * (q_ref - q) + 40.0 * (dq_ref - v));
     plant.write(tau);
     kinematics::forward_kinematics(nominal, state.q, frames);
-    observer.drive(nominal, frames, tau);
+    observer.drive(kinematics::mass_matrix(nominal, frames),
+                   kinematics::inverse_dynamics(nominal, frames, observer.velocity(), Vector7::Zero()), tau);
     plant.advance();
   }
   const std::size_t skip = 1000;

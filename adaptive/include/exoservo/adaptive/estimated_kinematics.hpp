@@ -55,6 +55,12 @@ class EstimatedKinematics {
   void set_gamma(const Vector5& gamma) noexcept;
   /// The nominal model (immutable): with frames() it gives the dynamics of the estimated arm.
   const kinematics::RobotModel& model() const noexcept { return model_; }
+  /// That dynamics at this tick's q: M̄(q), and C̄(q, q̇) q̇ + Ḡ(q) (one Newton–Euler pass at
+  /// q̈ = 0) at a velocity. Each is computed at its first use after evaluate() (the bias again
+  /// for another q̇), so that the law and the joint observer's drive share one evaluation a tick:
+  /// 0.9 and 0.75 µs of the pose task's budget (docs/results.md, "Joint observer").
+  const core::Matrix7& mass_matrix() const noexcept;
+  const Vector7& bias(const Vector7& dq) const noexcept;
   /// The chain's lengths under γ̂.
   const kinematics::ChainLengths& lengths() const noexcept { return lengths_; }
   const Isometry3& T_cam_base() const noexcept { return T_cam_base_; }
@@ -67,6 +73,12 @@ class EstimatedKinematics {
   Vector7 q_ = Vector7::Zero();
   kinematics::Frames frames_;
   Isometry3 T_cam_tool_ = Isometry3::Identity();
+  // The dynamics' cache of this tick's frames (a cache behind const accessors: mutable).
+  mutable core::Matrix7 M_ = core::Matrix7::Zero();
+  mutable Vector7 bias_ = Vector7::Zero();
+  mutable Vector7 bias_dq_ = Vector7::Zero();
+  mutable bool M_valid_ = false;
+  mutable bool bias_valid_ = false;
 };
 
 }  // namespace exoservo::adaptive

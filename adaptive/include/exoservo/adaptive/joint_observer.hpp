@@ -19,7 +19,7 @@
 // Real-time safe: update() and drive() are noexcept and allocate nothing.
 #pragma once
 
-#include "exoservo/kinematics/forward_kinematics.hpp"
+#include "exoservo/core/types.hpp"
 
 namespace exoservo::adaptive {
 
@@ -44,8 +44,10 @@ class JointObserver {
   /// corrects with it (a repeated or non-finite one is not a measurement: predict only).
   void update(double t, const Vector7& q_encoder, bool fresh) noexcept;
   /// The model's acceleration under the torque just sent, held until the next update(): call
-  /// after the supervisor, with the frames of this tick.
-  void drive(const kinematics::RobotModel& model, const kinematics::Frames& frames, const Vector7& tau_sent) noexcept;
+  /// after the supervisor, with the nominal model's M̄ at this tick's q (without the rotor inertia
+  /// this observer adds) and its C̄ q̇ + Ḡ at q and this observer's velocity() (what
+  /// EstimatedKinematics::mass_matrix() and bias() give, shared with the law).
+  void drive(const core::Matrix7& mass_matrix, const Vector7& bias, const Vector7& tau_sent) noexcept;
 
   const Vector7& position() const noexcept { return q_; }
   const Vector7& velocity() const noexcept { return dq_; }

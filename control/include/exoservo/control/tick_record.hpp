@@ -23,7 +23,10 @@ struct TickRecord {
   Vector7 q_ref = Vector7::Zero();        ///< joint reference (the held posture outside it), rad
   Vector7 dq_ref = Vector7::Zero();       ///< rad/s
   Vector7 q = Vector7::Zero();            ///< measured (encoders), rad
-  Vector7 dq = Vector7::Zero();           ///< measured (filtered difference), rad/s
+  Vector7 dq = Vector7::Zero();           ///< measured (the observer's, or the drive's filtered difference), rad/s
+  /// A new state arrived for this tick; false: the driver repeated the last one (a live link's
+  /// stale tick), which the observer and the supervisor's drive and resistance checks skip.
+  bool fresh = true;
   Vector7 tau_command = Vector7::Zero();  ///< the law's (or the hold's) output, N·m
   Vector7 tau_sent = Vector7::Zero();     ///< after the safety supervisor, N·m
   /// x_d, the hand's reference (Cartesian tasks), m; NaN for joint tasks, whose reference is in

@@ -1,4 +1,4 @@
-// The dataset format exoservo.dataset/1 (datasets/README.md specifies it column by column): a
+// The dataset format exoservo.dataset/2 (datasets/README.md specifies it column by column): a
 // folder in the EuRoC/ASL convention, one sub-folder per stream with its data.csv, whose first
 // column is `#timestamp [ns]` on the loop's clock. These are the rows, as plain fixed-size values
 // (a writer's real-time side copies them into a ring; nothing here allocates).
@@ -16,7 +16,9 @@ namespace exoservo::datasets {
 using core::Isometry3;
 using core::Vector7;
 
-inline constexpr const char* kFormat = "exoservo.dataset/1";
+inline constexpr const char* kFormat = "exoservo.dataset/2";
+/// The earlier version, still read: the same but for joints/data.csv's `fresh` column.
+inline constexpr const char* kFormatV1 = "exoservo.dataset/1";
 
 /// Streams, each a sub-folder with its data.csv.
 inline constexpr const char* kJoints = "joints";
@@ -45,6 +47,9 @@ struct JointRow {
   Vector7 tau_command = Vector7::Zero();
   Vector7 tau_sent = Vector7::Zero();
   SupervisorState supervisor = SupervisorState::kRunning;
+  /// A new state arrived for the tick (false: the driver repeated the last one). Format /2; a /1
+  /// recording has no such column and reads as every tick fresh.
+  bool fresh = true;
 };
 
 /// A tracker output as the loop received it.
@@ -78,6 +83,7 @@ struct TruthRow {
 
 /// The columns of each stream's data.csv, in order (the header row is these joined by commas).
 std::string joints_header();
+std::string joints_header_v1();  ///< /1's, without `fresh`
 std::string measurements_header();
 std::string events_header();
 std::string truth_header();
