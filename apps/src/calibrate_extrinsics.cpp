@@ -2,8 +2,12 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
+#include <deque>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "calibrate_intrinsics.hpp"
 #include "config_paths.hpp"
@@ -24,10 +28,35 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Stillness is judged on the encoders' readings over this long before a frame, not on the
+// recorded velocity: that is an estimate (the drive's filtered difference, or the joint observer's),
+// and either flickers by a few hundredths of a rad/s where a count flips at rest.
+constexpr double kStillWindow_s = 0.2;
+
+// Each joint's encoder step: the smallest change of its reading in the recording (a count; 0 for
+// a joint that never moved). A reading that flips by one count at rest is not motion.
+core::Vector7 encoder_steps(const std::string& dataset) {
+  datasets::StreamReader<datasets::JointRow> joints(dataset, datasets::kJoints);
+  datasets::JointRow row;
+  core::Vector7 step = core::Vector7::Constant(std::numeric_limits<double>::infinity());
+  std::optional<core::Vector7> last;
+  while (joints.next(row)) {
+    if (last) {
+      const core::Vector7 change = (row.q - *last).cwiseAbs();
+      for (int j = 0; j < core::kDof; ++j) {
+        if (change[j] > 0.0) {
+          step[j] = std::min(step[j], change[j]);
+        }
+      }
+    }
+    last = row.q;
+  }
+  return step.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+}
+
 // The frames of the dwells: each image captured while every joint was still, with the encoders'
 // angles at its capture and the bundle's tags' corners. Still frames within half a degree of the
-// dwell's first are that dwell (the measured velocity flickers about the threshold while the arm
-// holds a pose: a moving frame between two still ones does not start a new dwell).
+// dwell's first are that dwell (a moving frame between two still ones does not start a new dwell).
 std::vector<calibration::ExtrinsicsFrame> dwell_frames(const std::string& dataset, vision::TagTracker& tracker,
                                                        const vision::TagBundle& bundle, double still_rad_s,
                                                        bool show_progress, int& images) {
@@ -36,20 +65,43 @@ std::vector<calibration::ExtrinsicsFrame> dwell_frames(const std::string& datase
   datasets::CameraRow image_row;
   datasets::JointRow joint_row;
   bool have_joint = joints.next(joint_row);
+  std::deque<datasets::JointRow> window;  // the joint rows of the last kStillWindow_s
+  const std::int64_t window_ns = datasets::to_ns(kStillWindow_s);
+  const auto keep = [&window](const datasets::JointRow& row) {  // once: the next image may share its tick
+    if (window.empty() || window.back().t_ns != row.t_ns) {
+      window.push_back(row);
+    }
+  };
+  // Still: over the window, no reading moved more than still_rad_s would, plus one count.
+  const core::Vector7 allowed = encoder_steps(dataset).array() + still_rad_s * kStillWindow_s;
   std::vector<calibration::ExtrinsicsFrame> frames;
   int dwell = -1;
   core::Vector7 dwell_q = core::Vector7::Constant(1e9);
   images = 0;
   while (camera.next(image_row)) {
     ++images;
-    // The joint row of the tick the image was captured in.
+    // Up to the joint row of the tick the image was captured in.
     while (have_joint && joint_row.t_ns < image_row.t_ns) {
+      keep(joint_row);
       have_joint = joints.next(joint_row);
     }
     if (!have_joint) {
       break;  // a recording's images beyond its last joint row
     }
-    if (joint_row.dq.cwiseAbs().maxCoeff() >= still_rad_s) {
+    keep(joint_row);  // the image's own tick
+    while (window.front().t_ns < joint_row.t_ns - window_ns) {
+      window.pop_front();
+    }
+    if (joint_row.t_ns - window.front().t_ns < window_ns - datasets::to_ns(0.001)) {
+      continue;  // not yet a whole window of rows (the recording's start)
+    }
+    core::Vector7 low = joint_row.q;
+    core::Vector7 high = joint_row.q;
+    for (const datasets::JointRow& row : window) {
+      low = low.cwiseMin(row.q);
+      high = high.cwiseMax(row.q);
+    }
+    if (((high - low).array() > allowed.array()).any()) {
       continue;
     }
     if ((joint_row.q - dwell_q).cwiseAbs().maxCoeff() > core::deg_to_rad(0.5)) {

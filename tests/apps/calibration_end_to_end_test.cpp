@@ -94,18 +94,32 @@ TEST(CalibrationEndToEnd, TheTwoPercentCameraCaseIsCalibratedAway) {
   EXPECT_LE(true_rms_error(w + "/after"), 0.0025);
 }
 
-// A recording in which one joint moves (the elbow flexing, rendered camera): the extrinsics are
-// refused, naming why, and nothing is written.
+// A recording in which one joint moves (the elbow held at five angles for a second each, rendered
+// camera): the extrinsics are refused, naming why, and nothing is written. The dwells are found on
+// the encoders' readings, so the same with the joint observer's velocities in the recording (they
+// flicker at rest by more than the drive's filtered difference does).
 TEST(CalibrationEndToEnd, OneJointMovingIsRefusedThroughTheCommand) {
   const std::string w = fresh_dir("calibration_one_joint");
-  ASSERT_EQ(run("sim --exercise elbow-flexion-slow --controller ctc --record " + w + "/data --out " + w +
-                "/run --quiet").exit_code,
-            0);
-  const testing::CliRun r = run("calibrate extrinsics " + w + "/data --out " + w + "/calibration.yaml --quiet");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("one axis"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(w + "/calibration.yaml"));
-  EXPECT_FALSE(std::filesystem::exists(w + "/calibration.json"));
+  std::filesystem::create_directories(w);
+  std::ofstream(w + "/elbow-steps.yaml")
+      << "name: elbow-steps\ndescription: \"the elbow alone, held at five angles\"\nspace: joint\nprofile: cubic\n"
+         "max_velocity_deg_s: 25\nrepetitions: 1\ndwell_s: 1.0\nrest_deg: [30, 20, 0, 90, 0, -5, 0]\nwaypoints:\n"
+         "  - {elbow: 75}\n  - {elbow: 60}\n  - {elbow: 100}\n  - {elbow: 110}\n";
+  std::string session = slurp(testing::shipped_file("sim", "default"));
+  const std::string off = "observer_bandwidth_hz: 0\n";
+  ASSERT_NE(session.find(off), std::string::npos);
+  std::ofstream(w + "/observer.yaml") << session.replace(session.find(off), off.size(), "observer_bandwidth_hz: 8\n");
+  for (const std::string& config : {std::string(), " --config " + w + "/observer.yaml"}) {
+    const std::string d = w + (config.empty() ? "/shipped" : "/observer");
+    ASSERT_EQ(run("sim --exercise " + w + "/elbow-steps.yaml --controller ctc" + config + " --record " + d + "-data --out " +
+                  d + "-run --quiet").exit_code,
+              0);
+    const testing::CliRun r = run("calibrate extrinsics " + d + "-data --out " + d + "-calibration.yaml --quiet");
+    EXPECT_EQ(r.exit_code, 2) << config << r.err;
+    EXPECT_NE(r.err.find("one axis"), std::string::npos) << config << r.err;
+    EXPECT_FALSE(std::filesystem::exists(d + "-calibration.yaml"));
+    EXPECT_FALSE(std::filesystem::exists(d + "-calibration.json"));
+  }
 }
 
 }  // namespace
