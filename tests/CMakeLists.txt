@@ -50,7 +50,8 @@ exoservo_add_test(kinematics_test
   LIBS exoservo::kinematics exoservo_test_support)
 
 exoservo_add_test(adaptive_test
-  SOURCES adaptive/estimators_test.cpp adaptive/joint_observer_gain_test.cpp adaptive/kinematic_adaptation_test.cpp
+  SOURCES adaptive/estimated_dynamics_test.cpp adaptive/estimators_test.cpp adaptive/joint_observer_gain_test.cpp
+    adaptive/kinematic_adaptation_test.cpp
   LIBS exoservo::adaptive exoservo_test_support)
 
 exoservo_add_test(control_test

@@ -67,9 +67,12 @@ std::vector<calibration::ExtrinsicsFrame> dwell_frames(const std::string& datase
   bool have_joint = joints.next(joint_row);
   std::deque<datasets::JointRow> window;  // the joint rows of the last kStillWindow_s
   const std::int64_t window_ns = datasets::to_ns(kStillWindow_s);
-  const auto keep = [&window](const datasets::JointRow& row) {  // once: the next image may share its tick
+  const auto keep = [&](const datasets::JointRow& row) {  // once: the next image may share its tick
     if (window.empty() || window.back().t_ns != row.t_ns) {
       window.push_back(row);
+    }
+    while (window.front().t_ns < row.t_ns - window_ns) {  // bounded through a long gap between images
+      window.pop_front();
     }
   };
   // Still: over the window, no reading moved more than still_rad_s would, plus one count.
@@ -89,9 +92,6 @@ std::vector<calibration::ExtrinsicsFrame> dwell_frames(const std::string& datase
       break;  // a recording's images beyond its last joint row
     }
     keep(joint_row);  // the image's own tick
-    while (window.front().t_ns < joint_row.t_ns - window_ns) {
-      window.pop_front();
-    }
     if (joint_row.t_ns - window.front().t_ns < window_ns - datasets::to_ns(0.001)) {
       continue;  // not yet a whole window of rows (the recording's start)
     }

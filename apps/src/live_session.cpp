@@ -128,8 +128,10 @@ void brake(robotlink::RobotClient& client, const core::SteadyClock& clock) noexc
   }
 }
 
-// The first event that stopped the session is its cause: an operator's Ctrl-C during a stop the
-// supervisor had already begun (its hold) does not make the stop the operator's.
+// What ended the session: a lost link or the robot's watchdog brake first, whatever came before
+// them (the robot is then not under this controller: what an operator must know first); else the
+// first event that stopped the session, so that a Ctrl-C during a stop the supervisor had already
+// begun (its hold) does not make the stop the operator's.
 std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked) {
   if (f.link_lost) return "the robot's state stopped arriving";
   if (robot_braked) return "the robot's watchdog braked it";

@@ -79,7 +79,7 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   M0.diagonal() += armature_extra_;
   // C0 q̇ + G0 in one Newton–Euler pass (inverse dynamics at q̈ = 0): half the cost of the two
   // apart, and shared with the joint observer's drive (EstimatedKinematics::bias).
-  const Vector7& bias = model.bias(dq);
+  const Vector7 bias = model.bias(dq);
   // Solved in place on a plain vector: Eigen then substitutes column by column instead of running
   // its blocked matrix kernels on an expression (a third of the solve's time).
   Vector7 f = -bias;

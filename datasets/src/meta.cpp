@@ -54,7 +54,9 @@ std::string utc_now() {
 void write_meta(const std::string& dir, const DatasetMeta& meta) {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << kFormat;
+  // A new dataset's is this build's; one read and written back (add-truth) keeps the version its
+  // streams were written in.
+  out << YAML::Key << "format" << YAML::Value << (meta.format.empty() ? std::string(kFormat) : meta.format);
   out << YAML::Key << "exoservo_version" << YAML::Value << meta.exoservo_version;
   out << YAML::Key << "created_utc" << YAML::Value << meta.created_utc;
   out << YAML::Key << "producer" << YAML::Value << meta.producer;

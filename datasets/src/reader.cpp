@@ -329,6 +329,17 @@ CheckResult check_dataset(const std::string& dir) {
   if (!meta.complete) {
     result.notes.push_back("meta.yaml: complete: false — the recording did not close cleanly (killed or crashed)");
   }
+  // The reader takes either version's joints header; check that it is the one meta.yaml names.
+  if (std::ifstream joints(dir + "/" + kJoints + "/data.csv"); joints) {
+    std::string header;
+    std::getline(joints, header);
+    const std::string expected = meta.format == kFormatV1 ? joints_header_v1() : joints_header();
+    if (header != expected && (header == joints_header() || header == joints_header_v1())) {
+      result.problems.push_back(fs::path(dir).filename().string() + "/joints/data.csv line 1: the header is " +
+                                (header == joints_header() ? kFormat : kFormatV1) + "'s, but meta.yaml says " +
+                                meta.format);
+    }
+  }
   for_each_stream(
       dir, meta, [&](auto tag, const char* stream) { check_stream<decltype(tag)>(dir, stream, result); },
       [&](const std::string& problem) { result.problems.push_back(problem); });

@@ -3,8 +3,8 @@
 // the server's watchdog; SIGINT stops in a controlled way; bad robots are refused before any
 // torque. Wall-clock tests: their binary runs serially (tests/CMakeLists.txt), and nothing here
 // gates on a timing figure except the watchdog's bound, which the server's own lateness widens,
-// and the loop's own lateness: where a loaded machine ran it later than the law tolerates
-// (loop_kept_time, live_helpers.hpp), tracking is not judged and a supervisor's stop is accepted.
+// and a stop that a stall of the machine explains (stall_excuses_the_stop, live_helpers.hpp):
+// then what the stop prevents from being judged is skipped, visibly, and the rest still is.
 // Where a test is about what a session does rather than about the watchdogs, both watchdogs are
 // set to 200 ms (kRelaxed): a virtual machine can stall a process for more than 10 ms.
 #include <gtest/gtest.h>
@@ -17,7 +17,6 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -114,18 +113,12 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
   EXPECT_EQ(m["live"]["realtime_requested"].get<bool>(), !kRt.empty());
   EXPECT_EQ(m["scored_against"], "the encoders through the nominal model (a live run has no truth)");
-  const bool on_time = loop_kept_time(m);
-  if (on_time) {
+  // A stop excused by a stall of the machine (stall_excuses_the_stop) leaves tracking unjudged
+  // and the test skipped at its end; everything else below still holds.
+  const bool excused = m["live"]["stop_cause"] != "the exercise finished" && stall_excuses_the_stop(m);
+  if (!excused) {
     EXPECT_EQ(m["live"]["stop_cause"], "the exercise finished") << timing_and_safety(m);
     EXPECT_FALSE(m["safety"]["stopped"].get<bool>()) << timing_and_safety(m);
-  } else {
-    // The machine ran the loop later than the law tolerates: the session either finished or the
-    // supervisor stopped it (and the rest still holds: the robot braked, the recording checks and
-    // replays to the torque).
-    std::cout << "[   NOTE   ] tracking not judged: " << timing_and_safety(m) << "\n";
-    const bool finished = m["live"]["stop_cause"] == "the exercise finished";
-    EXPECT_TRUE(finished || (m["live"]["stop_cause"] == "the safety supervisor" && m["safety"]["stopped"].get<bool>()))
-        << timing_and_safety(m);
   }
   // Both sides run at 2 kHz: each tick should find about one new state. At least half of them
   // fresh is a check that the link works, not a timing figure (those are docs/results.md's); none
@@ -134,9 +127,10 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   EXPECT_GT(m["link"]["states"].get<double>(), 0.5 * m["ticks"].get<double>());
   EXPECT_GT(m["link"]["round_trip_ms_p50"].get<double>(), 0.0);
   // The elbow followed its 10° move: the error is a small part of the move (a check that the
-  // session tracks at all; the same law in `sim` stays within 0.8°, and the live figure of a
-  // 60 s run is in docs/results.md).
-  if (on_time) {
+  // session tracks at all; the same law and exercise in `sim`, `exoservo sim --exercise
+  // short-elbow.yaml --controller ctc --camera off`, reach 0.78° at most, and the live figure of
+  // a 60 s run is in docs/results.md). A stall of 10–50 ms moves the 25°/s reference 0.25–1.25°.
+  if (!excused) {
     EXPECT_LT(m["joint"]["max_abs_error_deg"][3].get<double>(), 2.0) << timing_and_safety(m);
   }
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/report.html"));
@@ -157,57 +151,63 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   EXPECT_NE(log.find("0 watchdog brakes"), std::string::npos) << log;
   EXPECT_NE(log.find("truth: "), std::string::npos) << log;
   expect_truth_matches_the_encoders(dir + "/rec", dir + "/truth");
+  if (excused) {
+    GTEST_SKIP() << "tracking not judged: the machine stalled the loop (" << timing_and_safety(m) << ")";
+  }
 }
 
+// A stall of the machine longer than the watchdog, before the kill, brakes the robot first (and
+// disarms it: the kill then finds nothing to brake). Such a try says nothing of the kill: it is
+// tried once more, and skipped, visibly, if that stalls too.
 TEST(LiveSession, AKilledControllerIsBrakedWithinTheWatchdog) {
-  const std::string dir = fresh_dir("live_kill");
-  const std::string exercise = short_exercise(dir, 10);
-  const std::string port = std::to_string(free_port());
-  Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
-  await_listening(server);
-  Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise + " --out " + dir +
-                            "/out",
-                        dir + "/run");
-  await_torque(server);
-  const std::string before = server.out();
-  const std::size_t before_kill = before.size();
-  // A stall of the machine longer than the watchdog, before the kill, brakes the robot first (and
-  // disarms it: the kill then finds nothing to brake). That brake is held to the same bound below.
-  const bool braked_before_kill = before.find(": brake\n", before.find(": torque\n")) != std::string::npos;
-  controller.signal(SIGKILL);
-  EXPECT_EQ(controller.wait(), -SIGKILL);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  server.signal(SIGINT);
-  EXPECT_EQ(server.wait(), 0);
-  const std::string log = server.out();
-  if (braked_before_kill) {
-    std::cout << "[   NOTE   ] a stall braked the robot before the kill:\n" << before;
-    EXPECT_NE(before.find("watchdog: no valid command"), std::string::npos) << "the stall's brake is the watchdog's\n" << log;
-  } else {
+  std::string stalled;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const std::string dir = fresh_dir("live_kill_" + std::to_string(attempt));
+    const std::string exercise = short_exercise(dir, 10);
+    const std::string port = std::to_string(free_port());
+    Background server("robot-server --quiet --duration 60 --port " + port, dir + "/server");
+    await_listening(server);
+    Background controller("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+                              " --out " + dir + "/out",
+                          dir + "/run");
+    await_torque(server);
+    const std::string before = server.out();
+    const std::size_t before_kill = before.size();
+    controller.signal(SIGKILL);
+    EXPECT_EQ(controller.wait(), -SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    server.signal(SIGINT);
+    EXPECT_EQ(server.wait(), 0);
+    const std::string log = server.out();
+    if (before.find(": brake\n", before.find(": torque\n")) != std::string::npos) {
+      stalled = log;
+      continue;
+    }
     EXPECT_NE(log.find("watchdog: no valid command", before_kill), std::string::npos)
         << "the kill itself made the watchdog brake\n" << log;
+    // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after
+    // the last command, which is at most one period later, plus however late that tick woke (the
+    // printed figures are rounded to 0.01 ms).
+    // (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.)
+    const std::string head = "watchdog: no valid command for ";
+    const std::string late_key = "(this tick ";
+    int brakes = 0;
+    for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1), ++brakes) {
+      const std::size_t eol = log.find('\n', at);
+      const std::string line = log.substr(at, eol - at);
+      ASSERT_NE(line.find("ms (limit 10 ms) → brakes engaged"), std::string::npos) << line;
+      const double silent_ms = std::stod(line.substr(head.size()));
+      const double late_ms = std::stod(line.substr(line.find(late_key) + late_key.size()));
+      EXPECT_GT(silent_ms, 10.0 - 0.01) << log;
+      EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
+    }
+    EXPECT_EQ(brakes, 1) << "the kill's, and no other\n" << log;
+    const std::size_t last = log.rfind("\nt = ") + 1;
+    const std::string last_line = log.substr(last, log.find('\n', last) - last);
+    EXPECT_EQ(last_line.substr(last_line.size() - 7), ": brake") << "the robot ends braked\n" << log;
+    return;
   }
-  // The server checks once per 0.5 ms tick: it brakes at the first tick more than 10 ms after the
-  // last command, which is at most one period later, plus however late that tick woke (the
-  // printed figures are rounded to 0.01 ms). Every brake the watchdog made obeys this (a stall of
-  // the VM before the kill may have made one too); the last one is the kill's.
-  // (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.)
-  const std::string head = "watchdog: no valid command for ";
-  const std::string late_key = "(this tick ";
-  int brakes = 0;
-  for (std::size_t at = log.find(head); at != std::string::npos; at = log.find(head, at + 1), ++brakes) {
-    const std::size_t eol = log.find('\n', at);
-    const std::string line = log.substr(at, eol - at);
-    ASSERT_NE(line.find("ms (limit 10 ms) → brakes engaged"), std::string::npos) << line;
-    const double silent_ms = std::stod(line.substr(head.size()));
-    const double late_ms = std::stod(line.substr(line.find(late_key) + late_key.size()));
-    EXPECT_GT(silent_ms, 10.0 - 0.01) << log;
-    EXPECT_LE(silent_ms, 10.0 + 0.5 + late_ms + 0.01) << log;
-  }
-  EXPECT_GE(brakes, 1) << log;
-  const std::size_t last = log.rfind("\nt = ") + 1;
-  const std::string last_line = log.substr(last, log.find('\n', last) - last);
-  EXPECT_EQ(last_line.substr(last_line.size() - 7), ": brake") << "the robot ends braked\n" << log;
+  GTEST_SKIP() << "twice a stall of the machine braked the robot before the kill; the last server log:\n" << stalled;
 }
 
 TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
@@ -224,14 +224,15 @@ TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
   ASSERT_EQ(controller.wait(), 0) << controller.out() << controller.err();
   const nlohmann::json m = read_json(dir + "/out/metrics.json");
   ASSERT_FALSE(m["safety"]["events"].empty());
-  if (m["safety"]["events"][0]["kind"] == "operator_stop" || loop_kept_time(m)) {
+  // A stall of the machine may have made the supervisor stop the session before the SIGINT: the
+  // stop is then the supervisor's, its sequence is checked below all the same, and the test is
+  // skipped at its end (the SIGINT's own path was not taken).
+  const bool excused = m["safety"]["events"][0]["kind"] != "operator_stop" && stall_excuses_the_stop(m);
+  if (excused) {
+    EXPECT_EQ(m["live"]["stop_cause"], "the safety supervisor") << timing_and_safety(m);
+  } else {
     EXPECT_EQ(m["live"]["stop_cause"], "operator stop (SIGINT/SIGTERM)") << timing_and_safety(m);
     EXPECT_EQ(m["safety"]["events"][0]["kind"], "operator_stop") << timing_and_safety(m);
-  } else {
-    // The machine ran the loop later than the law tolerates and the supervisor stopped the session
-    // before the SIGINT: the stop is the supervisor's, and its sequence is checked below instead.
-    std::cout << "[   NOTE   ] the supervisor stopped the session before the SIGINT: " << timing_and_safety(m) << "\n";
-    EXPECT_EQ(m["live"]["stop_cause"], "the safety supervisor") << timing_and_safety(m);
   }
   // The stop sequence ran: the hold (1 s in the shipped session file) before the session ended.
   EXPECT_GE(m["duration_s"].get<double>() - m["safety"]["events"][0]["t_s"].get<double>(), 1.0 - 0.01);
@@ -239,6 +240,10 @@ TEST(LiveSession, SigintStopsThroughTheHoldAndBrakes) {
   EXPECT_EQ(server.wait(), 0);
   EXPECT_NE(server.out().find(": brake\n"), std::string::npos) << server.out();
   EXPECT_NE(server.out().find("0 watchdog brakes"), std::string::npos) << server.out();
+  if (excused) {
+    GTEST_SKIP() << "the SIGINT came after the supervisor's stop: the machine stalled the loop (" << timing_and_safety(m)
+                 << ")";
+  }
 }
 
 TEST(LiveSession, NoRobotIsAClearErrorAndNothingIsWritten) {

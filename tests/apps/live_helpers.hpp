@@ -95,24 +95,33 @@ inline const std::string kRt = " --rt";
 #endif
 inline const std::string kRelaxedRun = " --link-timeout-ms 200";
 
-// Whether the machine ran the controller's loop on time, as the law needs. During a stall of T
-// the robot applies the last torque while the reference moves on; on the tick after it, seed
-// 000's computed torque answers the velocity error that built up with about kv·T times the torque
-// error the stall left (kv is 250 s⁻¹ at the elbow, in M-space: config/controllers/ctc.yaml).
-// Past T = 20 ms that is five times: the few N·m a moving, loaded elbow is off by become more
-// than its 15 N·m, and the supervisor stopping the session is the right outcome, not a failure
-// of it. (A loaded virtual machine without a real-time kernel, under the sanitizers, stalls for
-// 20–50 ms.)
-inline constexpr double kLongestHarmlessStallMs = 20.0;
-inline bool loop_kept_time(const nlohmann::json& metrics) {
-  return metrics["live"]["tick_lateness_ms_max"].get<double>() <= kLongestHarmlessStallMs;
+// Whether a stall of the machine explains the supervisor's stopping a CTC session, so that what
+// the stop kept from being judged (the tracking, the SIGINT's path) is skipped, not failed. While
+// the controller's process is stalled for T the robot applies the last torque and the reference
+// moves on; the first tick after it answers the velocity error built up with about kv·T times the
+// torque error the stall left, and the position error with kp·T²/2 (seed 000's elbow: kv 250 s⁻¹,
+// kp 4500 s⁻², in M-space, config/controllers/ctc.yaml): on this machine loaded, stalls of 17–50
+// ms made CTC command 45–48 N·m at the elbow, three times its 15 N·m (docs/results.md, "A stalled
+// loop"). The bound is the system's own: a loop silent for more than the shipped watchdogs' 10 ms
+// (robot-server --watchdog-ms, run --link-timeout-ms) is a broken loop, which these tests relax
+// to 200 ms (kRelaxed…) so that a session survives it. So a stop is excused only if it is that one:
+// a torque limit, after a tick more than 10 ms late, while the tick itself fitted its period at
+// the median (the machine stalled, not the code).
+inline constexpr double kShippedWatchdogMs = 10.0;
+inline bool stall_excuses_the_stop(const nlohmann::json& metrics) {
+  const nlohmann::json& events = metrics["safety"]["events"];
+  return metrics["safety"]["stopped"].get<bool>() && !events.empty() && events[0]["kind"] == "torque_limit" &&
+         metrics["live"]["tick_lateness_ms_max"].get<double>() > kShippedWatchdogMs &&
+         metrics["timing"]["tick_us_p50"].get<double>() < 500.0;
 }
 // What a failure message needs to say about the loop's timing and the supervisor.
 inline std::string timing_and_safety(const nlohmann::json& metrics) {
   return "loop lateness p99.9 " + std::to_string(metrics["live"]["tick_lateness_ms_p999"].get<double>()) +
          " ms, max " + std::to_string(metrics["live"]["tick_lateness_ms_max"].get<double>()) + " ms; stale ticks " +
          std::to_string(metrics["link"]["stale_ticks"].get<double>()) + " of " +
-         std::to_string(metrics["ticks"].get<double>()) + "; safety events " + metrics["safety"]["events"].dump();
+         std::to_string(metrics["ticks"].get<double>()) + "; tick body p99 " +
+         std::to_string(metrics["timing"]["tick_us_p99"].get<double>()) + " µs; safety events " +
+         metrics["safety"]["events"].dump();
 }
 
 }  // namespace exoservo::testing

@@ -319,6 +319,18 @@ TEST(Dataset, AnEarlierVersionsRecordingReadsWithEveryTickFresh) {
     EXPECT_TRUE(row.fresh);
   }
   EXPECT_EQ(k, 10);
+  // Written back (as add-truth does), it stays /1: its streams are /1's.
+  write_meta(dir, read_meta(dir));
+  EXPECT_EQ(read_meta(dir).format, "exoservo.dataset/1");
+  // A /1 header under a meta.yaml that says /2 is refused by check, naming the file and line.
+  rewrite(dir + "/meta.yaml", [](std::string text) {
+    return text.replace(text.find("exoservo.dataset/1"), 18, "exoservo.dataset/2");
+  });
+  const CheckResult mismatched = check_dataset(dir);
+  ASSERT_FALSE(mismatched.ok());
+  EXPECT_NE(mismatched.problems.front().find("joints/data.csv line 1: the header is exoservo.dataset/1's"),
+            std::string::npos)
+      << mismatched.problems.front();
 }
 
 TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {

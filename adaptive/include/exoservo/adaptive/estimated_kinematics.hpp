@@ -58,7 +58,8 @@ class EstimatedKinematics {
   /// That dynamics at this tick's q: M̄(q), and C̄(q, q̇) q̇ + Ḡ(q) (one Newton–Euler pass at
   /// q̈ = 0) at a velocity. Each is computed at its first use after evaluate() (the bias again
   /// for another q̇), so that the law and the joint observer's drive share one evaluation a tick:
-  /// 0.9 and 0.75 µs of the pose task's budget (docs/results.md, "Joint observer").
+  /// 0.9 and 0.75 µs of the pose task's budget (docs/results.md, "Joint observer"). A cache behind
+  /// const: the control thread's only; the reference returned holds until the next call.
   const core::Matrix7& mass_matrix() const noexcept;
   const Vector7& bias(const Vector7& dq) const noexcept;
   /// The chain's lengths under γ̂.

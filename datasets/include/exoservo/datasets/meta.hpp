@@ -17,7 +17,9 @@ struct StreamCount {
 };
 
 struct DatasetMeta {
-  std::string format;  ///< the version read_meta found (format.hpp: kFormat or kFormatV1); write_meta writes kFormat
+  /// The version read_meta found (format.hpp: kFormat or kFormatV1); write_meta writes it back,
+  /// or kFormat when empty (a new dataset).
+  std::string format;
   std::string exoservo_version;
   std::string created_utc;  ///< ISO 8601, e.g. 2026-12-15T07:00:00Z
   std::string producer;     ///< "sim", "run", "import" or "robot-server" (its truth log)
