@@ -111,7 +111,8 @@ add_dependencies(cli_test exoservo)
 exoservo_add_test(cli_live_test SERIAL
   SOURCES apps/cli_live_test.cpp
   LIBS exoservo::robotlink exoservo::datasets nlohmann_json::nlohmann_json yaml-cpp)
-target_compile_definitions(cli_live_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
+target_compile_definitions(cli_live_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>"
+                                            EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(EXOSERVO_SANITIZERS)
   # mlockall over AddressSanitizer's shadow memory is not something to ask for in a test.
   target_compile_definitions(cli_live_test PRIVATE EXOSERVO_SANITIZED=1)

@@ -155,7 +155,7 @@ class KeepAlive {
       : thread_([this, &client, &clock] {
           while (!stop_.load()) {
             client.send_mode(robotlink::CommandMode::kHold);
-            client.read();
+            client.drain();  // not a tick: no stale tick counted
             clock.sleep_until(clock.now() + 0.001);
           }
         }) {}

@@ -83,19 +83,25 @@ bool RobotClient::take(const std::uint8_t* data, std::size_t size, const Endpoin
   return true;
 }
 
-core::RobotState RobotClient::read() noexcept {
+bool RobotClient::drain() noexcept {
   std::array<std::uint8_t, kMaxDatagram> buffer;
   Endpoint from;
   bool fresh = false;
   while (const std::size_t n = channel_.receive(buffer.data(), buffer.size(), from)) {
     take(buffer.data(), n, from, fresh);
   }
-  const double now = clock_.now();
   if (fresh) {
-    last_state_time_ = now;
-  } else {
+    last_state_time_ = clock_.now();
+  }
+  return fresh;
+}
+
+core::RobotState RobotClient::read() noexcept {
+  const bool fresh = drain();
+  if (!fresh) {
     ++counters_.stale_ticks;
   }
+  const double now = fresh ? last_state_time_ : clock_.now();  // one reading of the clock a tick
   return {now, last_.q, last_.dq, last_.tau, fresh};
 }
 

@@ -156,6 +156,46 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
   }
 }
 
+// With the joint observer on, a live session's stale ticks (no new state arrived) are recorded as
+// such, one joints/ row with fresh 0 for each tick the link counted stale, and the replay, fed them
+// as the live loop was, gives the same torque: the observer predicted through the same ticks.
+TEST(LiveSession, WithTheObserverTheStaleTicksAreRecordedAndReplayedAsLive) {
+  const std::string dir = fresh_dir("live_observer");
+  const std::string exercise = short_exercise(dir, 1);
+  std::string session = slurp(EXOSERVO_SOURCE_DIR "/config/sim/default.yaml");
+  const std::string off = "observer_bandwidth_hz: 0\n";
+  ASSERT_NE(session.find(off), std::string::npos);
+  std::ofstream(dir + "/observer.yaml") << session.replace(session.find(off), off.size(), "observer_bandwidth_hz: 8\n");
+  const std::string port = std::to_string(free_port());
+  Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer, dir + "/server");
+  await_listening(server);
+  const CliRun r = run("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
+                       " --controller ctc --config " + dir + "/observer.yaml --out " + dir + "/out --record " + dir +
+                       "/rec");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  server.signal(SIGINT);
+  EXPECT_EQ(server.wait(), 0);
+  const nlohmann::json m = read_json(dir + "/out/metrics.json");
+  datasets::StreamReader<datasets::JointRow> joints(dir + "/rec", datasets::kJoints);
+  datasets::JointRow row;
+  double stale = 0.0;
+  double rows = 0.0;
+  while (joints.next(row)) {
+    stale += row.fresh ? 0.0 : 1.0;
+    rows += 1.0;
+  }
+  EXPECT_EQ(rows, m["ticks"].get<double>());
+  EXPECT_EQ(stale, m["link"]["stale_ticks"].get<double>()) << "a row marked stale for each tick the link counted";
+  // Two processes at 2 kHz on two cores: some ticks find no new state (docs/results.md counts
+  // thousands a minute); without any this test shows nothing, and says so.
+  if (stale == 0.0) {
+    GTEST_SKIP() << "no stale tick in this session: nothing to replay as stale";
+  }
+  const CliRun replay = run("replay " + dir + "/rec --quiet --out " + dir + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  EXPECT_LT(read_json(dir + "/replay/metrics.json")["replay"]["torque_rms_difference_nm"].get<double>(), 1e-6);
+}
+
 // A stall of the machine longer than the watchdog, before the kill, brakes the robot first (and
 // disarms it: the kill then finds nothing to brake). Such a try says nothing of the kill: it is
 // tried once more, and skipped, visibly, if that stalls too.

@@ -27,7 +27,7 @@ struct ClientCounters {
   std::uint64_t corrupt = 0;        ///< wrong size, magic, type, CRC, or NaN/inf in a value
   std::uint64_t wrong_version = 0;  ///< another protocol version
   std::uint64_t foreign = 0;        ///< from an address other than the robot's: dropped
-  std::uint64_t stale_ticks = 0;    ///< reads that found no new state (the last one was reused)
+  std::uint64_t stale_ticks = 0;    ///< ticks whose read() found no new state (the last one was reused)
   std::uint64_t commands_sent = 0;
   std::uint64_t send_failures = 0;
 };
@@ -49,7 +49,11 @@ class RobotClient final : public control::RobotDriver {
   /// `timeout_s`, or the robot answers in another protocol version. Not real-time.
   core::RobotState connect(double timeout_s);
 
+  /// The tick's read: take() every waiting state; a tick that found none counts as stale.
   core::RobotState read() noexcept override;
+  /// Takes every waiting state, outside the loop's ticks (keeping the link fresh before the first
+  /// one): not a tick, so never a stale one. True when a new state arrived.
+  bool drain() noexcept;
   /// A torque command answering the newest state.
   /// A torque command, or once engage_brakes() was called a brake command.
   void write(const core::Vector7& tau) noexcept override;
