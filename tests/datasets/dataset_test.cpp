@@ -273,6 +273,15 @@ void append(const std::string& path, const std::string& text) {
   out << text;
 }
 
+// A joints/ row by hand: its time, 28 zeros, and the last columns as given (supervisor, fresh).
+std::string zero_joint_line(std::int64_t t_ns, const std::string& last_columns) {
+  std::string row = std::to_string(t_ns);
+  for (int i = 0; i < 28; ++i) {
+    row += ",0";
+  }
+  return row + "," + last_columns + "\n";
+}
+
 std::string first_problem(const std::string& dir) {
   const CheckResult r = check_dataset(dir);
   return r.problems.empty() ? "" : r.problems.front();
@@ -351,22 +360,13 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   EXPECT_NE(p.find("joints/data.csv line 12: 3 columns, expected 31"), std::string::npos) << p;
   // A tick neither fresh nor repeated.
   dir = spoiled("fresh", [](const std::string& d) {
-    std::string row = std::to_string(500000LL * 10);
-    for (int i = 0; i < 28; ++i) {
-      row += ",0";
-    }
-    append(d + "/joints/data.csv", row + ",running,yes\n");
+    append(d + "/joints/data.csv", zero_joint_line(500000LL * 10, "running,yes"));
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("joints/data.csv line 12, column 31 (fresh): 'yes' is not 1"), std::string::npos) << p;
   // Time going backwards.
   dir = spoiled("backwards", [](const std::string& d) {
-    JointRow r = joint_row(1);
-    std::string row = std::to_string(r.t_ns);
-    for (int i = 0; i < 28; ++i) {
-      row += ",0";
-    }
-    append(d + "/joints/data.csv", row + ",running,1\n");
+    append(d + "/joints/data.csv", zero_joint_line(joint_row(1).t_ns, "running,1"));
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("line 12, column 1 (#timestamp [ns]): time goes backwards"), std::string::npos) << p;
@@ -382,11 +382,7 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   }
   // The same tick twice.
   dir = spoiled("twice", [](const std::string& d) {
-    std::string row = std::to_string(500000LL * 9);
-    for (int i = 0; i < 28; ++i) {
-      row += ",0";
-    }
-    append(d + "/joints/data.csv", row + ",running,1\n");
+    append(d + "/joints/data.csv", zero_joint_line(500000LL * 9, "running,1"));
   });
   p = first_problem(dir);
   EXPECT_NE(p.find("joints/data.csv line 12: the same tick twice"), std::string::npos) << p;
