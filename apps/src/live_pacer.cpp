@@ -63,4 +63,21 @@ bool LivePacer::await_next_tick(const control::TickRecord& done) {
   return true;
 }
 
+// What ended the session: a lost link or the robot's watchdog brake first, whatever came before
+// them (the robot is then not under this controller: what an operator must know first); else the
+// first event that stopped the session, so that a Ctrl-C during a stop the supervisor had already
+// begun (its hold) does not make the stop the operator's.
+std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked) {
+  if (f.link_lost) return "the robot's state stopped arriving";
+  if (robot_braked) return "the robot's watchdog braked it";
+  for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
+    const control::SafetyEventKind kind = supervisor.event(i).kind;
+    if (control::stops_session(kind)) {
+      return kind == control::SafetyEventKind::kOperatorStop ? "operator stop (SIGINT/SIGTERM)" : "the safety supervisor";
+    }
+  }
+  if (f.operator_stop) return "operator stop (SIGINT/SIGTERM)";
+  return f.finished ? "the exercise finished" : "the session's tick limit";
+}
+
 }  // namespace exoservo::apps

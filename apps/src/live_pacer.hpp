@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "exoservo/control/session_loop.hpp"
@@ -37,6 +38,11 @@ struct LiveFigures {
   bool link_lost = false;
   bool finished = false;  ///< the exercise ran its whole time
 };
+
+/// What ended the session, in metrics.json's words (live.stop_cause): a lost link or the robot's
+/// watchdog brake (`robot_braked`) first, whatever came before them; else the first event that
+/// stopped the session (a Ctrl-C during a stop the supervisor had begun leaves it the supervisor's).
+std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked);
 
 class LivePacer final : public control::TickPacer {
  public:
