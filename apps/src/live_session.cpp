@@ -128,7 +128,6 @@ void brake(robotlink::RobotClient& client, const core::SteadyClock& clock) noexc
   }
 }
 
-
 // Between the robot's first state and the loop's first tick (files created, --rt's mlockall,
 // which can take longer than the robot's 10 ms watchdog): hold commands every millisecond, and the
 // states read, so that the robot stays armed and the link fresh. Stopped before the loop uses the
