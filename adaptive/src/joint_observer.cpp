@@ -28,7 +28,10 @@ Vector3 observer_gain(double T, double pole) {
 }  // namespace
 
 JointObserver::JointObserver(double dt, const JointObserverConfig& config)
-    : dt_(dt), rotor_inertia_(config.rotor_inertia) {
+    : dt_(dt),
+      rotor_inertia_(config.rotor_inertia),
+      coulomb_(config.coulomb),
+      coulomb_smoothing_(config.coulomb_smoothing) {
   const double omega = 2.0 * core::kPi * config.bandwidth_hz;
   if (!(dt > 0.0) || !(omega > 0.0) || !(omega * dt <= 1.0)) {
     throw InputError("joint observer: the bandwidth must be positive and at most 1/(2π·tick) (" +
@@ -36,6 +39,9 @@ JointObserver::JointObserver(double dt, const JointObserverConfig& config)
   }
   if (!(rotor_inertia_.array() >= 0.0).all()) {
     throw InputError("joint observer: the rotor inertia must not be negative");
+  }
+  if (!(coulomb_.array() >= 0.0).all() || !(coulomb_smoothing_ > 0.0)) {
+    throw InputError("joint observer: the Coulomb friction must not be negative, its smoothing positive");
   }
   L_ = observer_gain(dt, std::exp(-omega * dt));
 }
@@ -75,7 +81,7 @@ void JointObserver::update(double t, const Vector7& q_encoder, bool fresh) noexc
 void JointObserver::drive(const core::Matrix7& mass_matrix, const Vector7& bias, const Vector7& tau_sent) noexcept {
   core::Matrix7 M = mass_matrix;
   M.diagonal() += rotor_inertia_;
-  Vector7 a = tau_sent - bias;
+  Vector7 a = tau_sent - bias - coulomb_.cwiseProduct((dq_ / coulomb_smoothing_).array().tanh().matrix());
   Eigen::LLT<core::Matrix7>(M).solveInPlace(a);
   a_model_ = a.allFinite() ? a : Vector7::Zero();  // never carry a NaN into the next prediction
 }

@@ -121,6 +121,8 @@ control::SessionTickConfig session_tick_config(const SessionConfig& config, cons
   tick.settle_after = config.settle_s;
   tick.observer.bandwidth_hz = config.observer_bandwidth_hz;
   tick.observer.rotor_inertia = (kinematics::armature_of(robot) - kinematics::armature_of(nominal)).cwiseMax(0.0);
+  tick.observer.coulomb = config.nominal.coulomb;
+  tick.observer.coulomb_smoothing = config.nominal.coulomb_smoothing;
   return tick;
 }
 

@@ -51,7 +51,8 @@ sim::CameraMode parse_camera_mode(const std::string& option, const std::string& 
 SessionConfig load_session_config(const std::string& path);
 
 /// The tick's settings from the session file, for a loop whose controllers know `nominal` of the
-/// robot file `robot`: the joint observer adds the rotor inertia the nominal model leaves out.
+/// robot file `robot`: the joint observer adds the rotor inertia the nominal model leaves out and
+/// knows its Coulomb friction.
 control::SessionTickConfig session_tick_config(const SessionConfig& config, const kinematics::RobotModel& robot,
                                                const kinematics::RobotModel& nominal);
 

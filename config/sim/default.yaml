@@ -8,10 +8,9 @@ loop:
   log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
   # The joints' velocity and acceleration for every controller: an extended state observer on the
   # encoder counts, driven by the nominal model and the torque sent (adaptive/joint_observer.hpp),
-  # at this bandwidth; 0: the drive's filtered difference (plant.encoder.velocity_filter_hz) and
-  # its difference per tick. Off until the joint-space and calibration runs are re-checked with it
-  # (issue 14; docs/results.md, "Joint observer", measures 8 Hz on reaching).
-  observer_bandwidth_hz: 0
+  # at this bandwidth (docs/results.md, "Joint observer", measures 8 Hz against others); 0: the
+  # drive's filtered difference (plant.encoder.velocity_filter_hz) and its difference per tick.
+  observer_bandwidth_hz: 8
 
 plant:
   full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)

@@ -85,10 +85,12 @@ TEST(JointObserver, AStaleOrNonFiniteReadingIsNotAMeasurement) {
   EXPECT_LT((observer.velocity() - predicted).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(JointObserver, RefusesABandwidthItCannotPlaceAtThisTick) {
+TEST(JointObserver, RefusesABandwidthItCannotPlaceAtThisTickAndANegativeModel) {
   EXPECT_THROW(JointObserver(0.0005, {0.0, Vector7::Zero()}), InputError);
   EXPECT_THROW(JointObserver(0.0005, {400.0, Vector7::Zero()}), InputError);  // ω T > 1
   EXPECT_THROW(JointObserver(0.0005, {8.0, Vector7::Constant(-1.0)}), InputError);
+  EXPECT_THROW(JointObserver(0.0005, {8.0, Vector7::Zero(), Vector7::Constant(-0.1), 0.02}), InputError);
+  EXPECT_THROW(JointObserver(0.0005, {8.0, Vector7::Zero(), Vector7::Constant(0.1), 0.0}), InputError);
 }
 
 }  // namespace

@@ -96,8 +96,9 @@ TEST(CalibrationEndToEnd, TheTwoPercentCameraCaseIsCalibratedAway) {
 
 // A recording in which one joint moves (the elbow held at five angles for a second each, rendered
 // camera): the extrinsics are refused, naming why, and nothing is written. The dwells are found on
-// the encoders' readings, so the same with the joint observer's velocities in the recording (they
-// flicker at rest by more than the drive's filtered difference does).
+// the encoders' readings, so the same with the joint observer's velocities in the recording (the
+// shipped session's; they flicker at rest by more than the drive's filtered difference does) and
+// with the drive's.
 TEST(CalibrationEndToEnd, OneJointMovingIsRefusedThroughTheCommand) {
   const std::string w = fresh_dir("calibration_one_joint");
   std::filesystem::create_directories(w);
@@ -106,11 +107,11 @@ TEST(CalibrationEndToEnd, OneJointMovingIsRefusedThroughTheCommand) {
          "max_velocity_deg_s: 25\nrepetitions: 1\ndwell_s: 1.0\nrest_deg: [30, 20, 0, 90, 0, -5, 0]\nwaypoints:\n"
          "  - {elbow: 75}\n  - {elbow: 60}\n  - {elbow: 100}\n  - {elbow: 110}\n";
   std::string session = slurp(testing::shipped_file("sim", "default"));
-  const std::string off = "observer_bandwidth_hz: 0\n";
-  ASSERT_NE(session.find(off), std::string::npos);
-  std::ofstream(w + "/observer.yaml") << session.replace(session.find(off), off.size(), "observer_bandwidth_hz: 8\n");
-  for (const std::string& config : {std::string(), " --config " + w + "/observer.yaml"}) {
-    const std::string d = w + (config.empty() ? "/shipped" : "/observer");
+  const std::string on = "observer_bandwidth_hz: 8\n";  // the shipped session runs the observer
+  ASSERT_NE(session.find(on), std::string::npos);
+  std::ofstream(w + "/filter.yaml") << session.replace(session.find(on), on.size(), "observer_bandwidth_hz: 0\n");
+  for (const std::string& config : {std::string(), " --config " + w + "/filter.yaml"}) {
+    const std::string d = w + (config.empty() ? "/shipped" : "/filter");
     ASSERT_EQ(run("sim --exercise " + w + "/elbow-steps.yaml --controller ctc" + config + " --record " + d + "-data --out " +
                   d + "-run --quiet").exit_code,
               0);

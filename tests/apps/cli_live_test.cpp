@@ -162,15 +162,13 @@ TEST(LiveSession, CompletesAndItsRecordingChecksAndReplays) {
 TEST(LiveSession, WithTheObserverTheStaleTicksAreRecordedAndReplayedAsLive) {
   const std::string dir = fresh_dir("live_observer");
   const std::string exercise = short_exercise(dir, 1);
-  std::string session = slurp(EXOSERVO_SOURCE_DIR "/config/sim/default.yaml");
-  const std::string off = "observer_bandwidth_hz: 0\n";
-  ASSERT_NE(session.find(off), std::string::npos);
-  std::ofstream(dir + "/observer.yaml") << session.replace(session.find(off), off.size(), "observer_bandwidth_hz: 8\n");
+  const std::string session = slurp(EXOSERVO_SOURCE_DIR "/config/sim/default.yaml");
+  ASSERT_NE(session.find("observer_bandwidth_hz: 8\n"), std::string::npos);  // the shipped session runs it
   const std::string port = std::to_string(free_port());
   Background server("robot-server --quiet --duration 60 --port " + port + kRelaxedServer, dir + "/server");
   await_listening(server);
   const CliRun r = run("run --quiet" + kRelaxedRun + " --robot udp://127.0.0.1:" + port + " --exercise " + exercise +
-                       " --controller ctc --config " + dir + "/observer.yaml --out " + dir + "/out --record " + dir +
+                       " --controller ctc --out " + dir + "/out --record " + dir +
                        "/rec");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   server.signal(SIGINT);

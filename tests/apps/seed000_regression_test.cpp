@@ -1,19 +1,20 @@
 // Seed 000's joint-space figures, as `exoservo compare` gives them, held to their spread over
 // seeds, and the orders the paper reports (docs/results.md, Seed 000) held on every draw.
 //
-// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-21
-// on the less friendly plant with, for each seed N,
+// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
+// on the less friendly plant with the joint observer (the shipped session) by
+// `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises elbow-flexion-slow,elbow-forearm --controllers smc,ctc,pid
 //       --subjects s1 --seed N --out DIR
 // The worst moving joint's largest error, deg, measured (reference − encoders: what the paper's
 // figures are) and true (reference − the true joint: it also holds the encoder's zero offset, up to
 // 0.3°, drawn per seed):
-//   elbow-flexion-slow, the elbow: SMC 0.529 ± 0.030 measured, 0.550 ± 0.079 true; CTC 0.341 ±
-//   0.022, 0.444 ± 0.120; PID 1.196 ± 0.032, 1.261 ± 0.177;
-//   elbow-forearm: SMC 3.949 ± 0.323, 3.930 ± 0.335 and CTC 1.964 ± 0.178, 1.856 ± 0.284 at the
-//   forearm; PID 0.929 ± 0.030, 0.993 ± 0.177 at the elbow.
+//   elbow-flexion-slow, the elbow: SMC 0.444 ± 0.036 measured, 0.459 ± 0.088 true; CTC 0.220 ±
+//   0.031, 0.321 ± 0.089; PID 1.178 ± 0.033, 1.242 ± 0.179;
+//   elbow-forearm: SMC 3.977 ± 0.310, 3.913 ± 0.353 and CTC 1.704 ± 0.175, 1.604 ± 0.282 at the
+//   forearm; PID 0.861 ± 0.030, 0.926 ± 0.178 at the elbow.
 // The orders below held on all eight draws in the measured error; in the true one the offsets
-// reorder the slow elbow's CTC and SMC on three of eight. Re-measure them when the loop or the
+// reorder the slow elbow's CTC and SMC on one of eight. Re-measure them when the loop or the
 // plant changes on purpose.
 #include <gtest/gtest.h>
 
@@ -35,12 +36,12 @@ struct Expected {
 
 TEST(Seed000Regression, TheElbowFiguresStayWithinTheirSpreadAndThePapersOrdersHold) {
   const std::map<std::string, Expected> expected = {
-      {"elbow-flexion-slow/smc", {{0.529, 0.030}, {0.550, 0.079}, 4}},
-      {"elbow-flexion-slow/ctc", {{0.341, 0.022}, {0.444, 0.120}, 4}},
-      {"elbow-flexion-slow/pid", {{1.196, 0.032}, {1.261, 0.177}, 4}},
-      {"elbow-forearm/smc", {{3.949, 0.323}, {3.930, 0.335}, 5}},
-      {"elbow-forearm/ctc", {{1.964, 0.178}, {1.856, 0.284}, 5}},
-      {"elbow-forearm/pid", {{0.929, 0.030}, {0.993, 0.177}, 4}}};
+      {"elbow-flexion-slow/smc", {{0.444, 0.036}, {0.459, 0.088}, 4}},
+      {"elbow-flexion-slow/ctc", {{0.220, 0.031}, {0.321, 0.089}, 4}},
+      {"elbow-flexion-slow/pid", {{1.178, 0.033}, {1.242, 0.179}, 4}},
+      {"elbow-forearm/smc", {{3.977, 0.310}, {3.913, 0.353}, 5}},
+      {"elbow-forearm/ctc", {{1.704, 0.175}, {1.604, 0.282}, 5}},
+      {"elbow-forearm/pid", {{0.861, 0.030}, {0.926, 0.178}, 4}}};
   std::map<std::string, double> sum, true_sum;
   for (int seed : {1, 2}) {
     const std::string dir = fresh_dir("seed000_s" + std::to_string(seed));

@@ -1,13 +1,14 @@
 // Seed 001's reaching figures on the rendered camera, as `exoservo compare` gives them, held to the
 // spread they show over seeds: a regression moves a figure out of what the plant's draws explain.
 //
-// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-21
-// on the less friendly plant with, for each seed N,
+// The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
+// on the less friendly plant with the joint observer (the shipped session) by
+// `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
 //       --subjects s1 --seed N --out DIR
-// (tracking-phase true RMS error, mm: adaptive-tde 1.99 ± 0.18, adaptive-tde-norec 2.57 ± 0.55;
-// adaptive-tde's base-frame error 3.21 ± 0.55 mm, its sent torque above 10 Hz 3.26 ± 0.04 N·m and
-// chattering 1.080 ± 0.012 N·m/tick; norec over adaptive-tde 1.29 on average, 1.07 to 1.63).
+// (tracking-phase true RMS error, mm: adaptive-tde 2.05 ± 0.19, adaptive-tde-norec 2.70 ± 0.61;
+// adaptive-tde's base-frame error 3.26 ± 0.55 mm, its sent torque above 10 Hz 0.628 ± 0.028 N·m
+// and chattering 0.1329 ± 0.0020 N·m/tick; norec over adaptive-tde 1.32 on average, 1.02 to 1.70).
 // Re-measure them when the loop or the plant changes on purpose (docs/results.md, Seed 001).
 #include <gtest/gtest.h>
 
@@ -23,11 +24,11 @@ namespace exoservo::testing {
 namespace {
 
 TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
-  const Spread tde_error_mm{1.993, 0.182};
-  const Spread norec_error_mm{2.570, 0.545};
-  const Spread tde_base_error_mm{3.213, 0.547};
-  const Spread tde_fast_torque_nm{3.260, 0.042};
-  const Spread tde_chattering_nm{1.080, 0.012};
+  const Spread tde_error_mm{2.053, 0.191};
+  const Spread norec_error_mm{2.703, 0.606};
+  const Spread tde_base_error_mm{3.260, 0.554};
+  const Spread tde_fast_torque_nm{0.628, 0.028};
+  const Spread tde_chattering_nm{0.1329, 0.0020};
   double ratio_sum = 0.0;
   double tde_sum = 0.0;
   const int seeds[] = {1, 2, 3};

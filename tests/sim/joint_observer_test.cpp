@@ -77,7 +77,8 @@ struct Comparison {
 
 // The plant's encoder velocity (a backward difference through a 20 Hz first-order low-pass, the
 // filter the observer replaces) differenced again is the acceleration the TDE used to take.
-Comparison compare(double bandwidth_hz) {
+// `with_friction`: the observer's model holds the nominal Coulomb friction (as the loop's does).
+Comparison compare(double bandwidth_hz, bool with_friction = true) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const Subject subject = load_subject(testing::shipped_file("subjects", "s1"));
   const PlantConfig plant_config = testing::default_plant();
@@ -89,7 +90,10 @@ Comparison compare(double bandwidth_hz) {
   const Vector7 hz = (Vector7() << 0.4, 0.3, 0.6, 0.7, 0.8, 0.9, 1.0).finished();
   SimulatedExoskeleton plant(truth, plant_config, subject, kObserverDt, q0, 3);
   plant.set_state(q0, amplitude.cwiseProduct(2.0 * core::kPi * hz));  // on the sinusoid from the start
-  adaptive::JointObserver observer(kObserverDt, {bandwidth_hz, kinematics::armature_of(robot)});
+  const control::NominalModel friction = testing::default_nominal(robot);
+  adaptive::JointObserver observer(kObserverDt, {bandwidth_hz, kinematics::armature_of(robot),
+                                                 with_friction ? friction.coulomb : Vector7::Zero(),
+                                                 friction.coulomb_smoothing});
   kinematics::Frames true_frames;
   kinematics::Frames frames;
   std::vector<Vector7> v_true, v_observer, v_filter, a_true, a_observer, a_difference;
@@ -146,7 +150,7 @@ void print(const char* what, const Scores& s) {
               s.lag_ms);
 }
 
-// The bandwidth docs/results.md measures on `reaching` (docs/experiments/session-observer-8hz.yaml).
+// The bandwidth the shipped session runs (config/sim/default.yaml; docs/results.md measures others).
 TEST(JointObserver, IsLessNoisyAndLaterFreeThanTheFilteredDifferenceOnTheMuJoCoPlant) {
   const Comparison c = compare(8.0);
   ASSERT_LT(c.worst_tracking, 0.05) << "joint " << c.worst_joint + 1;  // the harness held the arm on its path
@@ -173,6 +177,20 @@ TEST(JointObserver, AWiderBandwidthTradesNoiseForLowFrequencyError) {
   print("velocity, observer 40 Hz (rad/s)", wide.observer_velocity);
   EXPECT_GT(wide.observer_velocity.noise, narrow.observer_velocity.noise);
   EXPECT_LT(wide.observer_velocity.slow, narrow.observer_velocity.slow);
+}
+
+// The nominal Coulomb friction in the observer's model: at each reversal the friction steps, and
+// what the model knows of that step d̂ need not follow with its lag. The plant's friction is half
+// as much again as the nominal (and has stiction and a viscous part), so the model still misses
+// some, but less: the error below 10 Hz, where the step's lag shows, is lower with it.
+TEST(JointObserver, KnowingTheNominalFrictionLowersTheErrorItsStepAtAReversalLeaves) {
+  const Comparison with = compare(8.0, true);
+  const Comparison without = compare(8.0, false);
+  print("velocity, observer without friction", without.observer_velocity);
+  print("velocity, observer with friction", with.observer_velocity);
+  EXPECT_LT(with.observer_velocity.slow, without.observer_velocity.slow);
+  EXPECT_LT(with.observer_velocity.rms, without.observer_velocity.rms);
+  EXPECT_LT(with.observer_acceleration.rms, without.observer_acceleration.rms);
 }
 
 }  // namespace

@@ -83,7 +83,10 @@ inline sim::SessionSetup session_setup(const std::string& exercise, const std::s
   s.camera.detector = vision::load_detector_config(shipped_file("vision", "default"));
   s.camera.T_base_cam =
       sim::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
+  s.tick.observer.bandwidth_hz = 8.0;  // config/sim/default.yaml's loop.observer_bandwidth_hz
   s.tick.observer.rotor_inertia = kinematics::armature_of(s.robot);  // the nominal model has none
+  s.tick.observer.coulomb = default_nominal(s.robot).coulomb;
+  s.tick.observer.coulomb_smoothing = default_nominal(s.robot).coulomb_smoothing;
   return s;
 }
 

@@ -8,9 +8,13 @@
 // knows most of the acceleration from the torque it just sent; the observer integrates that and
 // corrects with the counts, so what it must filter is only what the model does not know.
 //
-// Per joint, state x = [q, q̇, d] with q̈ = a + d: a = M̄(q)⁻¹ (τ_sent − C q̇ − G) the nominal
-// model's acceleration under the torque sent (held over the tick), d what it misses (friction,
-// the patient, the model's errors), modelled as constant. Each tick: predict over the elapsed
+// Per joint, state x = [q, q̇, d] with q̈ = a + d: a = M̄(q)⁻¹ (τ_sent − C q̇ − G − c sgn q̇) the
+// nominal model's acceleration under the torque sent (held over the tick), with its Coulomb
+// friction (Rahman et al. eq. 2, smoothed as the laws smooth it), d what it misses (the rest of the
+// friction, the patient, the model's errors), modelled as constant. The friction is in the model
+// because it steps at every reversal: left to d̂, the step is followed with the observer's lag,
+// and on the light wrist joints (0.15 N·m is tens of rad/s²) that lag lets a joint that broke
+// away from stiction slip past and stick again, over and over (docs/results.md, "Joint observer"). Each tick: predict over the elapsed
 // time, then correct with the counts, x̂ ← x̂⁻ + L (q_enc − q̂⁻). L places the three poles of the
 // error dynamics e_k = (A − L C A) e_{k−1} at z = exp(−ω T) (Ackermann's formula, at
 // construction): one parameter, the bandwidth ω, trades the counts' quantisation noise against
@@ -31,6 +35,8 @@ struct JointObserverConfig {
   /// difference per tick as the acceleration)
   double bandwidth_hz = 0.0;
   Vector7 rotor_inertia = Vector7::Zero();    ///< reflected rotor inertia added to the model's M, kg·m²
+  Vector7 coulomb = Vector7::Zero();          ///< the nominal model's Coulomb friction c, N·m
+  double coulomb_smoothing = 0.02;            ///< sgn q̇ as tanh(q̇ / this), rad/s (as the laws')
 };
 
 class JointObserver {
@@ -62,6 +68,8 @@ class JointObserver {
  private:
   double dt_;
   Vector7 rotor_inertia_;
+  Vector7 coulomb_;
+  double coulomb_smoothing_;
   Vector3 L_ = Vector3::Zero();
   bool started_ = false;
   double t_ = 0.0;
