@@ -55,6 +55,7 @@ inline control::NominalModel default_nominal(const kinematics::RobotModel& robot
     j.armature = 0.0;
   }
   n.coulomb << 1.0, 1.0, 0.5, 0.5, 0.3, 0.15, 0.15;
+  n.coulomb_smoothing = core::deg_to_rad(1.0);  // nominal.coulomb_smoothing_deg_s
   return n;
 }
 
