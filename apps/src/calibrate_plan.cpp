@@ -33,6 +33,9 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   if (!(request.max_velocity_deg_s > 0.0 && request.max_velocity_deg_s <= 100.0)) {
     throw InputError("--max-velocity-deg-s: expected (0, 100] °/s, got " + std::to_string(request.max_velocity_deg_s));
   }
+  if (!(request.torque_fraction > 0.0 && request.torque_fraction <= 1.0)) {
+    throw InputError("--torque-fraction: expected (0, 1], got " + std::to_string(request.torque_fraction));
+  }
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
   const SessionConfig config =
       load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
@@ -48,6 +51,7 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   calibration::PlanOptions options;
   options.poses = request.poses;
   options.seed = request.seed;
+  options.torque_fraction = request.torque_fraction;
   const calibration::CalibrationPlan plan = calibration::plan_calibration(
       nominal.model, config.camera.camera, config.camera.bundle, config.camera.T_base_cam.inverse(), rest, options);
   const std::string name = out.stem().string();
@@ -68,12 +72,14 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   report::write_file_atomically(request.out, yaml);
   const double duration = control::exercise_trajectory(control::load_exercise(request.out, robot)).duration();
   return fmt::format(
-      "calibration plan: {} poses of {} candidates that show the cuff to the camera → {}\n"
+      "calibration plan: {} poses of {} candidates that show the cuff to the camera ({} left out: the arm's "
+      "weight there asks a joint for more than {:.0f} % of its rating) → {}\n"
       "  {:.0f} s at ≤ {:.0f}°/s with {:.1f} s dwells; information log det {:.1f} (mm, mrad); weakest direction "
       "σ {:.3g} per px of corner noise and frame\n"
       "  record it: exoservo sim --exercise {} --controller ctc --record DATASET; then exoservo calibrate extrinsics "
       "DATASET --kinematics --out calibration.yaml\n",
-      plan.poses.size(), plan.candidates_visible, request.out, duration, request.max_velocity_deg_s, request.dwell_s,
+      plan.poses.size(), plan.candidates_visible, plan.candidates_too_heavy, 100.0 * options.torque_fraction,
+      request.out, duration, request.max_velocity_deg_s, request.dwell_s,
       plan.log_det, plan.weakest_sigma_ratio, request.out);
 }
 

@@ -80,6 +80,10 @@ Command add_calibrate_command(CLI::App& app) {
   plan->add_option("--dwell-s", p->dwell_s, "Still time at each pose")->capture_default_str();
   plan->add_option("--max-velocity-deg-s", p->max_velocity_deg_s, "Peak joint speed between poses")
       ->capture_default_str();
+  plan->add_option("--torque-fraction", p->torque_fraction,
+                   "Only poses where the arm's weight asks each joint for at most this fraction of its rating "
+                   "(the rest is for the moves, the feedback and a heavier subject)")
+      ->capture_default_str();
   add_seed_option(*plan, p->seed, "Seed of the candidate postures");
   plan->add_option("--out", p->out, "The exercise file to write (.yaml)")->required();
 

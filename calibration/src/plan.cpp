@@ -7,6 +7,8 @@
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/number_text.hpp"
+#include "exoservo/kinematics/dynamics.hpp"
+#include "exoservo/kinematics/forward_kinematics.hpp"
 #include "eye_to_hand.hpp"
 
 namespace exoservo::calibration {
@@ -70,6 +72,21 @@ double log_det(const Eigen::MatrixXd& A) {
   return 2.0 * llt.matrixLLT().diagonal().array().log().sum();
 }
 
+// Whether the arm's weight at q, by the nominal model, asks every joint for at most `fraction` of
+// its rating (a joint without a rating is not checked).
+bool within_ratings(const kinematics::RobotModel& nominal, const core::Vector7& q, double fraction,
+                    kinematics::Frames& frames) {
+  kinematics::forward_kinematics(nominal, q, frames);
+  const core::Vector7 g = kinematics::gravity_torque(nominal, frames);
+  for (int j = 0; j < core::kDof; ++j) {
+    const double rating = nominal.joints[static_cast<std::size_t>(j)].limits.max_torque;
+    if (rating > 0.0 && std::abs(g[j]) > fraction * rating) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vision::CameraModel& camera,
@@ -78,6 +95,9 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
   if (o.poses < 6) {
     throw InputError("--poses: at least 6 poses are needed to determine the extrinsics and the kinematics (got " +
                      std::to_string(o.poses) + ")");
+  }
+  if (!(o.torque_fraction > 0.0 && o.torque_fraction <= 1.0)) {
+    throw InputError("plan: the torque fraction must be in (0, 1] (got " + std::to_string(o.torque_fraction) + ")");
   }
   Setup setup;
   setup.nominal = &nominal;
@@ -90,6 +110,8 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<core::Vector7> candidates;
   std::vector<Eigen::MatrixXd> info;  // JᵀJ of each candidate
+  kinematics::Frames frames;
+  int too_heavy = 0;
   for (int n = 0; n < o.candidates; ++n) {
     core::Vector7 q;
     for (int j = 0; j < core::kDof; ++j) {
@@ -97,6 +119,10 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
       const double lo = l.lower + core::deg_to_rad(o.margin_deg);
       const double hi = l.upper - core::deg_to_rad(o.margin_deg);
       q[j] = std::clamp(0.5 * (l.lower + l.upper) + o.workspace_fraction * 0.5 * (l.upper - l.lower) * u(rng), lo, hi);
+    }
+    if (!within_ratings(nominal, q, o.torque_fraction, frames)) {
+      ++too_heavy;
+      continue;
     }
     const Eigen::MatrixXd J = visible_jacobian(setup, camera, bundle, x, q, o);
     if (J.rows() == 0) {
@@ -107,10 +133,12 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
   }
   CalibrationPlan plan;
   plan.candidates_visible = static_cast<int>(candidates.size());
+  plan.candidates_too_heavy = too_heavy;
   if (plan.candidates_visible < o.poses) {
     throw InputError("plan: only " + std::to_string(plan.candidates_visible) + " of " + std::to_string(o.candidates) +
                      " postures in the workspace show a cuff tag to the camera (" + std::to_string(o.poses) +
-                     " poses asked): check the camera's placement and the bundle");
+                     " poses asked; " + std::to_string(too_heavy) +
+                     " left out as too heavy for a joint): check the camera's placement and the bundle");
   }
   // Greedy D-optimal design: each pose the one that most raises log det of the information.
   const Eigen::Index n = static_cast<Eigen::Index>(kObservable.size());
@@ -174,8 +202,9 @@ std::string plan_exercise_yaml(const CalibrationPlan& plan, const kinematics::Ro
   }
   s += "name: \"" + quoted_name + "\"\n";
   s += "description: \"calibration plan, " + std::to_string(plan.poses.size()) + " dwells\"\n";
-  s += "space: joint\nprofile: cubic\ncalibration: true\n";
+  s += "space: joint\nprofile: quintic\ncalibration: true\n";
   s += "max_velocity_deg_s: " + number(max_velocity_deg_s) + "\n";
+  s += "max_acceleration_deg_s2: " + number(kPlanMaxAccelerationDegS2) + "\n";
   s += "repetitions: 1\n";
   s += "dwell_s: " + number(dwell_s) + "\n";
   s += "rest_deg: [";

@@ -10,8 +10,10 @@
 # the reading of §4.1's "k3 = 18 I_{7×7}".
 # Λ (the filter of eq. 6), the TDE filter, the null-space gain and M̄'s rotor inertia are not in
 # the paper: Λ = 5 /s averages the 30 Hz camera over a few frames, the TDE low-pass at 5 Hz
-# matches the encoders' velocity filter, the posture pull 2 /s is slow beside the task (β = 10 /s),
-# and M̄ holds half the catalogue rotor inertia (the full value makes the delayed loop unstable).
+# keeps the torque above 10 Hz five times below the drive filter's (a higher cutoff buys back the
+# wrist's orientation error with torque: docs/results.md, "Joint observer"), the posture pull
+# 2 /s is slow beside the task (β = 10 /s), and M̄ holds half the catalogue rotor inertia (the
+# full value makes the delayed loop unstable).
 controller: adaptive-tde
 name: adaptive-tde-norec
 description: the same without the recursive estimator (k4 = 0, ε̂ ≡ 0), seed 001 §4.2.2
@@ -27,6 +29,7 @@ gains:
   tde_cutoff_hz: 5
   null_space_gain: 2
   armature_fraction: 0.5
+  tde_on_sent_torque: true   # eq. (24)'s U(t − t_d) is the torque the supervisor sent (issue 14, item 1)
 # γ̂ stays within ±30 % of the nominal upper-arm and forearm lengths and ±5 cm of the nominal
 # tool offset (a hand cuff cannot be further off than that).
 adaptation_bounds:

@@ -1,10 +1,13 @@
-# config/sim/default.yaml with a 2 % camera focal-length error (uncertainty.camera_scale: 0.02)
-# instead of 0.5 %: the case docs/results.md and docs/calibration.md calibrate away.
+# The friendlier plant (no encoder zero offsets, DH twist errors or cuff: the plant issue 12 was
+# calibrated on) with the joint observer, as config/sim/default.yaml runs it, and a 2 % camera
+# focal-length error (uncertainty.camera_scale: 0.02) instead of 0.5 %: the case docs/results.md
+# and docs/calibration.md calibrate away.
 
 loop:
   rate_hz: 2000          # Rahman et al. §IV, Brahmi et al. §4.1: 0.5 ms control period
   settle_s: 1.0          # simulated after the reference ends
   log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
+  observer_bandwidth_hz: 8   # the joint observer, as in the shipped session
 
 plant:
   full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)

@@ -2,13 +2,14 @@
 // spread they show over seeds: a regression moves a figure out of what the plant's draws explain.
 //
 // The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
-// on the less friendly plant with the joint observer (the shipped session) by
+// on the less friendly plant with the joint observer and TDE on the sent torque (the shipped
+// session and controller files) by
 // `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
 //       --subjects s1 --seed N --out DIR
-// (tracking-phase true RMS error, mm: adaptive-tde 2.05 ± 0.19, adaptive-tde-norec 2.70 ± 0.61;
-// adaptive-tde's base-frame error 3.26 ± 0.55 mm, its sent torque above 10 Hz 0.628 ± 0.028 N·m
-// and chattering 0.1329 ± 0.0020 N·m/tick; norec over adaptive-tde 1.32 on average, 1.02 to 1.70).
+// (tracking-phase true RMS error, mm: adaptive-tde 2.07 ± 0.18, adaptive-tde-norec 2.70 ± 0.61;
+// adaptive-tde's base-frame error 3.27 ± 0.57 mm, its sent torque above 10 Hz 0.625 ± 0.025 N·m
+// and chattering 0.1326 ± 0.0020 N·m/tick; norec over adaptive-tde 1.31 on average, 0.99 to 1.75).
 // Re-measure them when the loop or the plant changes on purpose (docs/results.md, Seed 001).
 #include <gtest/gtest.h>
 
@@ -24,11 +25,11 @@ namespace exoservo::testing {
 namespace {
 
 TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
-  const Spread tde_error_mm{2.053, 0.191};
-  const Spread norec_error_mm{2.703, 0.606};
-  const Spread tde_base_error_mm{3.260, 0.554};
-  const Spread tde_fast_torque_nm{0.628, 0.028};
-  const Spread tde_chattering_nm{0.1329, 0.0020};
+  const Spread tde_error_mm{2.066, 0.178};
+  const Spread norec_error_mm{2.704, 0.607};
+  const Spread tde_base_error_mm{3.269, 0.567};
+  const Spread tde_fast_torque_nm{0.625, 0.025};
+  const Spread tde_chattering_nm{0.1326, 0.0020};
   double ratio_sum = 0.0;
   double tde_sum = 0.0;
   const int seeds[] = {1, 2, 3};
@@ -57,7 +58,7 @@ TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
     tde_sum += tde_mm;
     std::printf("seed %d: adaptive-tde %.2f mm, norec %.2f mm\n", seed, tde_mm, norec_mm);
   }
-  // The recursive estimator lowers the error on average over draws (on this plant on all eight);
+  // The recursive estimator lowers the error on average over draws (on this plant on seven of eight);
   // without it the two laws are the same and the ratio is exactly 1.
   EXPECT_GT(ratio_sum / 3.0, 1.0);
   // The three draws' mean, held to the eight's mean within four standard errors (SD/√3): a

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "exoservo/calibration/extrinsics.hpp"
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/core/error.hpp"
+#include "exoservo/kinematics/anthropometrics.hpp"
+#include "exoservo/kinematics/dynamic_regressor.hpp"
 #include "extrinsics_scene.hpp"
 
 namespace exoservo::calibration {
@@ -66,6 +70,45 @@ TEST(CalibrationPlan, IsAValidExerciseAndBeatsRandomPoses) {
     EXPECT_LT(sigma_of(planned, name), sigma_of(unplanned, name)) << name;
   }
   EXPECT_LT(sigma_of(planned, "d_e"), 0.0005);  // half a millimetre at 0.2 px of corner noise
+}
+
+// Every planned pose holds the arm within 70 % of each joint's rating by the nominal model, here
+// evaluated through the dynamic regressor Y(q, 0, 0, 0)·π (not the Newton–Euler pass the planner
+// uses); a stricter fraction leaves more candidates out and still plans; the moves between dwells
+// are minimum jerk with the acceleration bound.
+TEST(CalibrationPlan, EveryPoseIsWithinTheJointsRatingsAndTheMovesAreMinimumJerk) {
+  const testing::ExtrinsicsScene scene;
+  // The controllers' nominal model: the robot file with the average subject's arm (177 cm, 81 kg).
+  const kinematics::RobotModel model = kinematics::with_subject_arm(scene.nominal, kinematics::arm_segments(1.77, 81));
+  PlanOptions options;
+  const CalibrationPlan plan = plan_calibration(model, scene.camera, scene.bundle, scene.T_cam_base, kRest, options);
+  const kinematics::DynamicParameters pi = kinematics::dynamic_parameters(model);
+  kinematics::Frames frames;
+  kinematics::DynamicRegressor Y;
+  double worst = 0.0;
+  for (const core::Vector7& q : plan.poses) {
+    kinematics::forward_kinematics(model, q, frames);
+    kinematics::dynamic_regressor(frames, model.gravity, core::Vector7::Zero(), core::Vector7::Zero(),
+                                  core::Vector7::Zero(), Y);
+    const core::Vector7 g = Y * pi;
+    for (int j = 0; j < core::kDof; ++j) {
+      worst = std::max(worst, std::abs(g[j]) / model.joints[static_cast<std::size_t>(j)].limits.max_torque);
+    }
+  }
+  EXPECT_LE(worst, options.torque_fraction + 1e-9);
+  EXPECT_GT(plan.candidates_too_heavy, 0);  // the check left some out: it is not vacuous here
+  PlanOptions strict = options;
+  strict.torque_fraction = 0.6;
+  const CalibrationPlan lighter = plan_calibration(model, scene.camera, scene.bundle, scene.T_cam_base, kRest, strict);
+  EXPECT_GT(lighter.candidates_too_heavy, plan.candidates_too_heavy);
+  strict.torque_fraction = 0.0;
+  EXPECT_THROW(plan_calibration(model, scene.camera, scene.bundle, scene.T_cam_base, kRest, strict), InputError);
+
+  const std::string path = ::testing::TempDir() + "/plan-quintic.yaml";
+  std::ofstream(path) << plan_exercise_yaml(plan, scene.nominal, kRest, "calibration-plan", 1.0, 30.0);
+  const control::Exercise exercise = control::load_exercise(path, scene.nominal);
+  EXPECT_EQ(exercise.profile, control::Profile::kQuintic);
+  EXPECT_NEAR(exercise.max_acceleration, core::deg_to_rad(kPlanMaxAccelerationDegS2), 1e-12);
 }
 
 TEST(CalibrationPlan, ACameraThatCannotSeeTheCuffIsNamed) {

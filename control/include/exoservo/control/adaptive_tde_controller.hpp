@@ -50,7 +50,8 @@ struct AdaptiveTdeGains {
   double armature_fraction = 0.0;
   /// U(t − t_d) of eq. (24): the torque the supervisor sent (after its limits) through M̄⁻¹, or
   /// (false) the law's own command, which learns a clipping limiter as part of H
-  /// (time_delay_estimation.hpp). Off until the Cartesian results are redone with it (issue 14).
+  /// (time_delay_estimation.hpp). The shipped files say true; a file without the key keeps the
+  /// meaning it had before (false), so a recording's copy replays as it ran.
   bool tde_on_sent_torque = false;
   /// Where k3 acts in (23): on the task's ŝ_x through Ĵᵀ (false: the reading above), or on the
   /// joints' sliding vector s as a 7×7 k3 I (true: §4.1's "k3 = 18 I_{7×7}" read literally, which

@@ -13,11 +13,13 @@
 # the reading of §4.1's "k3 = 18 I_{7×7}".
 # Λ (the filter of eq. 6), the TDE filter, the null-space gain and M̄'s rotor inertia are not in
 # the paper: Λ = 5 /s averages the 30 Hz camera over a few frames, the TDE low-pass at 5 Hz
-# matches the encoders' velocity filter, the posture pull 2 /s is slow beside the task (β = 10 /s),
-# and M̄ holds half the catalogue rotor inertia (the full value makes the delayed loop unstable).
+# keeps the torque above 10 Hz five times below the drive filter's (a higher cutoff buys back the
+# wrist's orientation error with torque: docs/results.md, "Joint observer"), the posture pull
+# 2 /s is slow beside the task (β = 10 /s), and M̄ holds half the catalogue rotor inertia (the
+# full value makes the delayed loop unstable).
 controller: adaptive-tde
-name: adaptive-tde-sent
-description: adaptive Jacobian + TDE + recursive time-delay-error estimator, seed 001 (k_f, k4 retuned)
+name: adaptive-tde-commanded-u
+description: adaptive-tde with eq. (24) on the commanded U instead of the torque sent
 gains:
   k1: 20
   k2: 70
@@ -30,7 +32,7 @@ gains:
   tde_cutoff_hz: 5
   null_space_gain: 2
   armature_fraction: 0.5
-  tde_on_sent_torque: true
+  tde_on_sent_torque: false  # eq. (24) fed the law's own command, as before issue 14 (docs/results.md)
 # γ̂ stays within ±30 % of the nominal upper-arm and forearm lengths and ±5 cm of the nominal
 # tool offset (a hand cuff cannot be further off than that).
 adaptation_bounds:
