@@ -71,7 +71,7 @@ supervisor:
   # Resistance (docs/safety.md, "Resistance"): |ρ| above these for 0.15 s pauses the exercise;
   # every joint below them for 1 s resumes it (crossings undone within 50 ms ignored); more than
   # 10 s of pauses in a session stops it.
-  resistance_nm: [6, 10, 4, 4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
+  resistance_nm: [6, 10, 4, 4.4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
   resistance_sustain_s: 0.15
   resistance_resume_s: 1.0
   resistance_pause_budget_s: 10

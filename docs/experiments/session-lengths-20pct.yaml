@@ -1,3 +1,6 @@
+# config/sim/default.yaml with the true upper-arm and forearm lengths within ±20 % of the robot file
+# (uncertainty.length_fraction: 0.20) instead of ±10 %: what adapting them buys (docs/results.md,
+# "Does the adaptation matter"). Made from the shipped file by changing that one line.
 # The default simulation session: how the simulated plant differs from the controllers' nominal
 # model (docs/simulation.md gives the source of every value), what the controllers' model holds,
 # and the safety supervisor's limits. `exoservo sim --config FILE` takes a file of this form.
@@ -8,10 +11,9 @@ loop:
   log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
   # The joints' velocity and acceleration for every controller: an extended state observer on the
   # encoder counts, driven by the nominal model and the torque sent (adaptive/joint_observer.hpp),
-  # at this bandwidth; 0: the drive's filtered difference (plant.encoder.velocity_filter_hz) and
-  # its difference per tick. Off until the joint-space and calibration runs are re-checked with it
-  # (issue 14; docs/results.md, "Joint observer", measures 8 Hz on reaching).
-  observer_bandwidth_hz: 0
+  # at this bandwidth (docs/results.md, "Joint observer", measures 8 Hz against others); 0: the
+  # drive's filtered difference (plant.encoder.velocity_filter_hz) and its difference per tick.
+  observer_bandwidth_hz: 8
 
 plant:
   full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)
@@ -29,6 +31,7 @@ plant:
     # (EC90 flat 12 pole pairs, ratio 120; EC45 flat 8 pole pairs, ratios 160/160/100/64/64).
     counts_per_rev: [8640, 8640, 7680, 7680, 4800, 3072, 3072]
     velocity_filter_hz: 20     # backward difference through a first-order low-pass
+    zero_offset_deg: 0.3       # each encoder's zero off its link's by up to ± this (homing), seeded
   human_passive: true          # the subject's passive joint stiffness and damping
   spasticity: true             # as the subject file says (only spastic subjects have it)
   disturbance:                 # external torque noise, off by default
@@ -36,6 +39,15 @@ plant:
     std_nm: [0.5, 0.5, 0.3, 0.3, 0.1, 0.05, 0.05]
     bandwidth_hz: 2
   end_stop_margin_deg: 5       # mechanical stops beyond the Table 2 workspace
+  # The less friendly plant (issue 14, item 7; docs/simulation.md): encoder zero offsets (above),
+  # DH twist errors, the tags on a compliant cuff, and the camera's latency jitter and stamp noise
+  # (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier plant from this file.
+  dh_twist_error_deg: 0.2      # each joint axis's twist α off the drawing by up to ± this, seeded
+  cuff:                        # the tags' cuff on soft tissue: a mass on a spring-damper to the hand
+    enabled: true
+    mass_kg: 0.15              # cuff and tag plate
+    stiffness_n_per_m: 3000    # Schiebl et al. 2025: arm-cuff interfaces 2.1–4.5 N/mm
+    damping_ratio: 0.3
 
 nominal:
   diagonal_inertia: true       # Rahman et al. §IV: only Ixx, Iyy, Izz
@@ -62,7 +74,7 @@ supervisor:
   # Resistance (docs/safety.md, "Resistance"): |ρ| above these for 0.15 s pauses the exercise;
   # every joint below them for 1 s resumes it (crossings undone within 50 ms ignored); more than
   # 10 s of pauses in a session stops it.
-  resistance_nm: [6, 10, 4, 4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
+  resistance_nm: [6, 10, 4, 4.4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
   resistance_sustain_s: 0.15
   resistance_resume_s: 1.0
   resistance_pause_budget_s: 10

@@ -37,7 +37,7 @@ struct ResistanceLimits {
   /// |ρ| per joint above which the patient resists, N·m; measured over the shipped subjects,
   /// exercises and controllers (docs/safety.md, "Resistance"). A session file's `resistance_nm`
   /// may set up to 1000 N·m, far beyond any drive: the joint is then never paused for.
-  Vector7 threshold = (Vector7() << 6, 10, 4, 4, 2, 1.5, 1.5).finished();
+  Vector7 threshold = (Vector7() << 6, 10, 4, 4.4, 2, 1.5, 1.5).finished();
   double sustain_time = 0.15;    ///< s above the threshold before the pause
   double resume_time = 1.0;      ///< s subsided before the exercise resumes
   double glitch_time = 0.05;     ///< s: a crossing of the threshold undone within this is ignored
