@@ -8,7 +8,8 @@
 # gains"; docs/experiments/adaptive-tde-seed001-gains.yaml reproduces it):
 #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
 #     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
-#     k_f = 100 keeps a factor of 30 (γ̂ then adapts slowly, docs/results.md);
+#     k_f = 30 keeps a factor of 10 and adapts three times faster than the 100 shipped before,
+#     which lowered the error on 8 draws of 10 (docs/results.md, "Does the adaptation matter");
 #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s (it is a discrete
 #     integrator of s, gain k4 per 0.5 ms, inside the delayed loop). Even k4 = 0.01 builds a slow
 #     oscillation that grows until the supervisor stops the task, so ε̂ also forgets over 0.5 s
@@ -31,7 +32,7 @@ gains:
   beta: 10
   k4: 0.01                 # §4.1: 0.5 (see above)
   k4_forgetting_time_s: 0.5   # ε̂ forgets over 0.5 s (not in eq. 25: see above)
-  k_f: [100, 100, 100, 100, 100]   # §4.1: 0.01 (see above)
+  k_f: [30, 30, 30, 30, 30]   # §4.1: 0.01 (see above)
   lambda: 5
   tde_cutoff_hz: 5
   null_space_gain: 2

@@ -2,14 +2,14 @@
 // spread they show over seeds: a regression moves a figure out of what the plant's draws explain.
 //
 // The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
-// on the less friendly plant with the joint observer and TDE on the sent torque (the shipped
-// session and controller files) by
+// on the less friendly plant with the joint observer, TDE on the sent torque and k_f = 30 (the
+// shipped session and controller files) by
 // `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
 //       --subjects s1 --seed N --out DIR
-// (tracking-phase true RMS error, mm: adaptive-tde 2.07 ± 0.18, adaptive-tde-norec 2.70 ± 0.61;
-// adaptive-tde's base-frame error 3.27 ± 0.57 mm, its sent torque above 10 Hz 0.625 ± 0.025 N·m
-// and chattering 0.1326 ± 0.0020 N·m/tick; norec over adaptive-tde 1.31 on average, 0.99 to 1.75).
+// (tracking-phase true RMS error, mm: adaptive-tde 2.04 ± 0.15, adaptive-tde-norec 2.45 ± 0.37;
+// adaptive-tde's base-frame error 3.25 ± 0.55 mm, its sent torque above 10 Hz 0.628 ± 0.029 N·m
+// and chattering 0.1322 ± 0.0033 N·m/tick; norec over adaptive-tde 1.20 on average, 0.98 to 1.42).
 // Re-measure them when the loop or the plant changes on purpose (docs/results.md, Seed 001).
 #include <gtest/gtest.h>
 
@@ -25,11 +25,11 @@ namespace exoservo::testing {
 namespace {
 
 TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
-  const Spread tde_error_mm{2.066, 0.178};
-  const Spread norec_error_mm{2.704, 0.607};
-  const Spread tde_base_error_mm{3.269, 0.567};
-  const Spread tde_fast_torque_nm{0.625, 0.025};
-  const Spread tde_chattering_nm{0.1326, 0.0020};
+  const Spread tde_error_mm{2.037, 0.154};
+  const Spread norec_error_mm{2.446, 0.368};
+  const Spread tde_base_error_mm{3.252, 0.551};
+  const Spread tde_fast_torque_nm{0.628, 0.029};
+  const Spread tde_chattering_nm{0.1322, 0.0033};
   double ratio_sum = 0.0;
   double tde_sum = 0.0;
   const int seeds[] = {1, 2, 3};
