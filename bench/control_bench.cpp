@@ -27,7 +27,9 @@ void BM_CartesianUpdate(benchmark::State& state, control::CartesianTask task, La
   control::AdaptiveTdeFile file =
       control::load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
   file.gains.tde_on_sent_torque = with_observer;
-  adaptive::JointObserver observer(0.0005, {8.0, kinematics::armature_of(robot)});
+  // As the shipped session runs it: 8 Hz, the rotor inertia, the nominal Coulomb friction.
+  adaptive::JointObserver observer(0.0005, {8.0, kinematics::armature_of(robot), nominal.coulomb,
+                                            nominal.coulomb_smoothing});
   exercise.task = task;
   std::unique_ptr<control::Controller> law_under_test =
       law == Law::kAdaptiveJacobian

@@ -60,6 +60,8 @@ SessionTick make_tick(const TherapyTask& task, std::unique_ptr<Controller> contr
   SessionTickConfig config;
   config.settle_time = settle_time;
   config.observer.bandwidth_hz = observer_hz;
+  config.observer.coulomb = nominal.coulomb;  // the observer's whole drive, friction included
+  config.observer.coulomb_smoothing = nominal.coulomb_smoothing;
   return SessionTick(task, std::move(controller), SafetySupervisor(nominal.model, limits),
                      adaptive::CameraFusion(adaptive::FusionConfig{}),
                      adaptive::EstimatedKinematics(nominal.model, Isometry3::Identity()), config);
