@@ -72,14 +72,15 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   report::write_file_atomically(request.out, yaml);
   const double duration = control::exercise_trajectory(control::load_exercise(request.out, robot)).duration();
   return fmt::format(
-      "calibration plan: {} poses of {} candidates that show the cuff to the camera ({} left out: the arm's "
-      "weight there asks a joint for more than {:.0f} % of its rating) → {}\n"
+      "calibration plan: {} poses of {} candidates that show the cuff to the camera → {}\n"
+      "  of {} random postures, {} left out: the arm's weight there asks a joint for more than {:.0f} % of its "
+      "rating\n"
       "  {:.0f} s at ≤ {:.0f}°/s with {:.1f} s dwells; information log det {:.1f} (mm, mrad); weakest direction "
       "σ {:.3g} per px of corner noise and frame\n"
       "  record it: exoservo sim --exercise {} --controller ctc --record DATASET; then exoservo calibrate extrinsics "
       "DATASET --kinematics --out calibration.yaml\n",
-      plan.poses.size(), plan.candidates_visible, plan.candidates_too_heavy, 100.0 * options.torque_fraction,
-      request.out, duration, request.max_velocity_deg_s, request.dwell_s,
+      plan.poses.size(), plan.candidates_visible, request.out, options.candidates, plan.candidates_too_heavy,
+      100.0 * options.torque_fraction, duration, request.max_velocity_deg_s, request.dwell_s,
       plan.log_det, plan.weakest_sigma_ratio, request.out);
 }
 

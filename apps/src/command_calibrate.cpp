@@ -72,8 +72,9 @@ Command add_calibrate_command(CLI::App& app) {
               "showing the cuff's tags to the camera (greedy on the information's log-determinant)");
   auto p = std::make_shared<PlanRequest>();
   plan->add_option("--poses", p->poses, "How many dwell poses")->capture_default_str();
-  plan->add_option("--config", p->config, "Session file: the camera's placement, intrinsics and bundle (default: the "
-                                          "shipped sim/default.yaml)");
+  plan->add_option("--config", p->config,
+                   "Session file: the camera's placement, intrinsics and bundle, and the nominal arm the torque check "
+                   "weighs (default: the shipped sim/default.yaml)");
   plan->add_option("--robot", p->robot, "Robot name or file")->capture_default_str();
   plan->add_option("--rest-deg", p->rest_deg, "The posture it starts and ends in, 7 angles in degrees")
       ->capture_default_str();

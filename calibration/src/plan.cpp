@@ -138,7 +138,8 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
     throw InputError("plan: only " + std::to_string(plan.candidates_visible) + " of " + std::to_string(o.candidates) +
                      " postures in the workspace show a cuff tag to the camera (" + std::to_string(o.poses) +
                      " poses asked; " + std::to_string(too_heavy) +
-                     " left out as too heavy for a joint): check the camera's placement and the bundle");
+                     " others left out as too heavy for a joint): check the camera's placement and the bundle, or "
+                     "the torque fraction");
   }
   // Greedy D-optimal design: each pose the one that most raises log det of the information.
   const Eigen::Index n = static_cast<Eigen::Index>(kObservable.size());

@@ -5,7 +5,8 @@
 #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
 #     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
 #     k_f = 30 keeps a factor of 10 and adapts three times faster than the 100 shipped before,
-#     which lowered the error on 8 draws of 10 (docs/results.md, "Does the adaptation matter");
+#     with less error in 9 of 10 runs, within the spread over seeds (docs/results.md, "Does the
+#     adaptation matter");
 #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s; here k4 = 0 anyway.
 # k1, k2, k3 act on task-space vectors (3 or 6 rows): control/adaptive_tde_controller.hpp explains
 # the reading of §4.1's "k3 = 18 I_{7×7}".

@@ -5,7 +5,8 @@
 #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
 #     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
 #     k_f = 30 keeps a factor of 10 and adapts three times faster than the 100 shipped before,
-#     which lowered the error on 8 draws of 10 (docs/results.md, "Does the adaptation matter");
+#     with less error in 9 of 10 runs, within the spread over seeds (docs/results.md, "Does the
+#     adaptation matter");
 #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s (it is a discrete
 #     integrator of s, gain k4 per 0.5 ms, inside the delayed loop). Even k4 = 0.01 builds a slow
 #     oscillation that grows until the supervisor stops the task, so ε̂ also forgets over 0.5 s

@@ -1,5 +1,5 @@
 # k3 read as 7×7 joint-space damping on s, with eq. (25) exactly as §4.1 prints it (k4 = 0.5 per
-# tick, no forgetting) and the shipped k_f. With the joint observer on (the shipped session) it
+# tick, no forgetting) and the k_f = 100 shipped then. With the joint observer on (the shipped session) it
 # ran `reaching` on the friendlier plant; on the default one it runs s2 and stops on s1 and s3
 # (docs/results.md, "k3 in the joints"):
 #   exoservo sim --controller docs/experiments/adaptive-tde-k3-joint-k4-printed.yaml

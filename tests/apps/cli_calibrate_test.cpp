@@ -120,6 +120,11 @@ TEST(CliCalibrate, TargetPlanExtrinsicsAndCalibrationFilesRefuseBadInput) {
       {"calibrate target --out " + dir + "/g4.png", ".svg", dir + "/g4.yaml"},
       {"calibrate plan --poses 3 --out " + dir + "/plan.yaml", "at least 6 poses", dir + "/plan.yaml"},
       {"calibrate plan --dwell-s 0 --out " + dir + "/plan.yaml", "--dwell-s", dir + "/plan.yaml"},
+      {"calibrate plan --torque-fraction 0 --out " + dir + "/plan.yaml", "--torque-fraction", dir + "/plan.yaml"},
+      {"calibrate plan --torque-fraction 1.5 --out " + dir + "/plan.yaml", "--torque-fraction", dir + "/plan.yaml"},
+      {"calibrate plan --torque-fraction nan --out " + dir + "/plan.yaml", "--torque-fraction", dir + "/plan.yaml"},
+      // So strict that no posture the camera sees is light enough: named, with the fraction.
+      {"calibrate plan --torque-fraction 0.05 --out " + dir + "/plan.yaml", "torque fraction", dir + "/plan.yaml"},
       {"calibrate plan --rest-deg 1,2,3 --out " + dir + "/plan.yaml", "7 joint angles", dir + "/plan.yaml"},
       // A therapy recording, not a plan: the arm never dwells long enough at enough poses.
       {"calibrate extrinsics " + sample + " --out " + dir + "/c.yaml", "dwells", dir + "/c.yaml"},

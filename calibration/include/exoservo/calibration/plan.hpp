@@ -25,7 +25,7 @@ struct PlanOptions {
   int edge_px = 20;                 ///< a tag's corners this far inside the image
   /// A posture is a candidate only if the nominal model's gravity torque there (with its average
   /// arm) is within this fraction of every joint's rating: the rest is for the moves between
-  /// dwells, the feedback, and a subject heavier than the model's arm. 1: no check.
+  /// dwells, the feedback, and a subject heavier than the model's arm. 1: within the ratings.
   double torque_fraction = 0.7;
 };
 
@@ -34,7 +34,7 @@ struct CalibrationPlan {
   double log_det = 0.0;              ///< of the information matrix (parameters in mm and mrad)
   double weakest_sigma_ratio = 0.0;  ///< 1/√(smallest eigenvalue): σ of the weakest direction per px of noise
   int candidates_visible = 0;
-  int candidates_too_heavy = 0;  ///< left out: the arm's weight there asks too much of a joint
+  int candidates_too_heavy = 0;  ///< of PlanOptions::candidates: the arm's weight there asks too much of a joint
 };
 
 /// Throws InputError when fewer than `poses` candidates see a tag (the camera does not see the

@@ -1,3 +1,7 @@
+# adaptive-tde as it shipped before issue 14's changes to the law (2026-12-24): eq. (24) fed the
+# law's own command and k_f = 100. With docs/experiments/session-drive-filter.yaml (the drive's
+# filtered difference) it is the loop issue 14 began with on today's plant, the "before" of
+# docs/results.md; with docs/experiments/friendly.sh's session, the friendlier plant's figures.
 # Adaptive visual tracking with time delay estimation and the recursive estimator, Brahmi et al.
 # 2018 (seed 001) eqs. (10)–(27). k1 = 20, k2 = 70, k3 = 18, β = 10 are §4.1's. Two of §4.1's
 # gains are not used as printed, because on this plant they diverge (docs/results.md, "Seed 001
@@ -5,7 +9,8 @@
 #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
 #     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
 #     k_f = 30 keeps a factor of 10 and adapts three times faster than the 100 shipped before,
-#     which lowered the error on 8 draws of 10 (docs/results.md, "Does the adaptation matter");
+#     with less error in 9 of 10 runs, within the spread over seeds (docs/results.md, "Does the
+#     adaptation matter");
 #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s (it is a discrete
 #     integrator of s, gain k4 per 0.5 ms, inside the delayed loop). Even k4 = 0.01 builds a slow
 #     oscillation that grows until the supervisor stops the task, so ε̂ also forgets over 0.5 s
@@ -19,8 +24,8 @@
 # 2 /s is slow beside the task (β = 10 /s), and M̄ holds half the catalogue rotor inertia (the
 # full value makes the delayed loop unstable).
 controller: adaptive-tde
-name: adaptive-tde-commanded-u
-description: adaptive-tde with eq. (24) on the commanded U instead of the torque sent
+name: adaptive-tde-before-issue-14
+description: adaptive-tde as issue 14 found it (eq. 24 on the commanded U, k_f = 100)
 gains:
   k1: 20
   k2: 70
@@ -28,7 +33,7 @@ gains:
   beta: 10
   k4: 0.01                 # §4.1: 0.5 (see above)
   k4_forgetting_time_s: 0.5   # ε̂ forgets over 0.5 s (not in eq. 25: see above)
-  k_f: [30, 30, 30, 30, 30]   # §4.1: 0.01 (see above)
+  k_f: [100, 100, 100, 100, 100]   # the value shipped before 2026-12-24
   lambda: 5
   tde_cutoff_hz: 5
   null_space_gain: 2
