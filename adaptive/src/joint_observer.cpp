@@ -81,6 +81,8 @@ void JointObserver::update(double t, const Vector7& q_encoder, bool fresh) noexc
 void JointObserver::drive(const core::Matrix7& mass_matrix, const Vector7& bias, const Vector7& tau_sent) noexcept {
   core::Matrix7 M = mass_matrix;
   M.diagonal() += rotor_inertia_;
+  // Eq. (2)'s smoothed Coulomb term, as control::coulomb_friction evaluates it for the laws (control
+  // sits above this module, so the one line is written here again).
   Vector7 a = tau_sent - bias - coulomb_.cwiseProduct((dq_ / coulomb_smoothing_).array().tanh().matrix());
   Eigen::LLT<core::Matrix7>(M).solveInPlace(a);
   a_model_ = a.allFinite() ? a : Vector7::Zero();  // never carry a NaN into the next prediction

@@ -33,9 +33,6 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   if (!(request.max_velocity_deg_s > 0.0 && request.max_velocity_deg_s <= 100.0)) {
     throw InputError("--max-velocity-deg-s: expected (0, 100] °/s, got " + std::to_string(request.max_velocity_deg_s));
   }
-  if (!(request.torque_fraction > 0.0 && request.torque_fraction <= 1.0)) {
-    throw InputError("--torque-fraction: expected (0, 1], got " + std::to_string(request.torque_fraction));
-  }
   const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
   const SessionConfig config =
       load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);

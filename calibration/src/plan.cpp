@@ -97,7 +97,7 @@ CalibrationPlan plan_calibration(const kinematics::RobotModel& nominal, const vi
                      std::to_string(o.poses) + ")");
   }
   if (!(o.torque_fraction > 0.0 && o.torque_fraction <= 1.0)) {
-    throw InputError("plan: the torque fraction must be in (0, 1] (got " + std::to_string(o.torque_fraction) + ")");
+    throw InputError("--torque-fraction: expected (0, 1], got " + std::to_string(o.torque_fraction));
   }
   Setup setup;
   setup.nominal = &nominal;
