@@ -40,9 +40,15 @@ std::string make_mjcf(const kinematics::RobotModel& model, const PlantConfig& co
     xml += indent + "<body name=\"link" + std::to_string(i + 1) + "\" pos=\"" + vec3(pos) + "\" quat=\"" +
            num(quat.w()) + " " + num(quat.x()) + " " + num(quat.y()) + " " + num(quat.z()) + "\">\n";
     const double stiffness = config.human_passive ? subject.passive_stiffness[i] : 0.0;
-    const double damping = config.viscous[i] + (config.human_passive ? subject.passive_damping[i] : 0.0);
+    // With compliant drives their friction is on the motor side (sim/transmission.hpp).
+    const double drive_viscous = config.transmission ? 0.0 : config.viscous[i];
+    const double drive_coulomb = config.transmission ? 0.0 : config.coulomb[i];
+    const double damping = drive_viscous + (config.human_passive ? subject.passive_damping[i] : 0.0);
+    // With compliant drives the rotor's inertia is on the motor side of the spring
+    // (sim/transmission.hpp), not on the link.
+    const double armature = config.transmission ? 0.0 : joint.armature;
     xml += indent + "  <joint name=\"" + joint.name + "\" type=\"hinge\" axis=\"0 0 1\" armature=\"" +
-           num(joint.armature) + "\" damping=\"" + num(damping) + "\" frictionloss=\"" + num(config.coulomb[i]) +
+           num(armature) + "\" damping=\"" + num(damping) + "\" frictionloss=\"" + num(drive_coulomb) +
            "\" stiffness=\"" + num(stiffness) + "\" springref=\"" + num(subject.passive_neutral[i]) +
            "\" limited=\"true\" range=\"" + num(joint.limits.lower - config.end_stop_margin) + " " +
            num(joint.limits.upper + config.end_stop_margin) + "\"/>\n";

@@ -6,9 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <random>
 
 #include "exoservo/core/error.hpp"
+#include "exoservo/sim/transmission.hpp"
 
 namespace exoservo::sim {
 namespace {
@@ -31,6 +33,7 @@ struct SimulatedExoskeleton::Impl {
   Vector7 motor = Vector7::Zero();
   double lag_alpha = 1.0;
   Vector7 joint_torque = Vector7::Zero();
+  std::optional<HarmonicDrives> drives;  // compliant transmissions; none: rigid
   // Encoders and the velocity estimate.
   Vector7 counts_per_rad = Vector7::Zero();
   Vector7 zero_offset = Vector7::Zero();  // what each encoder reads at the link's zero
@@ -65,6 +68,9 @@ struct SimulatedExoskeleton::Impl {
 
   Vector7 qpos() const noexcept { return Eigen::Map<const Vector7>(d->qpos); }
   Vector7 qvel() const noexcept { return Eigen::Map<const Vector7>(d->qvel); }
+  // What the motor-side encoders turn with: the rotors, or the links through a rigid drive.
+  Vector7 sensed_position() const noexcept { return drives ? drives->rotor_position() : qpos(); }
+  Vector7 sensed_velocity() const noexcept { return drives ? drives->rotor_velocity() : qvel(); }
 
   Vector7 quantize(const Vector7& q) const noexcept {
     Vector7 out = q;
@@ -74,6 +80,20 @@ struct SimulatedExoskeleton::Impl {
       }
     }
     return out;
+  }
+
+  // A rigid drive's brake: MuJoCo's friction loss is a constraint, it stops the joint and holds it
+  // against up to this torque, as a friction brake does. A brake does not creep: MuJoCo's default
+  // soft friction constraint (20 ms, impedance 0.9–0.95) lets a loaded joint slip at a steady
+  // rate; this one is as hard as the time step allows.
+  void hold_links() noexcept {
+    Eigen::Map<Vector7>(m->dof_frictionloss) = config.brake_holding_factor * max_torque;
+    for (int j = 0; j < core::kDof; ++j) {
+      m->dof_solref[mjNREF * j] = 2.0 * dt;
+      m->dof_solref[mjNREF * j + 1] = 1.0;
+      m->dof_solimp[mjNIMP * j] = 0.9999;
+      m->dof_solimp[mjNIMP * j + 1] = 0.9999;
+    }
   }
 
   // Resistance to elbow extension (stretch): velocity-dependent part plus the catch.
@@ -143,6 +163,23 @@ SimulatedExoskeleton::SimulatedExoskeleton(const kinematics::RobotModel& true_mo
   s.frictionloss = Eigen::Map<const Vector7>(s.m->dof_frictionloss);
   std::copy(s.m->dof_solref, s.m->dof_solref + mjNREF * core::kDof, s.solref.begin());
   std::copy(s.m->dof_solimp, s.m->dof_solimp + mjNIMP * core::kDof, s.solimp.begin());
+  if (config.transmission) {
+    TransmissionParameters p;
+    for (int j = 0; j < core::kDof; ++j) {
+      p.rotor_inertia[j] = true_model.joints[static_cast<std::size_t>(j)].armature;
+    }
+    p.stiffness = config.transmission_stiffness;
+    p.lost_motion = config.transmission_lost_motion;
+    p.damping_ratio = config.transmission_damping_ratio;
+    p.coulomb = config.coulomb;
+    p.viscous = config.viscous;
+    // Each link's own inertia about its axis at q0 (MuJoCo's model has no rotors in it).
+    Eigen::Map<Vector7>(s.d->qpos) = q0;
+    mj_forward(s.m, s.d);
+    Eigen::Matrix<double, core::kDof, core::kDof, Eigen::RowMajor> M;
+    mj_fullM(s.m, M.data(), s.d->qM);
+    s.drives.emplace(p, M.diagonal(), dt);
+  }
   set_state(q0, Vector7::Zero());
 }
 
@@ -153,7 +190,13 @@ void SimulatedExoskeleton::set_state(const Vector7& q, const Vector7& dq) {
   Eigen::Map<Vector7>(s.d->qpos) = q;
   Eigen::Map<Vector7>(s.d->qvel) = dq;
   mj_forward(s.m, s.d);
-  s.q_measured = s.quantize(q + s.zero_offset);
+  if (s.drives) {
+    // At rest, the drives pass what holds the links: M q̈ = passive + applied + drive − bias = 0.
+    const Vector7 load = Eigen::Map<const Vector7>(s.d->qfrc_bias) - Eigen::Map<const Vector7>(s.d->qfrc_passive) -
+                         s.applied;
+    s.drives->reset(q, dq, load);
+  }
+  s.q_measured = s.quantize(s.sensed_position() + s.zero_offset);
   s.dq_measured = dq;
 }
 
@@ -194,28 +237,27 @@ void SimulatedExoskeleton::advance() noexcept {
     }
     external += s.disturbance;
   }
-  Eigen::Map<Vector7>(s.d->qfrc_applied) = s.joint_torque + external + s.applied;
+  // Through compliant drives the links feel the springs, wound by the rotors' motion up to now.
+  const Vector7 drive = s.drives ? s.drives->torque_on_link(s.qpos(), s.qvel()) : s.joint_torque;
+  Eigen::Map<Vector7>(s.d->qfrc_applied) = drive + external + s.applied;
   if (s.brake_on && !s.brake_holding && s.d->time >= s.brake_requested + s.config.brake_engage_s) {
-    // MuJoCo's friction loss is a constraint: it stops the joint and holds it against up to this
-    // torque, as a friction brake does.
     s.brake_holding = true;
-    Eigen::Map<Vector7>(s.m->dof_frictionloss) = s.config.brake_holding_factor * s.max_torque;
-    // A brake does not creep: MuJoCo's default soft friction constraint (20 ms, impedance 0.9–0.95)
-    // lets a loaded joint slip at a steady rate; this one is as hard as the time step allows.
-    for (int j = 0; j < core::kDof; ++j) {
-      s.m->dof_solref[mjNREF * j] = 2.0 * s.dt;
-      s.m->dof_solref[mjNREF * j + 1] = 1.0;
-      s.m->dof_solimp[mjNIMP * j] = 0.9999;
-      s.m->dof_solimp[mjNIMP * j + 1] = 0.9999;
+    if (s.drives) {  // on the motor shafts, holding the links through the drives' springs
+      s.drives->set_brakes(true, s.config.brake_holding_factor * s.max_torque);
+    } else {
+      s.hold_links();
     }
   }
   mj_step(s.m, s.d);
+  if (s.drives) {
+    s.drives->advance(s.joint_torque, drive);
+  }
 
-  const Vector7 q_new = s.quantize(s.qpos() + s.zero_offset);
+  const Vector7 q_new = s.quantize(s.sensed_position() + s.zero_offset);
   const Vector7 raw_velocity = (q_new - s.q_measured) / s.dt;
   s.dq_measured += s.velocity_beta * (raw_velocity - s.dq_measured);
   if (s.config.ideal_velocity) {
-    s.dq_measured = s.qvel();
+    s.dq_measured = s.sensed_velocity();
   }
   s.q_measured = q_new;
 }
@@ -228,6 +270,9 @@ void SimulatedExoskeleton::set_brake(bool engaged, bool at_once) noexcept {
   } else if (!engaged && s.brake_on) {
     s.brake_on = false;
     s.brake_holding = false;
+    if (s.drives) {
+      s.drives->set_brakes(false, Vector7::Zero());
+    }
     Eigen::Map<Vector7>(s.m->dof_frictionloss) = s.frictionloss;
     std::copy(s.solref.begin(), s.solref.end(), s.m->dof_solref);
     std::copy(s.solimp.begin(), s.solimp.end(), s.m->dof_solimp);

@@ -8,7 +8,8 @@ using core::ConfigNode;
 PlantConfig parse_plant_config(const ConfigNode& node) {
   node.allow_only({"full_inertia", "mass_perturbation", "com_perturbation_m", "subject_arm", "friction",
                    "torque_saturation", "command_delay_ticks", "actuator_time_constant_s", "encoder", "human_passive",
-                   "spasticity", "disturbance", "end_stop_margin_deg", "dh_twist_error_deg", "cuff"});
+                   "spasticity", "disturbance", "end_stop_margin_deg", "dh_twist_error_deg", "cuff",
+                   "transmission"});
   PlantConfig c;
   c.full_inertia = node.at("full_inertia").as_bool();
   c.mass_perturbation = node.at("mass_perturbation").as_double_in(0.0, 0.5);
@@ -42,6 +43,13 @@ PlantConfig parse_plant_config(const ConfigNode& node) {
     c.cuff_mass_kg = cuff->at("mass_kg").as_double_in(0.01, 2.0);
     c.cuff_stiffness_n_per_m = cuff->at("stiffness_n_per_m").as_double_in(100.0, 1e6);
     c.cuff_damping_ratio = cuff->at("damping_ratio").as_double_in(0.0, 5.0);
+  }
+  if (const auto drives = node.find("transmission")) {
+    drives->allow_only({"enabled", "stiffness_nm_per_rad", "lost_motion_arcmin", "damping_ratio"});
+    c.transmission = drives->at("enabled").as_bool();
+    c.transmission_stiffness = drives->at("stiffness_nm_per_rad").as_vector7_in(100.0, 1e7);
+    c.transmission_lost_motion = core::deg_to_rad(drives->at("lost_motion_arcmin").as_double_in(0.0, 60.0) / 60.0);
+    c.transmission_damping_ratio = drives->at("damping_ratio").as_double_in(0.0, 2.0);
   }
   c.human_passive = node.at("human_passive").as_bool();
   c.spasticity = node.at("spasticity").as_bool();

@@ -81,7 +81,11 @@ struct Comparison {
 Comparison compare(double bandwidth_hz, bool with_friction = true) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const Subject subject = load_subject(testing::shipped_file("subjects", "s1"));
-  const PlantConfig plant_config = testing::default_plant();
+  // Rigid drives: the encoders turn with the links, whose rate the test knows. Through the
+  // shipped compliant drives they turn with the rotors, and the links ring against them at 13–200 Hz,
+  // which no estimate on the counts can see (tests/sim/transmission_test.cpp).
+  PlantConfig plant_config = testing::default_plant();
+  plant_config.transmission = false;
   const kinematics::RobotModel truth = make_true_model(robot, subject, plant_config, 3);
   const kinematics::RobotModel nominal = testing::default_nominal(robot).model;
   Vector7 q0;

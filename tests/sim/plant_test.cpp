@@ -225,11 +225,17 @@ TEST(PlantConfig, TheLessFriendlyPlantReadsFromTheSessionFileAndIsOffWhereItIsAb
   EXPECT_DOUBLE_EQ(shipped.cuff_mass_kg, tests.cuff_mass_kg);
   EXPECT_DOUBLE_EQ(shipped.cuff_stiffness_n_per_m, tests.cuff_stiffness_n_per_m);
   EXPECT_DOUBLE_EQ(shipped.cuff_damping_ratio, tests.cuff_damping_ratio);
+  EXPECT_EQ(shipped.transmission, tests.transmission);
+  EXPECT_EQ(shipped.transmission_stiffness, tests.transmission_stiffness);
+  EXPECT_DOUBLE_EQ(shipped.transmission_lost_motion, tests.transmission_lost_motion);
+  EXPECT_DOUBLE_EQ(shipped.transmission_damping_ratio, tests.transmission_damping_ratio);
   // The shipped file has the less friendly plant on (issue 14, item 7).
   EXPECT_DOUBLE_EQ(shipped.encoder_zero_offset, core::deg_to_rad(0.3));
   EXPECT_DOUBLE_EQ(shipped.twist_error, core::deg_to_rad(0.2));
   EXPECT_TRUE(shipped.cuff);
   EXPECT_DOUBLE_EQ(shipped.cuff_stiffness_n_per_m, 3000.0);
+  EXPECT_TRUE(shipped.transmission);
+  EXPECT_NEAR(shipped.transmission_stiffness[0], 31900.0, 1e-9);
 
   const std::string base = R"(
 full_inertia: true
@@ -252,6 +258,7 @@ end_stop_margin_deg: 5
   EXPECT_EQ(older.encoder_zero_offset, 0.0);
   EXPECT_EQ(older.twist_error, 0.0);
   EXPECT_FALSE(older.cuff);
+  EXPECT_FALSE(older.transmission);
   const std::string encoder = "encoder: {counts_per_rev: [0, 0, 0, 0, 0, 0, 0], velocity_filter_hz: 20}\n";
   const auto message = [&](const std::string& extra) {
     try {
@@ -271,6 +278,19 @@ end_stop_margin_deg: 5
                               "preload: 1}\n")
                 .find("preload"),
             std::string::npos);
+  const std::string drives = "transmission: {enabled: true, stiffness_nm_per_rad: [1e4, 1e4, 1e4, 1e4, 1e4, 1e4, 1e4], ";
+  EXPECT_NE(message(encoder + drives + "lost_motion_arcmin: -1, damping_ratio: 0.05}\n").find("lost_motion_arcmin"),
+            std::string::npos);
+  EXPECT_NE(message(encoder + drives + "lost_motion_arcmin: 1}\n").find("damping_ratio"), std::string::npos);
+  EXPECT_NE(message(encoder + "transmission: {enabled: true, stiffness_nm_per_rad: [1e4, 1e4, 1e4, 1e4, 1e4, 1e4, 0], "
+                              "lost_motion_arcmin: 1, damping_ratio: 0.05}\n")
+                .find("stiffness_nm_per_rad"),
+            std::string::npos);
+  const PlantConfig compliant =
+      parse_plant_config(core::ConfigNode::parse(base + encoder + drives + "lost_motion_arcmin: 1, damping_ratio: 0.05}\n",
+                                                 "compliant.yaml"));
+  EXPECT_TRUE(compliant.transmission);
+  EXPECT_NEAR(compliant.transmission_lost_motion, 2.9089e-4, 1e-8);  // 1 arcmin in rad
 }
 
 // A robot that powers up braked (robot-server does, at t = 0) is braked from its first step, though

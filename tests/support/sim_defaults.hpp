@@ -24,10 +24,15 @@ inline sim::PlantConfig default_plant() {
   c.viscous << 0.4, 0.4, 0.2, 0.2, 0.1, 0.05, 0.05;
   c.encoder_counts_per_rev << 8640, 8640, 7680, 7680, 4800, 3072, 3072;
   c.velocity_filter_hz = 20;
-  // The less friendly plant (issue 14, item 7): homing, machining and the cuff on soft tissue.
+  // The less friendly plant (issue 14, item 7): homing, machining, the cuff on soft tissue and the
+  // harmonic drives' compliance.
   c.encoder_zero_offset = core::deg_to_rad(0.3);
   c.twist_error = core::deg_to_rad(0.2);
   c.cuff = true;
+  c.transmission = true;
+  c.transmission_stiffness << 31900, 31900, 10000, 10000, 5600, 2700, 2700;
+  c.transmission_lost_motion = core::deg_to_rad(1.0 / 60.0);
+  c.transmission_damping_ratio = 0.05;
   return c;
 }
 

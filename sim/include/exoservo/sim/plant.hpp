@@ -1,8 +1,9 @@
 // The simulated ETS-MARSE with a subject in it: MuJoCo integrates the true rigid-body dynamics
 // (generated in memory from the same robot model the controllers load, plus the subject), and this
 // class adds what sits between a controller and the joints on real hardware: command delay with
-// zero-order hold, actuator lag, torque saturation, encoders, friction, the subject's passive
-// joints and spasticity, disturbances. MuJoCo stays behind this interface.
+// zero-order hold, actuator lag, torque saturation, the harmonic drives' compliance (the motors'
+// rotors sprung to the links, sim/transmission.hpp), encoders on the motor side, friction, the
+// subject's passive joints and spasticity, disturbances. MuJoCo stays behind this interface.
 #pragma once
 
 #include <cstdint>
@@ -56,12 +57,14 @@ class SimulatedExoskeleton final : public control::RobotDriver {
   const Vector7& encoder_zero_offset() const noexcept;
 
   double time() const noexcept;
+  /// The links' angle and rate (through compliant drives, not what the encoders read).
   Vector7 true_position() const noexcept;
   Vector7 true_velocity() const noexcept;
   /// Torque the actuators put on the joints during the last tick (after delay, lag, saturation).
   const Vector7& joint_torque() const noexcept;
 
-  /// MuJoCo's joint-space inertia and bias force C q̇ + G at the current state (for tests).
+  /// MuJoCo's joint-space inertia (without the rotors when the drives are compliant) and bias
+  /// force C q̇ + G at the current state (for tests).
   core::Matrix7 mass_matrix() const;
   Vector7 bias_force() const;
   /// Puts the plant at (q, q̇) without advancing time (for tests).

@@ -49,6 +49,13 @@ struct PlantConfig {
   double cuff_mass_kg = 0.15;
   double cuff_stiffness_n_per_m = 3000.0;
   double cuff_damping_ratio = 0.3;
+  /// The harmonic drives' compliance (sim/transmission.hpp): each motor's rotor (the robot file's
+  /// armature) joined to its link by a torsional spring with lost motion; the encoders read the
+  /// rotors. Off: a rigid transmission, the armature on the link, the encoders reading the links.
+  bool transmission = false;
+  Vector7 transmission_stiffness = Vector7::Zero();  ///< N·m/rad
+  double transmission_lost_motion = 0.0;             ///< rad, the dead band's whole width
+  double transmission_damping_ratio = 0.05;
   /// Tests only: report the true velocity instead of the filtered difference.
   bool ideal_velocity = false;
   /// The human joints' passive stiffness and damping (from the subject file).
