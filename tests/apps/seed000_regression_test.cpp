@@ -2,17 +2,18 @@
 // seeds, and the orders the paper reports (docs/results.md, Seed 000) held on every draw.
 //
 // The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
-// on the less friendly plant with the joint observer (the shipped session) by
+// on the less friendly plant (compliant drives included) with the joint observer (the shipped
+// session) by
 // `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises elbow-flexion-slow,elbow-forearm --controllers smc,ctc,pid
 //       --subjects s1 --seed N --out DIR
 // The worst moving joint's largest error, deg, measured (reference − encoders: what the paper's
 // figures are) and true (reference − the true joint: it also holds the encoder's zero offset, up to
 // 0.3°, drawn per seed):
-//   elbow-flexion-slow, the elbow: SMC 0.444 ± 0.036 measured, 0.459 ± 0.088 true; CTC 0.220 ±
-//   0.031, 0.321 ± 0.089; PID 1.178 ± 0.033, 1.242 ± 0.179;
-//   elbow-forearm: SMC 3.977 ± 0.310, 3.913 ± 0.353 and CTC 1.704 ± 0.175, 1.604 ± 0.282 at the
-//   forearm; PID 0.861 ± 0.030, 0.926 ± 0.178 at the elbow.
+//   elbow-flexion-slow, the elbow: SMC 0.448 ± 0.038 measured, 0.495 ± 0.061 true; CTC 0.240 ±
+//   0.046, 0.361 ± 0.121; PID 1.185 ± 0.033, 1.327 ± 0.180;
+//   elbow-forearm: SMC 3.982 ± 0.290, 3.934 ± 0.338 and CTC 1.703 ± 0.181, 1.605 ± 0.298 at the
+//   forearm; PID 0.870 ± 0.030, 1.006 ± 0.179 at the elbow.
 // The orders below held on all eight draws in the measured error; in the true one the offsets
 // reorder the slow elbow's CTC and SMC on one of eight. Re-measure them when the loop or the
 // plant changes on purpose.
@@ -36,12 +37,12 @@ struct Expected {
 
 TEST(Seed000Regression, TheElbowFiguresStayWithinTheirSpreadAndThePapersOrdersHold) {
   const std::map<std::string, Expected> expected = {
-      {"elbow-flexion-slow/smc", {{0.444, 0.036}, {0.459, 0.088}, 4}},
-      {"elbow-flexion-slow/ctc", {{0.220, 0.031}, {0.321, 0.089}, 4}},
-      {"elbow-flexion-slow/pid", {{1.178, 0.033}, {1.242, 0.179}, 4}},
-      {"elbow-forearm/smc", {{3.977, 0.310}, {3.913, 0.353}, 5}},
-      {"elbow-forearm/ctc", {{1.704, 0.175}, {1.604, 0.282}, 5}},
-      {"elbow-forearm/pid", {{0.861, 0.030}, {0.926, 0.178}, 4}}};
+      {"elbow-flexion-slow/smc", {{0.448, 0.038}, {0.495, 0.061}, 4}},
+      {"elbow-flexion-slow/ctc", {{0.240, 0.046}, {0.361, 0.121}, 4}},
+      {"elbow-flexion-slow/pid", {{1.185, 0.033}, {1.327, 0.180}, 4}},
+      {"elbow-forearm/smc", {{3.982, 0.290}, {3.934, 0.338}, 5}},
+      {"elbow-forearm/ctc", {{1.703, 0.181}, {1.605, 0.298}, 5}},
+      {"elbow-forearm/pid", {{0.870, 0.030}, {1.006, 0.179}, 4}}};
   std::map<std::string, double> sum, true_sum;
   for (int seed : {1, 2}) {
     const std::string dir = fresh_dir("seed000_s" + std::to_string(seed));

@@ -2,14 +2,15 @@
 // spread they show over seeds: a regression moves a figure out of what the plant's draws explain.
 //
 // The bounds are mean ± 4 standard deviations over seeds 1–8, subject s1, measured on 2026-12-24
-// on the less friendly plant with the joint observer, TDE on the sent torque and k_f = 30 (the
+// on the less friendly plant (compliant drives included) with the joint observer, TDE on the sent
+// torque and k_f = 30 (the
 // shipped session and controller files) by
 // `bash docs/experiments/spreads.sh DIR`, which runs for each seed N
 //   exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
 //       --subjects s1 --seed N --out DIR
-// (tracking-phase true RMS error, mm: adaptive-tde 2.04 ± 0.15, adaptive-tde-norec 2.45 ± 0.37;
-// adaptive-tde's base-frame error 3.25 ± 0.55 mm, its sent torque above 10 Hz 0.628 ± 0.029 N·m
-// and chattering 0.1322 ± 0.0033 N·m/tick; norec over adaptive-tde 1.20 on average, 0.98 to 1.42).
+// (tracking-phase true RMS error, mm: adaptive-tde 2.06 ± 0.15, adaptive-tde-norec 2.40 ± 0.36;
+// adaptive-tde's base-frame error 3.26 ± 0.53 mm, its sent torque above 10 Hz 0.619 ± 0.019 N·m
+// and chattering 0.1322 ± 0.0034 N·m/tick; norec over adaptive-tde 1.17 on average, 0.96 to 1.38).
 // Re-measure them when the loop or the plant changes on purpose (docs/results.md, Seed 001).
 #include <gtest/gtest.h>
 
@@ -25,11 +26,11 @@ namespace exoservo::testing {
 namespace {
 
 TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
-  const Spread tde_error_mm{2.037, 0.154};
-  const Spread norec_error_mm{2.446, 0.368};
-  const Spread tde_base_error_mm{3.252, 0.551};
-  const Spread tde_fast_torque_nm{0.628, 0.029};
-  const Spread tde_chattering_nm{0.1322, 0.0033};
+  const Spread tde_error_mm{2.059, 0.149};
+  const Spread norec_error_mm{2.402, 0.359};
+  const Spread tde_base_error_mm{3.265, 0.534};
+  const Spread tde_fast_torque_nm{0.619, 0.019};
+  const Spread tde_chattering_nm{0.1322, 0.0034};
   double ratio_sum = 0.0;
   double tde_sum = 0.0;
   const int seeds[] = {1, 2, 3};

@@ -121,10 +121,10 @@ TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAs
   // Held through the encoders and the calibrated camera rotation alone, the hand would be off by
   // the calibration error all along; the camera's own orientation closes the loop. What is left
   // is mostly the wrist's stick-slip at rest (docs/results.md, "Joint observer"): over seeds 1–8
-  // (docs/experiments/spreads.sh, 2026-12-24) 0.88 ± 0.10° RMS, so the bound is the mean + 4 SD,
+  // (docs/experiments/spreads.sh, 2026-12-24, compliant drives) 0.91 ± 0.15° RMS, so the bound is the mean + 4 SD,
   // below the 1.5° the encoders alone would keep.
   const double rms = std::sqrt(sum / static_cast<double>(std::max(n, 1L)));
-  EXPECT_LT(rms, core::deg_to_rad(0.880 + 4 * 0.102));
+  EXPECT_LT(rms, core::deg_to_rad(0.909 + 4 * 0.153));
   EXPECT_LT(rms, calibration_error_rad);
 }
 
@@ -192,7 +192,7 @@ TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOf
 // plant it does not: ε̂ integrates s and adds a little of s's noise (docs/results.md, "Recursive
 // estimator", measures it band by band). What is checked is what eq. (25) buys, and that its price
 // stays within its spread: over seeds 1–8 on s2 (ideal camera, the shipped session) the ratio with
-// to without is 1.142 ± 0.066 for the torque above 10 Hz and 1.043 ± 0.020 for the chattering, so
+// to without is 1.178 ± 0.047 for the torque above 10 Hz and 1.054 ± 0.017 for the chattering, so
 // the bounds are the mean + 4 SD; the error ratio is 0.91 ± 0.05, below 1 on every draw (`exoservo
 // compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec --subjects s2
 // --camera ideal --seed N`, N = 1…8, 2026-12-24, docs/experiments/spreads.sh). Lower is the claim
@@ -212,8 +212,8 @@ TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostIn
               a.cartesian_rms_m * 1e3, b.cartesian_rms_m * 1e3, a.torque_high_frequency_rms_nm,
               b.torque_high_frequency_rms_nm, a.chattering_nm, b.chattering_nm);
   EXPECT_LT(a.cartesian_rms_m, b.cartesian_rms_m);
-  EXPECT_LT(a.torque_high_frequency_rms_nm, (1.142 + 4 * 0.066) * b.torque_high_frequency_rms_nm);
-  EXPECT_LT(a.chattering_nm, (1.043 + 4 * 0.020) * b.chattering_nm);
+  EXPECT_LT(a.torque_high_frequency_rms_nm, (1.178 + 4 * 0.047) * b.torque_high_frequency_rms_nm);
+  EXPECT_LT(a.chattering_nm, (1.054 + 4 * 0.017) * b.chattering_nm);
 }
 
 // The resistance rule on a Cartesian path: an elbow more spastic than s1-spastic's (a catch from
