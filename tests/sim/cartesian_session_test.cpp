@@ -121,8 +121,8 @@ TEST(CartesianSession, ThePoseTaskHoldsTheHandsOrientationAsTheCameraSeesItNotAs
   // Held through the encoders and the calibrated camera rotation alone, the hand would be off by
   // the calibration error all along; the camera's own orientation closes the loop. What is left
   // is mostly the wrist's stick-slip at rest (docs/results.md, "Joint observer"): over seeds 1–8
-  // (docs/experiments/spreads.sh, 2026-12-24, compliant drives) 0.91 ± 0.15° RMS, so the bound is the mean + 4 SD,
-  // below the 1.5° the encoders alone would keep.
+  // (docs/experiments/spreads.sh, 2026-12-24, compliant drives) 0.91 ± 0.15° RMS, so one bound is
+  // the mean + 4 SD (1.52°), the other the 1.5° the encoders alone would keep.
   const double rms = std::sqrt(sum / static_cast<double>(std::max(n, 1L)));
   EXPECT_LT(rms, core::deg_to_rad(0.909 + 4 * 0.153));
   EXPECT_LT(rms, calibration_error_rad);
