@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "exoservo/control/adaptive_tde_controller.hpp"
+#include "exoservo/control/controller_file.hpp"
 #include "exoservo/kinematics/regressor.hpp"
 #include "exoservo/report/metrics.hpp"
 #include "sim_defaults.hpp"
@@ -185,6 +187,50 @@ TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOf
     std::printf("seed %d: true RMS error %.2f mm adapted, %.2f mm frozen\n", seed, 1e3 * true_rms_error(adapted),
                 1e3 * true_rms_error(frozen));
   }
+}
+
+// Issue 14, item 1, in the whole loop: the supervisor's rate limit an eighth of the shipped one
+// (250 N·m/s, 0.125 N·m per tick), so that it clips about a third of the ticks of `reaching` (the
+// start, where the torque ramps up to the arm's weight, and every fast change after it). Fed the
+// torque sent, eq. (24) learns the plant, not the limiter: the law's command stays within a few
+// N·m of what the limiter lets through and the task runs to its end. Fed its own command, TDE
+// learns the clipped part as H, takes it off the next command, which is clipped again: the command
+// runs away from the torque sent until the supervisor stops the session on the shoulder's
+// torque limit (measured: at 0.13 s, the two 121 N·m apart; with the torque sent, at most 2.4 N·m
+// apart after the first 0.25 s).
+TEST(CartesianSession, FedTheTorqueSentTdeDoesNotWindUpWhileTheRateLimiterClips) {
+  SessionSetup setup = setup_for("reaching", "s1");
+  setup.supervisor.torque_rate = 250.0;
+  const control::NominalModel nominal = testing::default_nominal(setup.robot);
+  const auto run_with = [&](bool on_sent) {
+    control::AdaptiveTdeFile file = control::load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
+    EXPECT_TRUE(file.gains.tde_on_sent_torque);  // as shipped
+    file.gains.tde_on_sent_torque = on_sent;
+    return run_session(setup, std::make_unique<control::AdaptiveTdeController>(
+                                  nominal, control::adaptive_tde_config(file, nominal, setup.robot,
+                                                                        setup.task.cartesian_task(),
+                                                                        setup.task.rest(), setup.dt)));
+  };
+  const SessionResult sent = run_with(true);
+  ASSERT_TRUE(sent.finished);
+  EXPECT_FALSE(sent.stopped);
+  std::size_t clipped = 0;
+  double largest_gap = 0.0;  // N·m, once the start's ramp to the arm's weight is over
+  for (const control::TickRecord& r : sent.log.records()) {
+    const double gap = (r.tau_command - r.tau_sent).norm();
+    clipped += gap > 0.0 ? 1 : 0;
+    if (r.t > 0.25) {
+      largest_gap = std::max(largest_gap, gap);
+    }
+  }
+  const double ticks = static_cast<double>(sent.log.size());
+  EXPECT_GT(static_cast<double>(clipped), 0.2 * ticks) << "the limiter must be active for this to test anything";
+  // Bounded: what the command moves in the few ticks the limiter takes to catch up. A quarter of
+  // the shoulder's 40 N·m rating separates that from a windup, which grows until a limit trips.
+  EXPECT_LT(largest_gap, 10.0);
+  const SessionResult command = run_with(false);
+  EXPECT_TRUE(command.stopped);
+  EXPECT_FALSE(command.finished);
 }
 
 // Eq. (25) estimates the time-delay error TDE leaves (here mostly the lag of its 5 Hz filter) and
