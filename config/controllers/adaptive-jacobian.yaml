@@ -3,7 +3,8 @@
 # (2006) 283–296; control/adaptive_jacobian_controller.hpp has the law and its Lyapunov function.
 # Seed 001 gives no gains for it. Chosen on this plant (reaching, s1, rendered camera; docs/results.md,
 # Seed 001): α is adaptive-tde's β; K_s = 20 and K_p = 2000 from a sweep (K_s = 40 trips the
-# torque limit; K_p 300–3000 gave 3.6–2.5 mm, so 2000 was not the lowest: a scripted re-sweep is due);
+# torque limit; docs/experiments/adaptive_jacobian_sweep.sh: a stiffer K_p tracks up to 0.2 mm
+# better for 20–60 % more torque above 10 Hz and no more margin to the shoulder's rating);
 # the adaptation rates let γ̂ move some centimetres and the masses some tenths of a kilogram over a
 # session (ten times the dynamic rates stops the task).
 controller: adaptive-jacobian
