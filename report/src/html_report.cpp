@@ -93,7 +93,7 @@ std::string joint_sections(const SessionView& log, const RunInfo& info, const Me
         {"Velocity", "t (s)", "deg/s"});
     html += line_plot(
         {{"sent", t, column(log, [j](const Row s) { return s.rec.tau_sent[j]; }), kOther, false},
-         {"at the joint", t, column(log, [j](const Row s) { return s.truth.tau_joint[j]; }), kActual, false}},
+         {"applied by the motor", t, column(log, [j](const Row s) { return s.truth.tau_joint[j]; }), kActual, false}},
         {"Torque", "t (s)", "N·m"});
     html += "</div>\n";
   }

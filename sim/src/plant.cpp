@@ -173,12 +173,14 @@ SimulatedExoskeleton::SimulatedExoskeleton(const kinematics::RobotModel& true_mo
     p.damping_ratio = config.transmission_damping_ratio;
     p.coulomb = config.coulomb;
     p.viscous = config.viscous;
-    // Each link's own inertia about its axis at q0 (MuJoCo's model has no rotors in it).
+    // Each link's inertia about its axis at q0 as a torque on its joint alone sees it, the other
+    // joints free, 1 / (M⁻¹)_jj (MuJoCo's model has no rotors in it): the least, so the fastest
+    // ringing the tick must resolve.
     Eigen::Map<Vector7>(s.d->qpos) = q0;
     mj_forward(s.m, s.d);
     Eigen::Matrix<double, core::kDof, core::kDof, Eigen::RowMajor> M;
     mj_fullM(s.m, M.data(), s.d->qM);
-    s.drives.emplace(p, M.diagonal(), dt);
+    s.drives.emplace(p, M.inverse().diagonal().cwiseInverse(), dt);
   }
   set_state(q0, Vector7::Zero());
 }
@@ -243,7 +245,7 @@ void SimulatedExoskeleton::advance() noexcept {
   if (s.brake_on && !s.brake_holding && s.d->time >= s.brake_requested + s.config.brake_engage_s) {
     s.brake_holding = true;
     if (s.drives) {  // on the motor shafts, holding the links through the drives' springs
-      s.drives->set_brakes(true, s.config.brake_holding_factor * s.max_torque);
+      s.drives->engage_brakes(s.config.brake_holding_factor * s.max_torque);
     } else {
       s.hold_links();
     }
@@ -271,7 +273,7 @@ void SimulatedExoskeleton::set_brake(bool engaged, bool at_once) noexcept {
     s.brake_on = false;
     s.brake_holding = false;
     if (s.drives) {
-      s.drives->set_brakes(false, Vector7::Zero());
+      s.drives->release_brakes();
     }
     Eigen::Map<Vector7>(s.m->dof_frictionloss) = s.frictionloss;
     std::copy(s.solref.begin(), s.solref.end(), s.m->dof_solref);

@@ -28,7 +28,7 @@ HarmonicDrives::HarmonicDrives(const TransmissionParameters& p, const core::Vect
     // Euler is stable below ω dt = 2; half of that keeps the frequency within 4 % ((ω dt)² / 24).
     // The cuff asks for 1 %; a drive's ringing lies far above the loop's bandwidth, where what
     // counts is that it is there and damped, and the forearm's roll (joint 5, a link of little
-    // inertia about its axis) rings at 200 Hz, ω dt = 0.63 for subject s1.
+    // inertia about its axis) rings at 200–205 Hz, ω dt = 0.65 for subject s1.
     const double omega = std::sqrt(p.stiffness[j] * (1.0 / p.rotor_inertia[j] + 1.0 / link_inertia[j]));
     if (!(omega * dt <= 1.0)) {
       throw InputError("plant.transmission.stiffness_nm_per_rad: " + joint + " rings at " +
@@ -70,8 +70,8 @@ void HarmonicDrives::advance(const core::Vector7& motor_torque, const core::Vect
   theta_ += dt_ * dtheta_;
 }
 
-void HarmonicDrives::set_brakes(bool holding, const core::Vector7& holding_torque) noexcept {
-  friction_ = holding ? holding_torque : coulomb_;
-}
+void HarmonicDrives::engage_brakes(const core::Vector7& holding) noexcept { friction_ = holding; }
+
+void HarmonicDrives::release_brakes() noexcept { friction_ = coulomb_; }
 
 }  // namespace exoservo::sim

@@ -59,8 +59,9 @@ TEST(Seed001Regression, TheReachingFiguresStayWithinTheirSpreadOverSeeds) {
     tde_sum += tde_mm;
     std::printf("seed %d: adaptive-tde %.2f mm, norec %.2f mm\n", seed, tde_mm, norec_mm);
   }
-  // The recursive estimator lowers the error on average over draws (on this plant on seven of eight);
-  // without it the two laws are the same and the ratio is exactly 1.
+  // The recursive estimator lowers the error on average over draws (on this plant on five of eight,
+  // by 1.21–1.38 times, and on three it costs 1–4 %: 1.17 ± 0.18 over the eight); without it the
+  // two laws are the same and the ratio is exactly 1.
   EXPECT_GT(ratio_sum / 3.0, 1.0);
   // The three draws' mean, held to the eight's mean within four standard errors (SD/√3): a
   // tighter check than each draw's band, against a regression that moves every draw a little.

@@ -239,9 +239,10 @@ TEST(CartesianSession, FedTheTorqueSentTdeDoesNotWindUpWhileTheRateLimiterClips)
 // estimator", measures it band by band). What is checked is what eq. (25) buys, and that its price
 // stays within its spread: over seeds 1–8 on s2 (ideal camera, the shipped session) the ratio with
 // to without is 1.178 ± 0.047 for the torque above 10 Hz and 1.054 ± 0.017 for the chattering, so
-// the bounds are the mean + 4 SD; the error ratio is 0.91 ± 0.05, below 1 on every draw (`exoservo
-// compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec --subjects s2
-// --camera ideal --seed N`, N = 1…8, 2026-12-24, docs/experiments/spreads.sh). Lower is the claim
+// the bounds are the mean + 4 SD; the error ratio is 0.91 ± 0.05, below 1 on every draw (0.84 to
+// 0.96; `exoservo compare --exercises reaching --controllers adaptive-tde,adaptive-tde-norec
+// --subjects s2 --camera ideal --seed N`, N = 1…8, 2026-12-24, compliant drives,
+// docs/experiments/spreads.sh). Lower is the claim
 // checked for the error.
 TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostInFastTorque) {
   const SessionSetup setup = setup_for("reaching", "s2");

@@ -82,7 +82,7 @@ Comparison compare(double bandwidth_hz, bool with_friction = true) {
   const kinematics::RobotModel robot = testing::shipped_robot();
   const Subject subject = load_subject(testing::shipped_file("subjects", "s1"));
   // Rigid drives: the encoders turn with the links, whose rate the test knows. Through the
-  // shipped compliant drives they turn with the rotors, and the links ring against them at 13–200 Hz,
+  // shipped compliant drives they turn with the rotors, and the links ring against them at 33–200 Hz,
   // which no estimate on the counts can see (tests/sim/transmission_test.cpp).
   PlantConfig plant_config = testing::default_plant();
   plant_config.transmission = false;

@@ -99,7 +99,7 @@ TEST(HarmonicDrives, TheirFrictionHoldsARotorItCanStopAndTakesItsShareFromOneItC
   const double rate = 100 * kTick * (1.5 - 1.0) / 0.5;
   EXPECT_LT((drives.rotor_velocity() - Vector7::Constant(rate)).cwiseAbs().maxCoeff(), 1e-12);
   // The brakes hold what the drive's friction could not.
-  drives.set_brakes(true, Vector7::Constant(80.0));
+  drives.engage_brakes(Vector7::Constant(80.0));
   drives.advance(Vector7::Constant(1.5), Vector7::Zero());
   EXPECT_EQ(drives.rotor_velocity(), Vector7::Zero());
   const Vector7 braked = drives.rotor_position();
@@ -107,7 +107,7 @@ TEST(HarmonicDrives, TheirFrictionHoldsARotorItCanStopAndTakesItsShareFromOneItC
     drives.advance(Vector7::Constant(40.0), Vector7::Zero());
   }
   EXPECT_EQ(drives.rotor_position(), braked);
-  drives.set_brakes(false, Vector7::Zero());
+  drives.release_brakes();
   drives.advance(Vector7::Constant(1.5), Vector7::Zero());
   EXPECT_GT(drives.rotor_velocity().minCoeff(), 0.0);
 }
@@ -175,42 +175,45 @@ TEST(Plant, BrakedThroughCompliantDrivesTheArmHangsOnTheSpringsAndTheEncodersSta
   EXPECT_GT((plant.read().q - plant.true_position()).cwiseAbs().maxCoeff(), 0.5 * hold[1] / kStiffness[1]);
 }
 
-// With gravity off and no friction, a torque step on the last joint rings its rotor against its
-// link at ω² = K (1/J_rotor + 1/J_link). The link's inertia J_link lies between MuJoCo's M₇₇ (the
-// other joints held) and 1 / (M⁻¹)₇₇ (the other joints free); semi-implicit Euler raises the
-// frequency by (ω dt)² / 24.
+// With gravity off and no friction, a torque step on one joint rings its rotor against its link at
+// ω² = K (1/J_rotor + 1/J_link). The link's inertia J_link lies between MuJoCo's M_jj (the other
+// joints held) and 1 / (M⁻¹)_jj (the other joints free); semi-implicit Euler raises the frequency
+// by (ω dt)² / 24.
 TEST(Plant, ACompliantDriveRingsAtItsTwoMassFrequency) {
   kinematics::RobotModel model = testing::robot_with_subject();
   model.gravity.setZero();
-  SimulatedExoskeleton plant(model, compliant_plant(0.0), subject_s1(), kTick, kPosture, 1);
-  const core::Matrix7 M = plant.mass_matrix();
-  const double rotor = model.joints[6].armature;
-  const auto omega = [&](double link) { return std::sqrt(kStiffness[6] * (1.0 / rotor + 1.0 / link)); };
-  const double slowest = omega(M(6, 6));
-  const double fastest = omega(1.0 / M.inverse()(6, 6));
-  Vector7 step = Vector7::Zero();
-  step[6] = 0.05;
-  std::vector<double> minima;  // the twist's troughs (it starts at one): t = 2π k / ω
-  std::vector<double> twist;
-  for (int k = 0; k < 400; ++k) {
-    plant.write(step);
-    plant.advance();
-    twist.push_back(plant.read().q[6] - plant.true_position()[6]);
-  }
-  for (std::size_t k = 1; k + 1 < twist.size(); ++k) {
-    if (twist[k] < twist[k - 1] && twist[k] <= twist[k + 1]) {
-      // Parabola through the three samples: the trough between ticks.
-      const double a = twist[k - 1] - 2.0 * twist[k] + twist[k + 1];
-      const double shift = a > 0.0 ? 0.5 * (twist[k - 1] - twist[k + 1]) / a : 0.0;
-      minima.push_back((static_cast<double>(k) + 1.0 + shift) * kTick);
+  // The forearm's roll (joint 5: the fastest, nearest the tick's limit) and the last joint.
+  for (const int j : {4, 6}) {
+    SimulatedExoskeleton plant(model, compliant_plant(0.0), subject_s1(), kTick, kPosture, 1);
+    const core::Matrix7 M = plant.mass_matrix();
+    const double rotor = model.joints[static_cast<std::size_t>(j)].armature;
+    const auto omega = [&](double link) { return std::sqrt(kStiffness[j] * (1.0 / rotor + 1.0 / link)); };
+    const double slowest = omega(M(j, j));
+    const double fastest = omega(1.0 / M.inverse()(j, j));
+    Vector7 step = Vector7::Zero();
+    step[j] = 0.05;
+    std::vector<double> minima;  // the twist's troughs (it starts at one): t = 2π k / ω
+    std::vector<double> twist;
+    for (int k = 0; k < 400; ++k) {
+      plant.write(step);
+      plant.advance();
+      twist.push_back(plant.read().q[j] - plant.true_position()[j]);
     }
+    for (std::size_t k = 1; k + 1 < twist.size(); ++k) {
+      if (twist[k] < twist[k - 1] && twist[k] <= twist[k + 1]) {
+        // Parabola through the three samples: the trough between ticks.
+        const double a = twist[k - 1] - 2.0 * twist[k] + twist[k + 1];
+        const double shift = a > 0.0 ? 0.5 * (twist[k - 1] - twist[k + 1]) / a : 0.0;
+        minima.push_back((static_cast<double>(k) + 1.0 + shift) * kTick);
+      }
+    }
+    ASSERT_GE(minima.size(), 10u) << "joint " << j + 1;
+    const double period = (minima.back() - minima.front()) / static_cast<double>(minima.size() - 1);
+    const double measured = 2.0 * core::kPi / period;
+    const double discretisation = 1.0 + fastest * fastest * kTick * kTick / 24.0;
+    EXPECT_GT(measured, 0.99 * slowest) << "joint " << j + 1 << ": " << slowest << " " << fastest;
+    EXPECT_LT(measured, 1.01 * fastest * discretisation) << "joint " << j + 1 << ": " << slowest << " " << fastest;
   }
-  ASSERT_GE(minima.size(), 10u);
-  const double period = (minima.back() - minima.front()) / static_cast<double>(minima.size() - 1);
-  const double measured = 2.0 * core::kPi / period;
-  const double discretisation = 1.0 + fastest * fastest * kTick * kTick / 24.0;
-  EXPECT_GT(measured, 0.99 * slowest) << slowest << " " << fastest;
-  EXPECT_LT(measured, 1.01 * fastest * discretisation) << slowest << " " << fastest;
 }
 
 }  // namespace

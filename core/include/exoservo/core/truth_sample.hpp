@@ -11,7 +11,7 @@ struct TruthSample {
   double t = 0.0;                      ///< the tick's loop time, s
   Vector7 q = Vector7::Zero();         ///< true joint positions, rad
   Vector7 dq = Vector7::Zero();        ///< true joint velocities, rad/s
-  Vector7 tau_joint = Vector7::Zero(); ///< what acted on the joints (delay, lag, saturation), N·m
+  Vector7 tau_joint = Vector7::Zero(); ///< what the motors applied (delay, lag, saturation; on the rotors through compliant drives), N·m
   /// True tool position, in the task's frame (the true camera frame for a Cartesian task, the base
   /// frame for a joint one), m.
   Vector3 x = Vector3::Zero();

@@ -60,7 +60,8 @@ class SimulatedExoskeleton final : public control::RobotDriver {
   /// The links' angle and rate (through compliant drives, not what the encoders read).
   Vector7 true_position() const noexcept;
   Vector7 true_velocity() const noexcept;
-  /// Torque the actuators put on the joints during the last tick (after delay, lag, saturation).
+  /// Torque the actuators put on the joints during the last tick (after delay, lag, saturation):
+  /// through compliant drives, the motors' torque on the rotors, not what the springs pass on.
   const Vector7& joint_torque() const noexcept;
 
   /// MuJoCo's joint-space inertia (without the rotors when the drives are compliant) and bias

@@ -18,7 +18,9 @@ struct TransmissionParameters {
   core::Vector7 rotor_inertia = core::Vector7::Zero();  ///< reflected to the joint, kg·m²
   core::Vector7 stiffness = core::Vector7::Zero();      ///< N·m/rad, at the joint
   double lost_motion = 0.0;                             ///< rad, the dead band's whole width
-  double damping_ratio = 0.0;  ///< of each rotor against its link held still
+  /// Of each rotor against its link held still (c = 2 ζ √(K J_rotor)); the rotor–link mode,
+  /// faster, gets ζ ω_mode / ω_held of critical.
+  double damping_ratio = 0.0;
   core::Vector7 coulomb = core::Vector7::Zero();  ///< the drive's friction, with stiction, N·m
   core::Vector7 viscous = core::Vector7::Zero();  ///< N·m·s/rad
 };
@@ -26,8 +28,9 @@ struct TransmissionParameters {
 class HarmonicDrives {
  public:
   /// Throws InputError (naming plant.transmission's fields) when a rotor has no inertia or when
-  /// the tick cannot integrate a joint's ringing: `link_inertia` is each link's own inertia about
-  /// its axis (the diagonal of the joint-space inertia without the rotors).
+  /// the tick cannot integrate a joint's ringing: `link_inertia` is each link's inertia about its
+  /// axis as its drive sees it (SimulatedExoskeleton passes 1 / (M⁻¹)_jj, the other joints free,
+  /// without the rotors: the least, so the fastest ringing).
   HarmonicDrives(const TransmissionParameters& parameters, const core::Vector7& link_inertia, double dt);
 
   /// The rotors at rest where the links at `q_link` are held against `load` (the torque each drive
@@ -37,12 +40,13 @@ class HarmonicDrives {
   core::Vector7 torque_on_link(const core::Vector7& q_link, const core::Vector7& dq_link) const noexcept;
   /// One tick of the rotors (semi-implicit Euler), driven by the motors' torque against
   /// `on_link`, what the drives passed to the links during the same tick, and their friction: a
-  /// rotor the friction can stop within the tick stops and sticks (stiction), as the friction
-  /// constraint of MuJoCo does on a rigid joint.
+  /// rotor the friction can stop within the tick stops and sticks (stiction), exactly, where
+  /// MuJoCo's soft friction constraint on a rigid joint lets a loaded joint creep.
   void advance(const core::Vector7& motor_torque, const core::Vector7& on_link) noexcept;
-  /// The brakes on the motor shafts: holding each rotor by friction up to `holding` (N·m), or
+  /// The brakes on the motor shafts: each rotor held by friction up to `holding` (N·m), until
   /// released (the drive's own friction again).
-  void set_brakes(bool holding, const core::Vector7& holding_torque) noexcept;
+  void engage_brakes(const core::Vector7& holding) noexcept;
+  void release_brakes() noexcept;
 
   const core::Vector7& rotor_position() const noexcept { return theta_; }
   const core::Vector7& rotor_velocity() const noexcept { return dtheta_; }
