@@ -45,7 +45,7 @@ void AdaptiveTdeController::reset(const ControlInput& in, const adaptive::Estima
   filter_.reset(sample_.W, sample_.x);
   tde_.reset();
   recursive_.reset();
-  M0_previous_.setIdentity();  // not read: Ĥ waits for one tick of history
+  M0_previous_factor_.setIdentity();  // not read: Ĥ waits for one tick of history
   U_previous_.setZero();
   f_previous_.setZero();
 }
@@ -83,11 +83,17 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
   // Solved in place on a plain vector: Eigen then substitutes column by column instead of running
   // its blocked matrix kernels on an expression (a third of the solve's time).
   Vector7 f = -bias;
-  Eigen::LLT<core::Matrix7>(M0).solveInPlace(f);
+  const Eigen::LLT<core::Matrix7> M0_factor(M0);
+  M0_factor.solveInPlace(f);
 
-  // U as it reached the drives last tick: the torque the supervisor sent, through last tick's M̄.
-  const Vector7 U_applied =
-      g.tde_on_sent_torque ? Vector7(Eigen::LLT<core::Matrix7>(M0_previous_).solve(in.tau_sent)) : U_previous_;
+  // U as it reached the drives last tick: the torque the supervisor sent, through last tick's M̄,
+  // solved with last tick's Cholesky factor (kept, not computed again: the steps LLT::solve takes).
+  Vector7 U_applied = U_previous_;
+  if (g.tde_on_sent_torque) {
+    U_applied = in.tau_sent;
+    M0_previous_factor_.triangularView<Eigen::Lower>().solveInPlace(U_applied);
+    M0_previous_factor_.adjoint().triangularView<Eigen::Upper>().solveInPlace(U_applied);
+  }
   const Vector7& H_hat = tde_.update(in.ddq, f_previous_, U_applied);  // (24)
   const Vector7 eps_hat = g.k4 > 0.0 ? recursive_.update(ref.s) : Vector7::Zero();  // (25)
   // (23), with k3 on ŝ_x in the task or on s in the joints (AdaptiveTdeGains::k3_joint_space).
@@ -98,7 +104,7 @@ ControlStatus AdaptiveTdeController::control_law(const ControlInput& in, const a
           : Vector7(-task.J.transpose() * (g.k1 * err.e + g.k2 * err.e_dot + g.k3 * err.s_x) + ref.eta_r_ddot - f -
                     H_hat - eps_hat);
   tau = M0 * U;  // (27)
-  M0_previous_ = M0;
+  M0_previous_factor_ = M0_factor.matrixLLT();
   U_previous_ = U;
   f_previous_ = f;
   return tau.allFinite() ? ControlStatus::kOk : ControlStatus::kNonFinite;

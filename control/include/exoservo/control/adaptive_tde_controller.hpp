@@ -98,7 +98,9 @@ class AdaptiveTdeController final : public Controller {
   adaptive::TimeDelayEstimator tde_;
   adaptive::RecursiveErrorEstimator recursive_;
   HeldCameraSample sample_;  // the camera sample the filter holds
-  core::Matrix7 M0_previous_ = core::Matrix7::Identity();  // M̄ of the last tick, for its applied U
+  // The Cholesky factor of the last tick's M̄ (lower triangle; Eigen::LLT's storage), for its
+  // applied U.
+  core::Matrix7 M0_previous_factor_ = core::Matrix7::Identity();
   Vector7 U_previous_ = Vector7::Zero();
   Vector7 f_previous_ = Vector7::Zero();
   double manipulability_ = 0.0;
