@@ -178,9 +178,7 @@ SimulatedExoskeleton::SimulatedExoskeleton(const kinematics::RobotModel& true_mo
     // ringing the tick must resolve.
     Eigen::Map<Vector7>(s.d->qpos) = q0;
     mj_forward(s.m, s.d);
-    Eigen::Matrix<double, core::kDof, core::kDof, Eigen::RowMajor> M;
-    mj_fullM(s.m, M.data(), s.d->qM);
-    s.drives.emplace(p, M.inverse().diagonal().cwiseInverse(), dt);
+    s.drives.emplace(p, mass_matrix().inverse().diagonal().cwiseInverse(), dt);
   }
   set_state(q0, Vector7::Zero());
 }
