@@ -11,6 +11,7 @@
 #include <string>
 
 #include "exoservo/datasets/reader.hpp"
+#include "replay_pacer.hpp"
 #include "replay_session.hpp"
 #include "run_session.hpp"
 
@@ -50,6 +51,22 @@ void BM_Replay(benchmark::State& state, bool tracker) {
   state.counters["x_real_time"] = benchmark::Counter(g_duration_s, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The recorded ticks alone, parsed on the reader's thread as a replay reads them (TickPrefetcher):
+// the replay without images runs no faster than this, whatever its tick costs.
+void BM_ReadRecordedTicks(benchmark::State& state) {
+  for (auto _ : state) {
+    exoservo::apps::TickPrefetcher ticks(g_dataset);
+    exoservo::apps::RecordedTick tick;
+    std::int64_t n = 0;
+    while (ticks.next(tick)) {
+      ++n;
+    }
+    benchmark::DoNotOptimize(n);
+  }
+  state.counters["x_real_time"] = benchmark::Counter(g_duration_s, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_ReadRecordedTicks)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Replay, tracker, true)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Replay, estimators_only, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -56,9 +56,10 @@ exoservo_add_test(adaptive_test
 
 exoservo_add_test(control_test
   SOURCES control/adaptive_jacobian_test.cpp control/base_frame_reference_test.cpp control/cartesian_exercise_test.cpp control/controllers_test.cpp control/exercise_test.cpp
-          control/session_tick_test.cpp control/supervisor_test.cpp
+          control/session_tick_test.cpp control/supervisor_test.cpp control/task_space_reference_test.cpp
           control/trajectory_test.cpp
   LIBS exoservo::control exoservo_test_support)
+target_include_directories(control_test PRIVATE ${PROJECT_SOURCE_DIR}/control/src)  # task_space_reference.hpp
 
 exoservo_add_test(sim_test
   SOURCES sim/camera_rig_test.cpp sim/cuff_test.cpp sim/transmission_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/resistance_test.cpp sim/session_test.cpp sim/joint_observer_test.cpp sim/adaptive_tde_options_test.cpp
@@ -127,7 +128,7 @@ add_dependencies(cli_live_camera_test exoservo)
 
 # The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
 exoservo_add_test(apps_test
-  SOURCES apps/live_camera_test.cpp apps/robot_firmware_test.cpp apps/stop_cause_test.cpp
+  SOURCES apps/live_camera_test.cpp apps/read_ahead_test.cpp apps/robot_firmware_test.cpp apps/stop_cause_test.cpp
   LIBS exoservo_cli exoservo_test_support ${OpenCV_LIBS})
 target_include_directories(apps_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

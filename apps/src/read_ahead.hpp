@@ -54,7 +54,12 @@ class ReadAhead {
   void pop() {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.pop_front();
-    changed_.notify_all();
+    // A producer waits only on a full queue: it is woken once the queue is down to half, not at
+    // every value taken (a wake-up is a system call and a context switch, and a replay without
+    // images takes a value every few ticks).
+    if (queue_.size() == capacity_ / 2) {
+      changed_.notify_all();
+    }
   }
 
  private:

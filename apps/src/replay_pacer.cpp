@@ -43,9 +43,41 @@ std::optional<vision::Image> FramePrefetcher::at(std::int64_t capture_ns) {
   return std::nullopt;
 }
 
+TruthPrefetcher::TruthPrefetcher(const std::string& dataset, double dt)
+    : ahead_(64, [dataset, dt](const ReadAhead<std::optional<datasets::TruthRow>>::Push& push) {
+        datasets::StreamReader<datasets::MeasurementRow> measurements(dataset, datasets::kMeasurements);
+        datasets::StreamReader<datasets::TruthRow> truth(dataset, datasets::kTruth);
+        datasets::TruthRow row;
+        bool ended = !truth.next(row);
+        datasets::MeasurementRow m;
+        while (measurements.next(m)) {
+          // The first tick at or after the image's stamp: its capture, to the stamp's noise.
+          const std::int64_t capture_ns = to_ns(m.measurement.t_capture);
+          ended = ended || (row.t_ns < capture_ns && !truth.next_at_or_after(capture_ns, row));
+          std::optional<datasets::TruthRow> at;
+          if (!ended && row.t_ns - capture_ns <= to_ns(dt)) {
+            at = row;
+          }
+          if (!push(std::move(at))) {
+            return;
+          }
+        }
+      }) {}
+
+std::optional<datasets::TruthRow> TruthPrefetcher::next() {
+  std::optional<datasets::TruthRow>* front = ahead_.front();
+  if (front == nullptr) {
+    return std::nullopt;
+  }
+  std::optional<datasets::TruthRow> taken = *front;
+  ahead_.pop();
+  return taken;
+}
+
 namespace {
 
 constexpr std::size_t kTicksPerBlock = 1024;  // half a second at 2 kHz
+constexpr std::size_t kTicksInFirstBlock = 32;  // the replay waits for the first block: a short one
 
 // The tick streams, read in step: joints and their estimates.
 void read_ticks(const std::string& dataset, const ReadAhead<std::vector<RecordedTick>>::Push& push) {
@@ -53,6 +85,7 @@ void read_ticks(const std::string& dataset, const ReadAhead<std::vector<Recorded
   datasets::StreamReader<datasets::EstimateRow> estimates(dataset, datasets::kEstimates);
   std::vector<RecordedTick> block;
   block.reserve(kTicksPerBlock);
+  std::size_t block_size = kTicksInFirstBlock;
   RecordedTick t;
   // A recording killed mid-write may hold a few joint rows whose estimates it never wrote: the
   // replay ends at the last tick with both.
@@ -63,12 +96,13 @@ void read_ticks(const std::string& dataset, const ReadAhead<std::vector<Recorded
                          " ns of joints/data.csv line " + std::to_string(joints.line()));
     }
     block.push_back(t);
-    if (block.size() == kTicksPerBlock) {
+    if (block.size() == block_size) {
       if (!push(std::move(block))) {
         return;
       }
       block = {};
       block.reserve(kTicksPerBlock);
+      block_size = kTicksPerBlock;
     }
   }
   if (!block.empty()) {
@@ -112,10 +146,12 @@ ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clo
   // The truth is read only where it scores: at the capture ticks, and its (constant) true
   // parameters from the first row.
   if (datasets::has_stream(dataset, datasets::kTruth)) {
-    truth_.emplace(dataset, datasets::kTruth);
-    if (truth_->next(truth_row_)) {
-      figures_.truth.gamma_true = truth_row_.gamma;
+    datasets::StreamReader<datasets::TruthRow> truth(dataset, datasets::kTruth);
+    datasets::TruthRow first;
+    if (truth.next(first)) {
+      figures_.truth.gamma_true = first.gamma;
       figures_.truth.any = true;
+      truth_ = std::make_unique<TruthPrefetcher>(dataset, dt);
     }
   }
 }
@@ -216,23 +252,19 @@ core::PoseMeasurement ReplayPacer::measure(const datasets::MeasurementRow& recor
     figures_.position_diff_t.push_back(replayed.t_capture);
     figures_.position_diff_mm.push_back(dp * 1000.0);
   }
-  if (figures_.truth.any) {
-    score_against_truth(replayed, recorded.measurement, capture_ns);
+  if (truth_) {
+    score_against_truth(replayed, recorded.measurement);
   }
   return replayed;
 }
 
-void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
-                                      std::int64_t capture_ns) {
-  // The truth at the first tick at or after the image's stamp (its capture, to the stamp's noise).
-  if (truth_row_.t_ns < capture_ns && !truth_->next_at_or_after(capture_ns, truth_row_)) {
-    return;  // a killed recording's truth may end before its last measurements
-  }
-  if (truth_row_.t_ns - capture_ns > to_ns(dt_)) {
-    return;  // no truth row at this capture (a gap in truth/)
+void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded) {
+  const std::optional<datasets::TruthRow> truth = truth_->next();
+  if (!truth) {
+    return;
   }
   ReplayFigures::AgainstTruth& s = figures_.truth;
-  const core::Isometry3& T_true = truth_row_.T_cam_tool;
+  const core::Isometry3& T_true = truth->T_cam_tool;
   if (replayed.valid()) {
     const double e = (replayed.T_cam_tag.translation() - T_true.translation()).norm();
     ++s.replayed;

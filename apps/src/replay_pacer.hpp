@@ -46,6 +46,21 @@ class FramePrefetcher {
   ReadAhead<Decoded> ahead_;
 };
 
+/// The simulator's truth at each recorded measurement's capture, looked up ahead on a thread of
+/// its own: finding it means passing over the 2 kHz truth rows between captures, which took the
+/// replay's thread a tenth as long as its ticks (estimators only).
+class TruthPrefetcher {
+ public:
+  TruthPrefetcher(const std::string& dataset, double dt);
+  /// The truth at the next measurement's capture, the measurements taken in their file's order:
+  /// the first truth row at or after it, none where that is more than a tick later (a gap in
+  /// truth/) or the truth has ended (a killed recording's may end before its measurements).
+  std::optional<datasets::TruthRow> next();
+
+ private:
+  ReadAhead<std::optional<datasets::TruthRow>> ahead_;
+};
+
 /// One recorded tick: the encoders and commands, and the estimators' state after it.
 struct RecordedTick {
   datasets::JointRow joints;
@@ -125,6 +140,16 @@ struct ReplayFigures {
     std::array<double, 5> gamma_true{};
     bool any = false;
   } truth;
+
+  /// Room for the series of a replay of `replay_ticks` ticks, taken before it starts: growing them
+  /// during the replay copied them over and over (a tenth of the pacer's time without images).
+  void reserve_series(std::uint64_t replay_ticks) {
+    const std::size_t n = static_cast<std::size_t>(replay_ticks) / stride + 1;
+    for (std::vector<double>* v : {&t, &gamma_diff_mm, &torque_diff}) {
+      v->reserve(n);
+    }
+    gamma.reserve(n);
+  }
 };
 
 /// Between ticks: compare the tick with the recording, move the recorded encoders and the clock
@@ -144,8 +169,7 @@ class ReplayPacer final : public control::TickPacer {
   void compare(const control::TickRecord& done);
   void deliver(std::int64_t now_ns);
   core::PoseMeasurement measure(const datasets::MeasurementRow& recorded);
-  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
-                           std::int64_t capture_ns);
+  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded);
 
   std::string dataset_;
   double dt_;
@@ -160,8 +184,7 @@ class ReplayPacer final : public control::TickPacer {
   std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
   RecordedTick row_;
-  std::optional<datasets::StreamReader<datasets::TruthRow>> truth_;  ///< scoring only
-  datasets::TruthRow truth_row_;
+  std::unique_ptr<TruthPrefetcher> truth_;  ///< scoring only
   std::optional<datasets::MeasurementRow> next_;  ///< read, not yet arrived
 };
 

@@ -3,9 +3,14 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "config_paths.hpp"
@@ -147,19 +152,45 @@ nlohmann::ordered_json against_truth(const ReplayFigures& figures) {
   return truth;
 }
 
-// log.csv: γ̂ replayed and recorded, and the sent torque's difference, at the session's log rate.
-std::string replay_log(const ReplayFigures& figures) {
-  std::string csv =
-      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
-      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,tau_sent_difference_nm\n";
-  for (std::size_t k = 0; k < figures.t.size(); ++k) {
-    fmt::format_to(std::back_inserter(csv), "{:.6f}", figures.t[k]);
+// log.csv's rows [begin, end) after `csv`.
+void append_log_rows(const ReplayFigures& figures, std::size_t begin, std::size_t end, std::string& csv) {
+  // At most 24 characters a number and 12 numbers a row: room for all of it at once (growing the
+  // 2 MB text as it is printed copied it over and over and took most of the time).
+  csv.reserve(csv.size() + (end - begin) * 12 * 25);
+  // std::to_chars with a precision prints what printf's %.6f and %.9g print, in half fmt's time.
+  const auto append = [&csv](double v, std::chars_format format, int precision) {
+    char text[32];
+    csv.append(text, std::to_chars(text, text + sizeof text, v, format, precision).ptr);
+  };
+  for (std::size_t k = begin; k < end; ++k) {
+    append(figures.t[k], std::chars_format::fixed, 6);
     for (double g : figures.gamma[k]) {  // exact: the replayed and recorded traces compared to the bit
       csv += ',';
       core::append_number(csv, g);
     }
-    fmt::format_to(std::back_inserter(csv), ",{:.9g}\n", figures.torque_diff[k]);
+    csv += ',';
+    append(figures.torque_diff[k], std::chars_format::general, 9);
+    csv += '\n';
   }
+}
+
+// log.csv: γ̂ replayed and recorded, and the sent torque's difference, at the session's log rate.
+// Its exact numbers take as long to print as a twentieth of the loop (estimators only): its second
+// half is printed on another core meanwhile.
+std::string replay_log(const ReplayFigures& figures) {
+  const std::size_t half = figures.t.size() / 2;
+  std::future<std::string> second = std::async(std::launch::async, [&figures, half] {
+    std::string rows;
+    append_log_rows(figures, half, figures.t.size(), rows);
+    return rows;
+  });
+  std::string csv =
+      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
+      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,"
+      "tau_sent_difference_nm\n";
+  csv.reserve(csv.size() + figures.t.size() * 12 * 25);  // the second half is appended in place
+  append_log_rows(figures, 0, half, csv);
+  csv += second.get();
   return csv;
 }
 
@@ -219,6 +250,11 @@ std::string run_replay(const ReplayRequest& request) {
   if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {
     throw DatasetError(request.dataset + ": no estimates/ stream to compare the replay with");
   }
+  // The streams are checked and counted (a pass over every 2 kHz row) on the second core while
+  // this one loads the session's files. Setup's own errors still come first: the count's are
+  // rethrown only where it is taken.
+  std::future<std::uint64_t> counted =
+      std::async(std::launch::async, [&request, has_images] { return validate_streams(request.dataset, has_images); });
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
   const SessionConfig config = [&] {
@@ -251,7 +287,7 @@ std::string run_replay(const ReplayRequest& request) {
   const vision::CameraModel* lens =
       !request.calibration.empty() && calibration.camera ? &*calibration.camera : nullptr;
   const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files, lens) : nullptr;
-  const std::uint64_t ticks = validate_streams(request.dataset, has_images);
+  const std::uint64_t ticks = counted.get();
 
   const control::SessionTickConfig tick_config = session_tick_config(config, robot, nominal.model);
   // The patient's envelope as the session had it: the subject file's copy.
@@ -265,6 +301,7 @@ std::string run_replay(const ReplayRequest& request) {
   control::SessionLog log;
   ReplayFigures figures;
   figures.stride = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  figures.reserve_series(ticks);
   ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures);
   pacer.start();
   ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
@@ -290,10 +327,15 @@ std::string run_replay(const ReplayRequest& request) {
   }
   j["timing"] = {{"wall_s", stats.wall_seconds}};
 
+  // The report is drawn on a thread of its own while log.csv is printed.
+  std::future<std::string> html =
+      std::async(std::launch::async, [&] { return replay_html(request.dataset, figures, replay); });
+  std::vector<std::pair<std::string, std::string>> outputs;
+  outputs.emplace_back(request.out_dir + "/log.csv", replay_log(figures));
+  outputs.emplace_back(request.out_dir + "/report.html", html.get());
+  outputs.emplace_back(request.out_dir + "/metrics.json", j.dump(2) + "\n");
   report::prepare_output_dir(request.out_dir);  // only now: a replay that failed left nothing there
-  report::write_file_atomically(request.out_dir + "/log.csv", replay_log(figures));
-  report::write_file_atomically(request.out_dir + "/report.html", replay_html(request.dataset, figures, replay));
-  report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
+  report::write_files_together(outputs);
   return replay_summary(request, replay, figures, meta.complete, duration, stats.wall_seconds);
 }
 

@@ -36,12 +36,12 @@ inline TaskJacobian<M> task_jacobian(const adaptive::EstimatedKinematics& model,
   const Matrix3 R = model.T_cam_base().linear();
   const core::Matrix67 J_base = kinematics::tool_jacobian(model.frames());
   const core::Matrix67 J_dot_base = kinematics::tool_jacobian_derivative(model.frames(), dq);
-  core::Matrix67 J_cam;
-  core::Matrix67 J_dot_cam;
-  J_cam << R * J_base.topRows<3>(), R * J_base.bottomRows<3>();
-  J_dot_cam << R * J_dot_base.topRows<3>(), R * J_dot_base.bottomRows<3>();
-  TaskJacobian<M> out{J_cam.topRows<M>(), J_dot_cam.topRows<M>()};
-  if constexpr (M == 6) {
+  TaskJacobian<M> out;
+  out.J.template topRows<3>() = R * J_base.topRows<3>();
+  out.J_dot.template topRows<3>() = R * J_dot_base.topRows<3>();
+  if constexpr (M == 6) {  // the position task has no use for the angular rows
+    out.J.template bottomRows<3>() = R * J_base.bottomRows<3>();
+    out.J_dot.template bottomRows<3>() = R * J_dot_base.bottomRows<3>();
     out.J.template bottomRows<3>() *= kOrientationLength;
     out.J_dot.template bottomRows<3>() *= kOrientationLength;
   }
@@ -93,30 +93,31 @@ template <int M>
 inline JointReference joint_reference(const TaskJacobian<M>& task, const TaskErrors<M>& err, const ControlInput& in,
                                const Vector7& q_posture, double null_space_gain,
                                const kinematics::DampingPolicy& damping) noexcept {
-  using MatrixM = Eigen::Matrix<double, M, M>;
   const MatrixM7<M>& J = task.J;
   const MatrixM7<M>& J_dot = task.J_dot;
   const Vector7& q = in.state.q;
   const Vector7& dq = in.state.dq;
-  // Ĵ⁺ (15) and its time derivative for (16): d/dt [Jᵀ A⁻¹] = J̇ᵀ A⁻¹ − J⁺ Ȧ A⁻¹, A = J Jᵀ + λ² I.
   kinematics::PseudoInverse<M> pinv;
-  kinematics::damped_pseudo_inverse<M>(J, damping, pinv);
+  kinematics::damped_pseudo_inverse<M>(J, damping, pinv);  // Ĵ⁺ (15)
   const Matrix7M<M>& J_pinv = pinv.J_pinv;
-  const MatrixM& A_inv = pinv.A_inv;
-  // Ȧ with λ held: the full derivative adds 2λλ̇·I, which is zero away from singularities (λ = 0)
-  // and left out inside the damped region, where λ follows the manipulability w and J̇⁺ is then
-  // approximate (seed 001 eq. 16 has no damping; the damping is Nakamura & Hanafusa's).
-  const MatrixM A_dot = J_dot * J.transpose() + J * J_dot.transpose();
-  const Matrix7M<M> J_pinv_dot = J_dot.transpose() * A_inv - J_pinv * A_dot * A_inv;
-  // Null space: pull the redundant degrees toward the posture.
-  const core::Matrix7 N = core::Matrix7::Identity() - J_pinv * J;
-  const core::Matrix7 N_dot = -(J_pinv_dot * J + J_pinv * J_dot);
+  // Null space: pull the redundant degrees toward the posture, N = I − J⁺J applied to ν.
   const Vector7 nu = null_space_gain * (q_posture - q);
   const Vector7 nu_dot = -null_space_gain * dq;
+  // (15) η̇_r = J⁺ẋ_r + N ν and (16) η̈_r = J⁺ẍ_r + J̇⁺ẋ_r + Ṅ ν + N ν̇ with Ṅ = −(J̇⁺J + J⁺J̇),
+  // regrouped so that only matrix–vector products are formed (not N, Ṅ or J̇⁺, 7×7 and 7×M):
+  //   η̇_r = J⁺ w + ν,  η̈_r = J⁺ (ẍ_r − J̇ν − Jν̇) + J̇⁺ w + ν̇,  w = ẋ_r − Jν.
+  // J̇⁺ w from d/dt [Jᵀ A⁻¹] = J̇ᵀ A⁻¹ − J⁺ Ȧ A⁻¹, A = J Jᵀ + λ² I, Ȧ = J̇Jᵀ + JJ̇ᵀ, with λ held:
+  // the full derivative adds 2λλ̇·I, which is zero away from singularities (λ = 0) and left out
+  // inside the damped region, where λ follows the manipulability w and J̇⁺ is then approximate
+  // (seed 001 eq. 16 has no damping; the damping is Nakamura & Hanafusa's).
+  const VectorM<M> w = err.xr_dot - J * nu;
+  const VectorM<M> A_inv_w = pinv.A_inv * w;
+  const VectorM<M> A_dot_A_inv_w = J_dot * (J.transpose() * A_inv_w) + J * (J_dot.transpose() * A_inv_w);
+  const Vector7 J_pinv_dot_w = J_dot.transpose() * A_inv_w - J_pinv * A_dot_A_inv_w;
   JointReference r;
-  r.eta_r_dot = J_pinv * err.xr_dot + N * nu;                                               // (15)
-  r.eta_r_ddot = J_pinv * err.xr_ddot + J_pinv_dot * err.xr_dot + N_dot * nu + N * nu_dot;  // (16)
-  r.s = dq - r.eta_r_dot;                                                                   // (17)
+  r.eta_r_dot = J_pinv * w + nu;                                                                 // (15)
+  r.eta_r_ddot = J_pinv * VectorM<M>(err.xr_ddot - J_dot * nu - J * nu_dot) + J_pinv_dot_w + nu_dot;  // (16)
+  r.s = dq - r.eta_r_dot;                                                                        // (17)
   r.manipulability = pinv.manipulability;
   return r;
 }

@@ -35,8 +35,13 @@ void forward_kinematics(const RobotModel& model, const ChainLengths& lengths, co
     const auto k = static_cast<std::size_t>(i);
     const DhRow& dh = model.joints[k].dh;
     // T_{i-1,i} = RotX(α) TransX(a) RotZ(θ) TransZ(d)  (Craig's modified DH).
-    const double ca = std::cos(dh.alpha);
-    const double sa = std::sin(dh.alpha);
+    if (!(frames.alpha[k] == dh.alpha && std::signbit(frames.alpha[k]) == std::signbit(dh.alpha))) {
+      frames.alpha[k] = dh.alpha;
+      frames.cos_alpha[k] = std::cos(dh.alpha);
+      frames.sin_alpha[k] = std::sin(dh.alpha);
+    }
+    const double ca = frames.cos_alpha[k];
+    const double sa = frames.sin_alpha[k];
     const double theta = q[i] + dh.theta_offset;
     const double ct = std::cos(theta);
     const double st = std::sin(theta);

@@ -65,8 +65,7 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_LT(folder_bytes(kSample), 5'000'000u);
   const CliRun check = run("dataset check " + kSample);
   ASSERT_EQ(check.exit_code, 0) << check.err;
-  // The sample was recorded in the format's first version (before `fresh`), and is still read.
-  EXPECT_NE(check.out.find("a valid exoservo.dataset/1 dataset"), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("a valid exoservo.dataset/2 dataset"), std::string::npos) << check.out;
   const CliRun info = run("dataset info " + kSample);
   ASSERT_EQ(info.exit_code, 0) << info.err;
   for (const char* stream : {"joints", "measurements", "events", "truth", "estimates", "cam0"}) {
@@ -142,6 +141,32 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_EQ(e["frames_tracked"], 0);
   EXPECT_EQ(e["gamma_hat_max_difference_m"].get<double>(), 0.0);
   EXPECT_EQ(e["torque_rms_difference_nm"].get<double>(), 0.0);
+
+  // The same recording as the format's first version wrote it (joints/data.csv without `fresh`,
+  // every tick read as fresh, as every tick of a `sim` recording is): still checked, and replayed
+  // to the bit.
+  const std::string v1 = base + "/v1";
+  fs::copy(kSample, v1, fs::copy_options::recursive);
+  {
+    std::istringstream in(slurp(v1 + "/joints/data.csv"));
+    std::string joints;
+    for (std::string line; std::getline(in, line);) {
+      joints += line.substr(0, line.rfind(',')) + "\n";
+    }
+    std::ofstream(v1 + "/joints/data.csv", std::ios::trunc) << joints;
+    std::string meta = slurp(v1 + "/meta.yaml");
+    meta.replace(meta.find("exoservo.dataset/2"), 18, "exoservo.dataset/1");
+    std::ofstream(v1 + "/meta.yaml", std::ios::trunc) << meta;
+  }
+  const CliRun v1_check = run("dataset check " + v1);
+  ASSERT_EQ(v1_check.exit_code, 0) << v1_check.out << v1_check.err;
+  EXPECT_NE(v1_check.out.find("a valid exoservo.dataset/1 dataset"), std::string::npos) << v1_check.out;
+  const CliRun v1_replay = run("replay " + v1 + " --recorded-measurements --quiet --out " + base + "/v1-replay");
+  ASSERT_EQ(v1_replay.exit_code, 0) << v1_replay.err;
+  const nlohmann::json v = nlohmann::json::parse(slurp(base + "/v1-replay/metrics.json"))["replay"];
+  EXPECT_EQ(v["ticks"], e["ticks"]);
+  EXPECT_EQ(v["gamma_hat_max_difference_m"].get<double>(), 0.0);
+  EXPECT_EQ(v["torque_rms_difference_nm"].get<double>(), 0.0);
   fs::remove_all(base);
 }
 
@@ -375,7 +400,7 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
       {"unknown-key", [&](const std::string& d) { replace_in(d + "/meta.yaml", "seed:", "colour: red\nseed:"); },
        "colour"},
       {"version",
-       [&](const std::string& d) { replace_in(d + "/meta.yaml", "exoservo.dataset/1", "exoservo.dataset/9"); },
+       [&](const std::string& d) { replace_in(d + "/meta.yaml", "exoservo.dataset/2", "exoservo.dataset/9"); },
        "exoservo.dataset/2 and exoservo.dataset/1 only"},
       {"backwards",
        [&](const std::string& d) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 #include "models.hpp"
 #include "random_state.hpp"
 
@@ -39,6 +42,37 @@ TEST(ForwardKinematics, MatchesAProductOfDhTransformsBuiltWithEigen) {
       EXPECT_TRUE(frame_pose(f, i + 1).isApprox(T, 1e-12)) << "frame " << i + 1;
     }
     EXPECT_TRUE(f.T_base_tool.isApprox(T * model.T_link7_tool, 1e-12));
+  }
+}
+
+// Frames keeps the twists' sine and cosine from its last pass: filled again on another model (other
+// twists, a zero of the other sign), it must hold exactly what a fresh workspace would.
+TEST(ForwardKinematics, AWorkspaceFilledAgainOnAnotherModelHoldsWhatAFreshOneWould) {
+  const RobotModel shipped = testing::shipped_robot();
+  RobotModel twisted = shipped;
+  for (std::size_t k = 0; k < twisted.joints.size(); ++k) {
+    twisted.joints[k].dh.alpha += 0.003 * static_cast<double>(k + 1);
+  }
+  RobotModel signed_zero = shipped;
+  ASSERT_EQ(signed_zero.joints[0].dh.alpha, 0.0);
+  signed_zero.joints[0].dh.alpha = -0.0;
+  RandomState rnd(2);
+  Frames reused;
+  const std::array<const RobotModel*, 6> models = {&shipped, &twisted, &shipped, &signed_zero, &shipped, &shipped};
+  for (const RobotModel* model : models) {
+    const Vector7 q = rnd.configuration(*model);
+    forward_kinematics(*model, q, reused);
+    Frames fresh;
+    forward_kinematics(*model, q, fresh);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(kDof); ++k) {
+      for (int e = 0; e < 9; ++e) {  // bitwise: a signed zero too
+        EXPECT_EQ(std::signbit(reused.R_parent[k](e)), std::signbit(fresh.R_parent[k](e))) << k << " " << e;
+      }
+      EXPECT_EQ(reused.R_parent[k], fresh.R_parent[k]) << k;
+      EXPECT_EQ(reused.R_base[k], fresh.R_base[k]) << k;
+      EXPECT_EQ(reused.o_base[k], fresh.o_base[k]) << k;
+    }
+    EXPECT_EQ(reused.T_base_tool.matrix(), fresh.T_base_tool.matrix());
   }
 }
 

@@ -1,7 +1,7 @@
 # exoservo dataset (datasets/README.md)
-format: exoservo.dataset/1
+format: exoservo.dataset/2
 exoservo_version: 0.1.0
-created_utc: 2026-12-21T22:02:53Z
+created_utc: 2026-12-24T08:26:21Z
 producer: sim
 seed: 1
 camera: ""
@@ -132,7 +132,9 @@ files:
     # gains"; docs/experiments/adaptive-tde-seed001-gains.yaml reproduces it):
     #   k_f = 0.01 enters eq. (22) as k_f⁻¹ = 100, and its tracking term acts on a camera error
     #     75–110 ms old: γ̂ runs to its bounds. k_f ≤ 3 diverges, k_f = 10 is stable but close;
-    #     k_f = 100 keeps a factor of 30 (γ̂ then adapts slowly, docs/results.md);
+    #     k_f = 30 keeps a factor of 10 and adapts three times faster than the 100 shipped before,
+    #     with less error in 9 of 10 runs, within the spread over seeds (docs/results.md, "Does the
+    #     adaptation matter");
     #   k4 = 0.5 per tick in eq. (25) makes ε̂ grow without bound within 0.3 s (it is a discrete
     #     integrator of s, gain k4 per 0.5 ms, inside the delayed loop). Even k4 = 0.01 builds a slow
     #     oscillation that grows until the supervisor stops the task, so ε̂ also forgets over 0.5 s
@@ -141,8 +143,10 @@ files:
     # the reading of §4.1's "k3 = 18 I_{7×7}".
     # Λ (the filter of eq. 6), the TDE filter, the null-space gain and M̄'s rotor inertia are not in
     # the paper: Λ = 5 /s averages the 30 Hz camera over a few frames, the TDE low-pass at 5 Hz
-    # matches the encoders' velocity filter, the posture pull 2 /s is slow beside the task (β = 10 /s),
-    # and M̄ holds half the catalogue rotor inertia (the full value makes the delayed loop unstable).
+    # keeps the torque above 10 Hz five times below the drive filter's (a higher cutoff buys back the
+    # wrist's orientation error with torque: docs/results.md, "Joint observer"), the posture pull
+    # 2 /s is slow beside the task (β = 10 /s), and M̄ holds half the catalogue rotor inertia (the
+    # full value makes the delayed loop unstable).
     controller: adaptive-tde
     name: adaptive-tde
     description: adaptive Jacobian + TDE + recursive time-delay-error estimator, seed 001 (k_f, k4 retuned)
@@ -153,11 +157,12 @@ files:
       beta: 10
       k4: 0.01                 # §4.1: 0.5 (see above)
       k4_forgetting_time_s: 0.5   # ε̂ forgets over 0.5 s (not in eq. 25: see above)
-      k_f: [100, 100, 100, 100, 100]   # §4.1: 0.01 (see above)
+      k_f: [30, 30, 30, 30, 30]   # §4.1: 0.01 (see above)
       lambda: 5
       tde_cutoff_hz: 5
       null_space_gain: 2
       armature_fraction: 0.5
+      tde_on_sent_torque: true   # eq. (24)'s U(t − t_d) is the torque the supervisor sent (issue 14, item 1)
     # γ̂ stays within ±30 % of the nominal upper-arm and forearm lengths and ±5 cm of the nominal
     # tool offset (a hand cuff cannot be further off than that).
     adaptation_bounds:
@@ -199,10 +204,9 @@ files:
       log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
       # The joints' velocity and acceleration for every controller: an extended state observer on the
       # encoder counts, driven by the nominal model and the torque sent (adaptive/joint_observer.hpp),
-      # at this bandwidth; 0: the drive's filtered difference (plant.encoder.velocity_filter_hz) and
-      # its difference per tick. Off until the joint-space and calibration runs are re-checked with it
-      # (issue 14; docs/results.md, "Joint observer", measures 8 Hz on reaching).
-      observer_bandwidth_hz: 0
+      # at this bandwidth (docs/results.md, "Joint observer", measures 8 Hz against others); 0: the
+      # drive's filtered difference (plant.encoder.velocity_filter_hz) and its difference per tick.
+      observer_bandwidth_hz: 8
 
     plant:
       full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)
@@ -229,14 +233,23 @@ files:
         bandwidth_hz: 2
       end_stop_margin_deg: 5       # mechanical stops beyond the Table 2 workspace
       # The less friendly plant (issue 14, item 7; docs/simulation.md): encoder zero offsets (above),
-      # DH twist errors, the tags on a compliant cuff, and the camera's latency jitter and stamp noise
-      # (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier plant from this file.
+      # DH twist errors, the tags on a compliant cuff, compliant drives, and the camera's latency jitter
+      # and stamp noise (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier
+      # plant from this file.
       dh_twist_error_deg: 0.2      # each joint axis's twist α off the drawing by up to ± this, seeded
       cuff:                        # the tags' cuff on soft tissue: a mass on a spring-damper to the hand
         enabled: true
         mass_kg: 0.15              # cuff and tag plate
         stiffness_n_per_m: 3000    # Schiebl et al. 2025: arm-cuff interfaces 2.1–4.5 N/mm
         damping_ratio: 0.3
+      transmission:                # the harmonic drives: each rotor (the robot file's armature) sprung to
+        enabled: true              # its link, passing nothing inside its lost motion; the encoders, the
+        # drives' friction (above) and the brakes act on the rotors (docs/simulation.md).
+        # K1, the catalogues' softest (low-torque) region: Harmonic Drive's size-32 gear, 6.7e4 N·m/rad,
+        # scaled by size³ to the sizes the joints' ratings ask (25, 25, 17, 17, 14, 11, 11).
+        stiffness_nm_per_rad: [31900, 31900, 10000, 10000, 5600, 2700, 2700]
+        lost_motion_arcmin: 1      # the catalogues' lost motion at ±4 % of the rated torque
+        damping_ratio: 0.05        # structural, of a rotor against its link held: our estimate
 
     nominal:
       diagonal_inertia: true       # Rahman et al. §IV: only Ixx, Iyy, Izz
@@ -263,7 +276,7 @@ files:
       # Resistance (docs/safety.md, "Resistance"): |ρ| above these for 0.15 s pauses the exercise;
       # every joint below them for 1 s resumes it (crossings undone within 50 ms ignored); more than
       # 10 s of pauses in a session stops it.
-      resistance_nm: [6, 10, 4, 4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
+      resistance_nm: [6, 10, 4, 4.4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
       resistance_sustain_s: 0.15
       resistance_resume_s: 1.0
       resistance_pause_budget_s: 10

@@ -7,10 +7,9 @@ loop:
   log_rate_hz: 500       # rows per second in log.csv (metrics use every tick)
   # The joints' velocity and acceleration for every controller: an extended state observer on the
   # encoder counts, driven by the nominal model and the torque sent (adaptive/joint_observer.hpp),
-  # at this bandwidth; 0: the drive's filtered difference (plant.encoder.velocity_filter_hz) and
-  # its difference per tick. Off until the joint-space and calibration runs are re-checked with it
-  # (issue 14; docs/results.md, "Joint observer", measures 8 Hz on reaching).
-  observer_bandwidth_hz: 0
+  # at this bandwidth (docs/results.md, "Joint observer", measures 8 Hz against others); 0: the
+  # drive's filtered difference (plant.encoder.velocity_filter_hz) and its difference per tick.
+  observer_bandwidth_hz: 8
 
 plant:
   full_inertia: true           # products of inertia from the robot file (nominal: diagonal only)
@@ -37,14 +36,23 @@ plant:
     bandwidth_hz: 2
   end_stop_margin_deg: 5       # mechanical stops beyond the Table 2 workspace
   # The less friendly plant (issue 14, item 7; docs/simulation.md): encoder zero offsets (above),
-  # DH twist errors, the tags on a compliant cuff, and the camera's latency jitter and stamp noise
-  # (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier plant from this file.
+  # DH twist errors, the tags on a compliant cuff, compliant drives, and the camera's latency jitter
+  # and stamp noise (config/vision/). docs/experiments/friendly.sh makes the earlier, friendlier
+  # plant from this file.
   dh_twist_error_deg: 0.2      # each joint axis's twist α off the drawing by up to ± this, seeded
   cuff:                        # the tags' cuff on soft tissue: a mass on a spring-damper to the hand
     enabled: true
     mass_kg: 0.15              # cuff and tag plate
     stiffness_n_per_m: 3000    # Schiebl et al. 2025: arm-cuff interfaces 2.1–4.5 N/mm
     damping_ratio: 0.3
+  transmission:                # the harmonic drives: each rotor (the robot file's armature) sprung to
+    enabled: true              # its link, passing nothing inside its lost motion; the encoders, the
+    # drives' friction (above) and the brakes act on the rotors (docs/simulation.md).
+    # K1, the catalogues' softest (low-torque) region: Harmonic Drive's size-32 gear, 6.7e4 N·m/rad,
+    # scaled by size³ to the sizes the joints' ratings ask (25, 25, 17, 17, 14, 11, 11).
+    stiffness_nm_per_rad: [31900, 31900, 10000, 10000, 5600, 2700, 2700]
+    lost_motion_arcmin: 1      # the catalogues' lost motion at ±4 % of the rated torque
+    damping_ratio: 0.05        # structural, of a rotor against its link held: our estimate
 
 nominal:
   diagonal_inertia: true       # Rahman et al. §IV: only Ixx, Iyy, Izz
@@ -71,7 +79,7 @@ supervisor:
   # Resistance (docs/safety.md, "Resistance"): |ρ| above these for 0.15 s pauses the exercise;
   # every joint below them for 1 s resumes it (crossings undone within 50 ms ignored); more than
   # 10 s of pauses in a session stops it.
-  resistance_nm: [6, 10, 4, 4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
+  resistance_nm: [6, 10, 4, 4.4, 2, 1.5, 1.5]   # docs/experiments/resistance.sh
   resistance_sustain_s: 0.15
   resistance_resume_s: 1.0
   resistance_pause_budget_s: 10

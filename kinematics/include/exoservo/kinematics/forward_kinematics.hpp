@@ -4,10 +4,13 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "exoservo/kinematics/robot_model.hpp"
 
 namespace exoservo::kinematics {
+
+inline constexpr double kNoTwist = std::numeric_limits<double>::quiet_NaN();  ///< Frames::alpha before any pass
 
 /// Frames of the chain at one configuration. Arrays are indexed by joint number minus one:
 /// element i describes frame i+1 of Table 1 (frame 0 is the base).
@@ -17,6 +20,12 @@ struct Frames {
   std::array<Matrix3, kDof> R_base;    ///< R_{0,i}
   std::array<Vector3, kDof> o_base;    ///< origin of frame i in the base frame
   Isometry3 T_base_tool = Isometry3::Identity();
+  /// The twists the last pass used, with their cosine and sine: α is a constant of a model, so a
+  /// workspace filled again on the same model takes half the trigonometry. They are taken again
+  /// where α differs, to the bit and the sign of a zero (NaN at first: the first pass takes them).
+  std::array<double, kDof> alpha = {kNoTwist, kNoTwist, kNoTwist, kNoTwist, kNoTwist, kNoTwist, kNoTwist};
+  std::array<double, kDof> cos_alpha{};
+  std::array<double, kDof> sin_alpha{};
 };
 
 /// The chain's lengths: each DH row's d and the tool offset, the parts of the model that the
