@@ -3,10 +3,15 @@
 // The dataset is the default `reaching` session (17.6 s, adaptive-tde, s1, rendered camera),
 // recorded once by `exoservo sim --record` at start-up; with `--sample` the shipped 1.9 s sample
 // instead (the smoke test in the suite: no recording, a few ms).
-// Counter `x_real_time`: seconds of recording replayed per second of wall time.
+// Counter `x_real_time`: seconds of recording replayed per second of wall time, the whole command;
+// `loop_x_real_time`: the same of the loop alone, the figure the replay's metrics.json reports.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <vector>
 #include <filesystem>
 #include <string>
 
@@ -36,6 +41,7 @@ void record_reaching(const std::string& dir) {
 
 void BM_Replay(benchmark::State& state, bool tracker) {
   const std::string out = (fs::temp_directory_path() / "exoservo-bench-replay-out").string();
+  std::vector<double> loop_factors;
   for (auto _ : state) {
     state.PauseTiming();
     fs::remove_all(out);
@@ -46,9 +52,18 @@ void BM_Replay(benchmark::State& state, bool tracker) {
     request.recorded_measurements = !tracker;
     request.show_progress = false;
     benchmark::DoNotOptimize(exoservo::apps::run_replay(request));
+    state.PauseTiming();
+    std::ifstream metrics(out + "/metrics.json");
+    loop_factors.push_back(nlohmann::json::parse(metrics)["replay"]["real_time_factor"].get<double>());
+    state.ResumeTiming();
   }
   fs::remove_all(out);
   state.counters["x_real_time"] = benchmark::Counter(g_duration_s, benchmark::Counter::kIsIterationInvariantRate);
+  // The loop's own figure, as the replay's metrics.json gives it (replay.real_time_factor): the
+  // median over this run's iterations.
+  std::nth_element(loop_factors.begin(), loop_factors.begin() + static_cast<std::ptrdiff_t>(loop_factors.size() / 2),
+                   loop_factors.end());
+  state.counters["loop_x_real_time"] = loop_factors[loop_factors.size() / 2];
 }
 
 // The recorded ticks alone, parsed on the reader's thread as a replay reads them (TickPrefetcher):
@@ -56,9 +71,8 @@ void BM_Replay(benchmark::State& state, bool tracker) {
 void BM_ReadRecordedTicks(benchmark::State& state) {
   for (auto _ : state) {
     exoservo::apps::TickPrefetcher ticks(g_dataset);
-    exoservo::apps::RecordedTick tick;
     std::int64_t n = 0;
-    while (ticks.next(tick)) {
+    while (ticks.next() != nullptr) {
       ++n;
     }
     benchmark::DoNotOptimize(n);

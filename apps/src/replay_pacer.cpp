@@ -115,18 +115,17 @@ void read_ticks(const std::string& dataset, const ReadAhead<std::vector<Recorded
 TickPrefetcher::TickPrefetcher(const std::string& dataset)
     : ahead_(4, [dataset](const ReadAhead<std::vector<RecordedTick>>::Push& push) { read_ticks(dataset, push); }) {}
 
-bool TickPrefetcher::next(RecordedTick& tick) {
+const RecordedTick* TickPrefetcher::next() {
   if (index_ == current_.size()) {
     std::vector<RecordedTick>* block = ahead_.front();
     if (block == nullptr) {
-      return false;
+      return nullptr;
     }
     current_ = std::move(*block);
     ahead_.pop();
     index_ = 0;
   }
-  tick = current_[index_++];
-  return true;
+  return &current_[index_++];
 }
 
 ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
@@ -157,31 +156,31 @@ ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clo
 }
 
 bool ReplayPacer::start() {
-  if (!ticks_.next(row_)) {
+  if ((row_ = ticks_.next()) == nullptr) {
     return false;
   }
-  clock_.set(loop_time(row_.joints.t_ns, dt_));
-  driver_.set(row_.joints, clock_.now());
+  clock_.set(loop_time(row_->joints.t_ns, dt_));
+  driver_.set(row_->joints, clock_.now());
   return true;
 }
 
 bool ReplayPacer::await_next_tick(const control::TickRecord& done) {
+  if (row_ == nullptr) {  // the loop went on: fewer whole ticks than counted (a row changed meanwhile)
+    throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than meta.yaml's streams says were written "
+                       "(or than counted before the replay)");
+  }
   compare(done);
-  if (!ticks_.next(row_)) {
-    if (ended_) {  // the loop went on: fewer whole ticks than counted (a row changed meanwhile)
-      throw DatasetError(dataset_ + "/joints/data.csv: fewer complete ticks than counted before the replay");
-    }
-    ended_ = true;
+  if ((row_ = ticks_.next()) == nullptr) {
     return true;  // the recording ends: the loop's tick count (its rows) ends with it
   }
-  clock_.set(loop_time(row_.joints.t_ns, dt_));
-  driver_.set(row_.joints, clock_.now());
-  deliver(row_.joints.t_ns);
+  clock_.set(loop_time(row_->joints.t_ns, dt_));
+  driver_.set(row_->joints, clock_.now());
+  deliver(row_->joints.t_ns);
   return true;
 }
 
 void ReplayPacer::compare(const control::TickRecord& done) {
-  const datasets::EstimateRow& e = row_.estimate;
+  const datasets::EstimateRow& e = row_->estimate;
   double gamma_diff = 0.0;
   std::array<double, 10> g{};
   for (int i = 0; i < 5; ++i) {
@@ -189,7 +188,7 @@ void ReplayPacer::compare(const control::TickRecord& done) {
     g[static_cast<std::size_t>(i)] = done.gamma_hat[i];
     g[static_cast<std::size_t>(i) + 5] = e.gamma[static_cast<std::size_t>(i)];
   }
-  const double torque_diff = (done.tau_sent - row_.joints.tau_sent).norm();
+  const double torque_diff = (done.tau_sent - row_->joints.tau_sent).norm();
   figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
   figures_.gamma_last = g;
   figures_.torque_sq += torque_diff * torque_diff;

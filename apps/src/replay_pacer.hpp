@@ -74,8 +74,9 @@ struct RecordedTick {
 class TickPrefetcher {
  public:
   explicit TickPrefetcher(const std::string& dataset);
-  /// The next recorded tick; false after the last one that has both a joint and an estimate row.
-  bool next(RecordedTick& tick);
+  /// The next recorded tick, valid until the next call; nullptr after the last one that has both a
+  /// joint and an estimate row.
+  const RecordedTick* next();
 
  private:
   ReadAhead<std::vector<RecordedTick>> ahead_;
@@ -164,6 +165,9 @@ class ReplayPacer final : public control::TickPacer {
   /// Loads the first recorded tick; false when there is none.
   bool start();
   bool await_next_tick(const control::TickRecord& done) override;
+  /// Whether the recording has no tick after the last one replayed: false once the loop has run
+  /// the count it was given means the streams hold more rows than that count.
+  bool recording_ended() const noexcept { return row_ == nullptr; }
 
  private:
   void compare(const control::TickRecord& done);
@@ -179,11 +183,10 @@ class ReplayPacer final : public control::TickPacer {
   vision::TagTracker* tracker_;
   ReplayFigures& figures_;
   TickPrefetcher ticks_;
-  bool ended_ = false;
   datasets::StreamReader<datasets::MeasurementRow> measurements_;
   std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
-  RecordedTick row_;
+  const RecordedTick* row_ = nullptr;  ///< the tick being replayed, in the prefetcher's block
   std::unique_ptr<TruthPrefetcher> truth_;  ///< scoring only
   std::optional<datasets::MeasurementRow> next_;  ///< read, not yet arrived
 };

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <future>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -69,16 +70,34 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
   return html + "</body></html>\n";
 }
 
+// The rows meta.yaml says the writer wrote to `stream`, where the recording closed cleanly.
+std::optional<std::uint64_t> rows_written(const datasets::DatasetMeta& meta, const char* stream) {
+  if (meta.complete) {
+    for (const datasets::StreamCount& c : meta.streams) {
+      if (c.stream == stream) {
+        return c.rows;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 // What can be checked before the replay runs (headers, measurements, images), and the number of
 // ticks to replay: the joints that have their estimates (a recording killed mid-write may hold a
 // few joint rows whose estimates it never wrote).
-std::uint64_t validate_streams(const std::string& dataset, bool images) {
+std::uint64_t validate_streams(const std::string& dataset, const datasets::DatasetMeta& meta, bool images) {
   // The two 2 kHz streams are parsed once, during the replay (TickPrefetcher), and a bad row there
-  // ends it with nothing written: here they are only counted. Their headers are checked now.
+  // ends it with nothing written. Here their headers are checked, and their rows counted only
+  // where meta.yaml does not say how many the writer wrote (a killed recording): a pass over every
+  // row costs a tenth of the replay. The replay holds the streams to meta.yaml's count.
   { datasets::StreamReader<datasets::JointRow> header(dataset, datasets::kJoints); }
   { datasets::StreamReader<datasets::EstimateRow> header(dataset, datasets::kEstimates); }
-  const std::uint64_t joints = datasets::count_rows(dataset, datasets::kJoints);
-  const std::uint64_t estimates = datasets::count_rows(dataset, datasets::kEstimates);
+  const auto rows = [&](const char* stream) {
+    const std::optional<std::uint64_t> written = rows_written(meta, stream);
+    return written ? *written : datasets::count_rows(dataset, stream);
+  };
+  const std::uint64_t joints = rows(datasets::kJoints);
+  const std::uint64_t estimates = rows(datasets::kEstimates);
   {
     datasets::StreamReader<datasets::MeasurementRow> r(dataset, datasets::kMeasurements);
     datasets::MeasurementRow row;
@@ -250,11 +269,12 @@ std::string run_replay(const ReplayRequest& request) {
   if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {
     throw DatasetError(request.dataset + ": no estimates/ stream to compare the replay with");
   }
-  // The streams are checked and counted (a pass over every 2 kHz row) on the second core while
-  // this one loads the session's files. Setup's own errors still come first: the count's are
-  // rethrown only where it is taken.
-  std::future<std::uint64_t> counted =
-      std::async(std::launch::async, [&request, has_images] { return validate_streams(request.dataset, has_images); });
+  // The streams are checked (a killed recording's rows counted) on the second core while this one
+  // loads the session's files. Setup's own errors still come first: the check's are rethrown only
+  // where it is taken.
+  std::future<std::uint64_t> counted = std::async(std::launch::async, [&request, &meta, has_images] {
+    return validate_streams(request.dataset, meta, has_images);
+  });
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
   const SessionConfig config = [&] {
@@ -309,6 +329,14 @@ std::string run_replay(const ReplayRequest& request) {
                                                              static_cast<std::int64_t>(ticks),
                                                              [&bar](double f) { bar.update(f); });
   bar.finish();
+  // Every row replayed and the count not reached, or the count reached with rows left: the streams
+  // do not hold the ticks meta.yaml says were written (a count made here always matches).
+  const bool every_row = pacer.recording_ended();
+  if (every_row != (stats.ticks == static_cast<std::int64_t>(ticks))) {
+    throw DatasetError(request.dataset + "/meta.yaml: streams says " + std::to_string(ticks) +
+                       " rows of joints and estimates were written, but their data.csv hold " +
+                       (every_row ? std::to_string(stats.ticks) + " whole ticks" : "more"));
+  }
 
   const double duration = static_cast<double>(figures.ticks) * config.dt;
   nlohmann::ordered_json replay = replay_section(figures, stats, config.dt, has_images, meta.complete);

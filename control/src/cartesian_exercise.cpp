@@ -50,8 +50,9 @@ void reach_step(const kinematics::Frames& frames, const core::Vector3& target, c
   const Eigen::Matrix<double, M, core::kDof> J = kinematics::tool_jacobian(frames).topRows<M>();
   kinematics::PseudoInverse<M> pinv;
   kinematics::damped_pseudo_inverse<M>(J, policy, pinv);
-  const core::Matrix7 N = core::Matrix7::Identity() - pinv.J_pinv * J;
-  q += pinv.J_pinv * error + N * (0.2 * (rest - q));
+  // N ν with N = I − J⁺J, as J⁺'s products with vectors (N itself, 7×7, is not formed).
+  const Vector7 nu = 0.2 * (rest - q);
+  q += pinv.J_pinv * Eigen::Matrix<double, M, 1>(error - J * nu) + nu;
 }
 
 }  // namespace

@@ -393,6 +393,17 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
     text.replace(at, from.size(), to);
     std::ofstream(file, std::ios::trunc) << text;
   };
+  // meta.yaml's `streams: {<stream>: {rows: N, ...}}` with N + delta.
+  const auto add_to_rows = [](const std::string& d, const std::string& stream, int delta) {
+    std::string text = slurp(d + "/meta.yaml");
+    const std::string key = stream + ": {rows: ";
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t from = at + key.size();
+    const std::size_t to = text.find(',', from);
+    text.replace(from, to - from, std::to_string(std::stoll(text.substr(from, to - from)) + delta));
+    std::ofstream(d + "/meta.yaml", std::ios::trunc) << text;
+  };
   const std::vector<Case> cases = {
       {"corrupt-image", [&](const std::string& d) { std::ofstream(first_image(d), std::ios::trunc) << "not a png"; },
        ".png"},
@@ -420,6 +431,16 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
          std::ofstream(d + "/estimates/data.csv", std::ios::trunc) << text.substr(0, text.size() / 2) << "\n1,2\n";
        },
        "estimates/data.csv line"},
+      // A complete recording's rows are counted by meta.yaml (streams), which the replay holds
+      // the streams to, both ways.
+      {"more-rows-than-meta", [&](const std::string& d) { add_to_rows(d, "joints", -10); },
+       "meta.yaml: streams says"},
+      {"fewer-rows-than-meta",
+       [&](const std::string& d) {
+         add_to_rows(d, "joints", 10);
+         add_to_rows(d, "estimates", 10);
+       },
+       "meta.yaml: streams says"},
   };
   for (const Case& c : cases) {
     const std::string data = base + "/" + c.name;
