@@ -38,6 +38,7 @@ add_library(exoservo_cli STATIC
   src/realtime_setup.cpp
   src/replay_camera_only.cpp
   src/replay_files.cpp
+  src/replay_log.cpp
   src/replay_pacer.cpp
   src/replay_session.cpp
   src/robot_firmware.cpp

@@ -129,6 +129,7 @@ add_dependencies(cli_live_camera_test exoservo)
 # The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
 exoservo_add_test(apps_test
   SOURCES apps/live_camera_test.cpp apps/read_ahead_test.cpp apps/robot_firmware_test.cpp apps/stop_cause_test.cpp
+          apps/write_behind_test.cpp
   LIBS exoservo_cli exoservo_test_support ${OpenCV_LIBS})
 target_include_directories(apps_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

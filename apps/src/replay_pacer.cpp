@@ -44,7 +44,7 @@ std::optional<vision::Image> FramePrefetcher::at(std::int64_t capture_ns) {
 }
 
 TruthPrefetcher::TruthPrefetcher(const std::string& dataset, double dt)
-    : ahead_(64, [dataset, dt](const ReadAhead<std::optional<datasets::TruthRow>>::Push& push) {
+    : ahead_(64, [dataset, dt](const ReadAhead<AtCapture>::Push& push) {
         datasets::StreamReader<datasets::MeasurementRow> measurements(dataset, datasets::kMeasurements);
         datasets::StreamReader<datasets::TruthRow> truth(dataset, datasets::kTruth);
         datasets::TruthRow row;
@@ -54,9 +54,9 @@ TruthPrefetcher::TruthPrefetcher(const std::string& dataset, double dt)
           // The first tick at or after the image's stamp: its capture, to the stamp's noise.
           const std::int64_t capture_ns = to_ns(m.measurement.t_capture);
           ended = ended || (row.t_ns < capture_ns && !truth.next_at_or_after(capture_ns, row));
-          std::optional<datasets::TruthRow> at;
+          AtCapture at{capture_ns, std::nullopt};
           if (!ended && row.t_ns - capture_ns <= to_ns(dt)) {
-            at = row;
+            at.truth = row;
           }
           if (!push(std::move(at))) {
             return;
@@ -64,12 +64,15 @@ TruthPrefetcher::TruthPrefetcher(const std::string& dataset, double dt)
         }
       }) {}
 
-std::optional<datasets::TruthRow> TruthPrefetcher::next() {
-  std::optional<datasets::TruthRow>* front = ahead_.front();
-  if (front == nullptr) {
-    return std::nullopt;
+std::optional<datasets::TruthRow> TruthPrefetcher::next(std::int64_t capture_ns) {
+  AtCapture* front = ahead_.front();
+  if (front == nullptr || front->capture_ns != capture_ns) {
+    // The reader and the pacer each read measurements/data.csv in order: out of step only if the
+    // file changed under the replay.
+    throw DatasetError("measurements/data.csv: changed while it was replayed (no truth lookup for the measurement "
+                       "captured at " + std::to_string(capture_ns) + " ns)");
   }
-  std::optional<datasets::TruthRow> taken = *front;
+  const std::optional<datasets::TruthRow> taken = front->truth;
   ahead_.pop();
   return taken;
 }
@@ -129,7 +132,8 @@ const RecordedTick* TickPrefetcher::next() {
 }
 
 ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
-                         core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures)
+                         core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures,
+                         ReplayLog& log)
     : dataset_(dataset),
       dt_(dt),
       clock_(clock),
@@ -137,6 +141,7 @@ ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clo
       mailbox_(mailbox),
       tracker_(tracker),
       figures_(figures),
+      log_(log),
       ticks_(dataset),
       measurements_(dataset, datasets::kMeasurements) {
   if (tracker_ != nullptr) {
@@ -192,11 +197,14 @@ void ReplayPacer::compare(const control::TickRecord& done) {
   figures_.gamma_max_difference_m = std::max(figures_.gamma_max_difference_m, gamma_diff);
   figures_.gamma_last = g;
   figures_.torque_sq += torque_diff * torque_diff;
-  if (figures_.ticks++ % figures_.stride == 0) {  // bounded memory: the series at the log's rate
+  ++figures_.ticks;
+  if (until_sample_-- == 0) {  // bounded memory: the series at the log's rate, every stride-th tick
+    until_sample_ = figures_.stride - 1;
     figures_.t.push_back(done.t);
     figures_.gamma_diff_mm.push_back(gamma_diff * 1000.0);
     figures_.torque_diff.push_back(torque_diff);
     figures_.gamma.push_back(g);
+    log_.add(done.t, g, torque_diff);
   }
 }
 
@@ -252,13 +260,14 @@ core::PoseMeasurement ReplayPacer::measure(const datasets::MeasurementRow& recor
     figures_.position_diff_mm.push_back(dp * 1000.0);
   }
   if (truth_) {
-    score_against_truth(replayed, recorded.measurement);
+    score_against_truth(replayed, recorded.measurement, capture_ns);
   }
   return replayed;
 }
 
-void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded) {
-  const std::optional<datasets::TruthRow> truth = truth_->next();
+void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
+                                      std::int64_t capture_ns) {
+  const std::optional<datasets::TruthRow> truth = truth_->next(capture_ns);
   if (!truth) {
     return;
   }

@@ -19,6 +19,7 @@
 #include "exoservo/datasets/reader.hpp"
 #include "exoservo/vision/image.hpp"
 #include "read_ahead.hpp"
+#include "replay_log.hpp"
 
 namespace exoservo::vision {
 class TagTracker;
@@ -52,13 +53,18 @@ class FramePrefetcher {
 class TruthPrefetcher {
  public:
   TruthPrefetcher(const std::string& dataset, double dt);
-  /// The truth at the next measurement's capture, the measurements taken in their file's order:
-  /// the first truth row at or after it, none where that is more than a tick later (a gap in
-  /// truth/) or the truth has ended (a killed recording's may end before its measurements).
-  std::optional<datasets::TruthRow> next();
+  /// The truth at the next measurement's capture, the measurements taken in their file's order
+  /// (`capture_ns` is that measurement's, checked): the first truth row at or after it, none where
+  /// that is more than a tick later (a gap in truth/) or the truth has ended (a killed
+  /// recording's may end before its measurements).
+  std::optional<datasets::TruthRow> next(std::int64_t capture_ns);
 
  private:
-  ReadAhead<std::optional<datasets::TruthRow>> ahead_;
+  struct AtCapture {
+    std::int64_t capture_ns = 0;
+    std::optional<datasets::TruthRow> truth;
+  };
+  ReadAhead<AtCapture> ahead_;
 };
 
 /// One recorded tick: the encoders and commands, and the estimators' state after it.
@@ -161,7 +167,7 @@ class ReplayPacer final : public control::TickPacer {
  public:
   /// `tracker` nullptr: the recorded measurements are replayed.
   ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
-              core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures);
+              core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures, ReplayLog& log);
   /// Loads the first recorded tick; false when there is none.
   bool start();
   bool await_next_tick(const control::TickRecord& done) override;
@@ -173,7 +179,8 @@ class ReplayPacer final : public control::TickPacer {
   void compare(const control::TickRecord& done);
   void deliver(std::int64_t now_ns);
   core::PoseMeasurement measure(const datasets::MeasurementRow& recorded);
-  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded);
+  void score_against_truth(const core::PoseMeasurement& replayed, const core::PoseMeasurement& recorded,
+                           std::int64_t capture_ns);
 
   std::string dataset_;
   double dt_;
@@ -182,11 +189,13 @@ class ReplayPacer final : public control::TickPacer {
   core::MeasurementMailbox& mailbox_;
   vision::TagTracker* tracker_;
   ReplayFigures& figures_;
+  ReplayLog& log_;  ///< the series' rows, printed as they come
   TickPrefetcher ticks_;
   datasets::StreamReader<datasets::MeasurementRow> measurements_;
   std::unique_ptr<FramePrefetcher> frames_;
   bool measurements_done_ = false;
   const RecordedTick* row_ = nullptr;  ///< the tick being replayed, in the prefetcher's block
+  std::size_t until_sample_ = 0;       ///< ticks before the series take the next (a division a tick less)
   std::unique_ptr<TruthPrefetcher> truth_;  ///< scoring only
   std::optional<datasets::MeasurementRow> next_;  ///< read, not yet arrived
 };

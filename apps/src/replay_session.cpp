@@ -3,12 +3,11 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <future>
 #include <iterator>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +18,6 @@
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/session_loop.hpp"
 #include "exoservo/core/error.hpp"
-#include "exoservo/core/number_text.hpp"
 #include "exoservo/datasets/reader.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/html_report.hpp"
@@ -70,16 +68,23 @@ std::string replay_html(const std::string& dataset, const ReplayFigures& f, cons
   return html + "</body></html>\n";
 }
 
-// The rows meta.yaml says the writer wrote to `stream`, where the recording closed cleanly.
-std::optional<std::uint64_t> rows_written(const datasets::DatasetMeta& meta, const char* stream) {
-  if (meta.complete) {
-    for (const datasets::StreamCount& c : meta.streams) {
-      if (c.stream == stream) {
-        return c.rows;
-      }
-    }
+// The rows of `stream` to replay: those meta.yaml says the writer wrote, where the recording
+// closed cleanly (bounded by what the file could hold: the count sizes the replay's memory), else
+// the file's own, counted.
+std::uint64_t rows_to_replay(const std::string& dataset, const datasets::DatasetMeta& meta, const char* stream,
+                             const std::string& header) {
+  const datasets::StreamCount* written = meta.complete ? datasets::stream_count(meta, stream) : nullptr;
+  if (written == nullptr) {
+    return datasets::count_rows(dataset, stream);
   }
-  return std::nullopt;
+  // A row has at least a character and a separator a column.
+  const auto columns = static_cast<std::uintmax_t>(std::count(header.begin(), header.end(), ',') + 1);
+  const std::uintmax_t bytes = fs::file_size(dataset + "/" + stream + "/data.csv");
+  if (written->rows > bytes / (2 * columns)) {
+    throw DatasetError(dataset + "/meta.yaml: streams says " + std::to_string(written->rows) + " rows of " + stream +
+                       " were written, more than its data.csv (" + std::to_string(bytes) + " bytes) can hold");
+  }
+  return written->rows;
 }
 
 // What can be checked before the replay runs (headers, measurements, images), and the number of
@@ -92,12 +97,8 @@ std::uint64_t validate_streams(const std::string& dataset, const datasets::Datas
   // row costs a tenth of the replay. The replay holds the streams to meta.yaml's count.
   { datasets::StreamReader<datasets::JointRow> header(dataset, datasets::kJoints); }
   { datasets::StreamReader<datasets::EstimateRow> header(dataset, datasets::kEstimates); }
-  const auto rows = [&](const char* stream) {
-    const std::optional<std::uint64_t> written = rows_written(meta, stream);
-    return written ? *written : datasets::count_rows(dataset, stream);
-  };
-  const std::uint64_t joints = rows(datasets::kJoints);
-  const std::uint64_t estimates = rows(datasets::kEstimates);
+  const std::uint64_t joints = rows_to_replay(dataset, meta, datasets::kJoints, datasets::joints_header_v1());
+  const std::uint64_t estimates = rows_to_replay(dataset, meta, datasets::kEstimates, datasets::estimates_header());
   {
     datasets::StreamReader<datasets::MeasurementRow> r(dataset, datasets::kMeasurements);
     datasets::MeasurementRow row;
@@ -113,9 +114,23 @@ std::uint64_t validate_streams(const std::string& dataset, const datasets::Datas
   }
   const std::uint64_t ticks = std::min(joints, estimates);
   if (ticks == 0) {
-    throw DatasetError(dataset + "/joints/data.csv: no rows to replay");
+    throw DatasetError(dataset + (datasets::stream_count(meta, datasets::kJoints) != nullptr && meta.complete
+                                      ? "/meta.yaml: streams says no rows of joints and estimates were written: "
+                                        "nothing to replay"
+                                      : "/joints/data.csv: no rows to replay"));
   }
   return ticks;
+}
+
+// After the loop: every row replayed and the count not reached, or the count reached with rows
+// left, means the streams do not hold the ticks meta.yaml says were written (a count made by
+// validate_streams always matches). A task that finished with rows left is no mismatch.
+void check_ticks_replayed(const std::string& dataset, std::uint64_t counted, std::int64_t replayed, bool every_row) {
+  if (every_row != (replayed == static_cast<std::int64_t>(counted))) {
+    throw DatasetError(dataset + "/meta.yaml: streams says " + std::to_string(counted) +
+                       " rows of joints and estimates were written, but their data.csv hold " +
+                       (every_row ? std::to_string(replayed) + " whole ticks" : "more"));
+  }
 }
 
 // The `replay` section of metrics.json (report/README.md).
@@ -171,48 +186,6 @@ nlohmann::ordered_json against_truth(const ReplayFigures& figures) {
   return truth;
 }
 
-// log.csv's rows [begin, end) after `csv`.
-void append_log_rows(const ReplayFigures& figures, std::size_t begin, std::size_t end, std::string& csv) {
-  // At most 24 characters a number and 12 numbers a row: room for all of it at once (growing the
-  // 2 MB text as it is printed copied it over and over and took most of the time).
-  csv.reserve(csv.size() + (end - begin) * 12 * 25);
-  // std::to_chars with a precision prints what printf's %.6f and %.9g print, in half fmt's time.
-  const auto append = [&csv](double v, std::chars_format format, int precision) {
-    char text[32];
-    csv.append(text, std::to_chars(text, text + sizeof text, v, format, precision).ptr);
-  };
-  for (std::size_t k = begin; k < end; ++k) {
-    append(figures.t[k], std::chars_format::fixed, 6);
-    for (double g : figures.gamma[k]) {  // exact: the replayed and recorded traces compared to the bit
-      csv += ',';
-      core::append_number(csv, g);
-    }
-    csv += ',';
-    append(figures.torque_diff[k], std::chars_format::general, 9);
-    csv += '\n';
-  }
-}
-
-// log.csv: γ̂ replayed and recorded, and the sent torque's difference, at the session's log rate.
-// Its exact numbers take as long to print as a twentieth of the loop (estimators only): its second
-// half is printed on another core meanwhile.
-std::string replay_log(const ReplayFigures& figures) {
-  const std::size_t half = figures.t.size() / 2;
-  std::future<std::string> second = std::async(std::launch::async, [&figures, half] {
-    std::string rows;
-    append_log_rows(figures, half, figures.t.size(), rows);
-    return rows;
-  });
-  std::string csv =
-      "t_s,gamma_d_e_m,gamma_d_w_m,gamma_tool_x_m,gamma_tool_y_m,gamma_tool_z_m,recorded_gamma_d_e_m,"
-      "recorded_gamma_d_w_m,recorded_gamma_tool_x_m,recorded_gamma_tool_y_m,recorded_gamma_tool_z_m,"
-      "tau_sent_difference_nm\n";
-  csv.reserve(csv.size() + figures.t.size() * 12 * 25);  // the second half is appended in place
-  append_log_rows(figures, 0, half, csv);
-  csv += second.get();
-  return csv;
-}
-
 // What is printed at the end.
 std::string replay_summary(const ReplayRequest& request, const nlohmann::ordered_json& replay,
                            const ReplayFigures& figures, bool complete, double duration, double wall_s) {
@@ -231,7 +204,7 @@ std::string replay_summary(const ReplayRequest& request, const nlohmann::ordered
       "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
       "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
       "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
-      "{:.4g} N·m\n{}  {:.1f} s replayed in {:.2f} s ({:.0f}× real time)\n",
+      "{:.4g} N·m\n{}  the loop replayed {:.1f} s in {:.2f} s ({:.0f}× real time)\n",
       request.dataset, replay["mode"].get<std::string>(), request.out_dir,
       complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
       figures.measurements, figures.frames_tracked, 100.0 * replay["detection_rate"].get<double>(), figures.compared,
@@ -277,6 +250,14 @@ std::string run_replay(const ReplayRequest& request) {
   });
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
+  // The exercise loads on the second core (its reachability check is a third of this setup) while
+  // this one reads the session, the calibration and the nominal model; its errors come after theirs.
+  const std::string exercise_path = files.path("exercise");
+  std::future<control::TherapyTask> exercise = std::async(std::launch::async, [&exercise_path, &robot] {
+    return control::exercise_space(exercise_path) == "cartesian"
+               ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
+               : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  });
   const SessionConfig config = [&] {
     try {
       return load_session_config(files.self_contained_session());
@@ -292,11 +273,7 @@ std::string run_replay(const ReplayRequest& request) {
                                                                            : request.calibration);
   control::NominalModel nominal = make_nominal_model(robot, config.nominal);
   nominal.model = calibration::apply_corrections(nominal.model, calibration);
-  const std::string exercise_path = files.path("exercise");
-  const control::TherapyTask task =
-      control::exercise_space(exercise_path) == "cartesian"
-          ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
-          : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
+  const control::TherapyTask task = exercise.get();
   const std::string controller_path =
       request.controller.empty() ? files.path("controller") : resolve_config_file("controllers", request.controller);
   std::unique_ptr<control::Controller> controller =
@@ -322,21 +299,15 @@ std::string run_replay(const ReplayRequest& request) {
   ReplayFigures figures;
   figures.stride = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (config.dt * config.log_rate_hz))));
   figures.reserve_series(ticks);
-  ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures);
+  ReplayLog log_csv(static_cast<std::size_t>(ticks) / figures.stride + 1);
+  ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures, log_csv);
   pacer.start();
   ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
   const control::LoopStats stats = control::run_session_loop(tick, {clock, driver, mailbox, log, pacer},
                                                              static_cast<std::int64_t>(ticks),
                                                              [&bar](double f) { bar.update(f); });
   bar.finish();
-  // Every row replayed and the count not reached, or the count reached with rows left: the streams
-  // do not hold the ticks meta.yaml says were written (a count made here always matches).
-  const bool every_row = pacer.recording_ended();
-  if (every_row != (stats.ticks == static_cast<std::int64_t>(ticks))) {
-    throw DatasetError(request.dataset + "/meta.yaml: streams says " + std::to_string(ticks) +
-                       " rows of joints and estimates were written, but their data.csv hold " +
-                       (every_row ? std::to_string(stats.ticks) + " whole ticks" : "more"));
-  }
+  check_ticks_replayed(request.dataset, ticks, stats.ticks, pacer.recording_ended());
 
   const double duration = static_cast<double>(figures.ticks) * config.dt;
   nlohmann::ordered_json replay = replay_section(figures, stats, config.dt, has_images, meta.complete);
@@ -355,11 +326,11 @@ std::string run_replay(const ReplayRequest& request) {
   }
   j["timing"] = {{"wall_s", stats.wall_seconds}};
 
-  // The report is drawn on a thread of its own while log.csv is printed.
+  // log.csv was printed while the replay ran; the report is drawn while its last rows are.
   std::future<std::string> html =
       std::async(std::launch::async, [&] { return replay_html(request.dataset, figures, replay); });
   std::vector<std::pair<std::string, std::string>> outputs;
-  outputs.emplace_back(request.out_dir + "/log.csv", replay_log(figures));
+  outputs.emplace_back(request.out_dir + "/log.csv", log_csv.finish());
   outputs.emplace_back(request.out_dir + "/report.html", html.get());
   outputs.emplace_back(request.out_dir + "/metrics.json", j.dump(2) + "\n");
   report::prepare_output_dir(request.out_dir);  // only now: a replay that failed left nothing there

@@ -103,20 +103,21 @@ inline JointReference joint_reference(const TaskJacobian<M>& task, const TaskErr
   // Null space: pull the redundant degrees toward the posture, N = I − J⁺J applied to ν.
   const Vector7 nu = null_space_gain * (q_posture - q);
   const Vector7 nu_dot = -null_space_gain * dq;
-  // (15) η̇_r = J⁺ẋ_r + N ν and (16) η̈_r = J⁺ẍ_r + J̇⁺ẋ_r + Ṅ ν + N ν̇ with Ṅ = −(J̇⁺J + J⁺J̇),
+  // (15) with the null-space pull, η̇_r = J⁺ẋ_r + N ν, and its derivative (16),
+  // η̈_r = J⁺ẍ_r + J̇⁺ẋ_r + Ṅ ν + N ν̇ with Ṅ = −(J̇⁺J + J⁺J̇),
   // regrouped so that only matrix–vector products are formed (not N, Ṅ or J̇⁺, 7×7 and 7×M):
   //   η̇_r = J⁺ w + ν,  η̈_r = J⁺ (ẍ_r − J̇ν − Jν̇) + J̇⁺ w + ν̇,  w = ẋ_r − Jν.
   // J̇⁺ w from d/dt [Jᵀ A⁻¹] = J̇ᵀ A⁻¹ − J⁺ Ȧ A⁻¹, A = J Jᵀ + λ² I, Ȧ = J̇Jᵀ + JJ̇ᵀ, with λ held:
   // the full derivative adds 2λλ̇·I, which is zero away from singularities (λ = 0) and left out
-  // inside the damped region, where λ follows the manipulability w and J̇⁺ is then approximate
+  // inside the damped region, where λ follows the manipulability and J̇⁺ is then approximate
   // (seed 001 eq. 16 has no damping; the damping is Nakamura & Hanafusa's).
   const VectorM<M> w = err.xr_dot - J * nu;
   const VectorM<M> A_inv_w = pinv.A_inv * w;
   const VectorM<M> A_dot_A_inv_w = J_dot * (J.transpose() * A_inv_w) + J * (J_dot.transpose() * A_inv_w);
   const Vector7 J_pinv_dot_w = J_dot.transpose() * A_inv_w - J_pinv * A_dot_A_inv_w;
   JointReference r;
-  r.eta_r_dot = J_pinv * w + nu;                                                                 // (15)
-  r.eta_r_ddot = J_pinv * VectorM<M>(err.xr_ddot - J_dot * nu - J * nu_dot) + J_pinv_dot_w + nu_dot;  // (16)
+  r.eta_r_dot = J_pinv * w + nu;                                          // (15) with the null-space pull
+  r.eta_r_ddot = J_pinv * VectorM<M>(err.xr_ddot - J_dot * nu - J * nu_dot) + J_pinv_dot_w + nu_dot;  // (16), the same
   r.s = dq - r.eta_r_dot;                                                                        // (17)
   r.manipulability = pinv.manipulability;
   return r;

@@ -49,8 +49,7 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
                        meta.producer + (meta.producer == "sim" ? ", which has the simulator's own truth)" : ")"));
   }
   if (has_stream(recording, kTruth) || fs::exists(recording + "/" + kTruth)) {
-    bool counted = false;
-    for (const StreamCount& c : meta.streams) counted = counted || c.stream == kTruth;
+    const bool counted = stream_count(meta, kTruth) != nullptr;
     throw DatasetError(recording + "/truth/: exists; nothing was overwritten" +
                        std::string(counted ? ""
                                            : " (meta.yaml does not count it: an earlier add-truth was interrupted "
@@ -67,8 +66,8 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
   }
   const std::int64_t offset = *meta.robot_clock_offset_ns;
   AddTruthResult result;
-  for (const StreamCount& c : log_meta.streams) {
-    if (c.stream == kTruth) result.log_rows_dropped = c.dropped;
+  if (const StreamCount* c = stream_count(log_meta, kTruth)) {
+    result.log_rows_dropped = c->dropped;
   }
 
   // Both streams in time order, one pass: for each tick, the log's row nearest to it on the

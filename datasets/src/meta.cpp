@@ -15,6 +15,15 @@
 
 namespace exoservo::datasets {
 
+const StreamCount* stream_count(const DatasetMeta& meta, const std::string& stream) {
+  for (const StreamCount& c : meta.streams) {
+    if (c.stream == stream) {
+      return &c;
+    }
+  }
+  return nullptr;
+}
+
 const std::vector<std::string>& file_roles() {
   static const std::vector<std::string> roles = {"robot",      "intrinsics", "calibration", "bundle",
                                                  "subject",    "exercise",   "controller",  "session",
@@ -143,8 +152,15 @@ DatasetMeta read_meta(const std::string& dir) {
     for (const std::string& key : streams.keys()) {
       const core::ConfigNode s = streams.at(key);
       s.allow_only({"rows", "dropped"});
-      meta.streams.push_back({key, static_cast<std::uint64_t>(s.at("rows").as_double_in(0, 1e18)),
-                              static_cast<std::uint64_t>(s.at("dropped").as_double_in(0, 1e18))});
+      const auto count = [&s](const char* field) {
+        const core::ConfigNode n = s.at(field);
+        const double v = n.as_double_in(0, 1e18);
+        if (v != std::floor(v)) {
+          n.fail("expected a whole number of rows");
+        }
+        return static_cast<std::uint64_t>(v);
+      };
+      meta.streams.push_back({key, count("rows"), count("dropped")});
     }
     const core::ConfigNode files = root.at("files");
     for (const std::string& role : files.keys()) {

@@ -103,10 +103,8 @@ StreamSummary summarise_stream(const std::string& dir, const char* stream, const
       }
     }
   }
-  for (const StreamCount& c : meta.streams) {
-    if (c.stream == stream) {
-      s.dropped = c.dropped;
-    }
+  if (const StreamCount* c = stream_count(meta, stream)) {
+    s.dropped = c->dropped;
   }
   return s;
 }
@@ -274,7 +272,7 @@ DatasetSummary summarise(const std::string& dir) {
 namespace {
 
 template <typename Row>
-void check_stream(const std::string& dir, const char* stream, CheckResult& result) {
+void check_stream(const std::string& dir, const char* stream, const DatasetMeta& meta, CheckResult& result) {
   try {
     StreamReader<Row> reader(dir, stream);
     Row row;
@@ -310,6 +308,12 @@ void check_stream(const std::string& dir, const char* stream, CheckResult& resul
                              std::to_string(reader.line()) + "), skipped; " + std::to_string(rows) +
                              " complete rows read");
     }
+    // A recording that closed cleanly counted what it wrote (and replay goes by that count).
+    const StreamCount* written = meta.complete ? stream_count(meta, stream) : nullptr;
+    if (written != nullptr && written->rows != rows) {
+      result.problems.push_back("meta.yaml: streams says " + std::to_string(written->rows) + " rows of " + stream +
+                                " were written, but " + stream + "/data.csv holds " + std::to_string(rows));
+    }
   } catch (const DatasetError& e) {
     result.problems.emplace_back(e.what());
   }
@@ -341,7 +345,7 @@ CheckResult check_dataset(const std::string& dir) {
     }
   }
   for_each_stream(
-      dir, meta, [&](auto tag, const char* stream) { check_stream<decltype(tag)>(dir, stream, result); },
+      dir, meta, [&](auto tag, const char* stream) { check_stream<decltype(tag)>(dir, stream, meta, result); },
       [&](const std::string& problem) { result.problems.push_back(problem); });
   for (const StreamCount& c : meta.streams) {
     if (c.dropped > 0) {

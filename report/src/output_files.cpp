@@ -79,7 +79,11 @@ void write_files_together(const std::vector<std::pair<std::string, std::string>>
     fs::rename(temporaries[i], files[i].first, ec);
     if (ec) {
       remove_all();
-      throw InputError(files[i].first + ": cannot move the finished file into place: " + ec.message());
+      for (std::size_t moved = 0; moved < i; ++moved) {  // nothing of this result is left half there
+        std::remove(files[moved].first.c_str());
+      }
+      throw InputError(files[i].first + ": cannot move the finished file into place: " + ec.message() +
+                       " (nothing of this result was written)");
     }
   }
 }

@@ -2,10 +2,11 @@
 // videos and image folders: check, info, export, import, and replay, camera-only included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -394,14 +395,14 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
     std::ofstream(file, std::ios::trunc) << text;
   };
   // meta.yaml's `streams: {<stream>: {rows: N, ...}}` with N + delta.
-  const auto add_to_rows = [](const std::string& d, const std::string& stream, int delta) {
+  const auto add_to_rows = [](const std::string& d, const std::string& stream, long long delta) {
     std::string text = slurp(d + "/meta.yaml");
     const std::string key = stream + ": {rows: ";
     const std::size_t at = text.find(key);
     ASSERT_NE(at, std::string::npos) << key;
     const std::size_t from = at + key.size();
     const std::size_t to = text.find(',', from);
-    text.replace(from, to - from, std::to_string(std::stoll(text.substr(from, to - from)) + delta));
+    text.replace(from, to - from, std::to_string(std::max(0LL, std::stoll(text.substr(from, to - from)) + delta)));
     std::ofstream(d + "/meta.yaml", std::ios::trunc) << text;
   };
   const std::vector<Case> cases = {
@@ -441,6 +442,29 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
          add_to_rows(d, "estimates", 10);
        },
        "meta.yaml: streams says"},
+      // The last 600 ticks (0.3 s) gone, the count kept: the rows end while the task still runs.
+      {"cut-short",
+       [&](const std::string& d) {
+         for (const char* stream : {"joints", "estimates"}) {
+           const std::string path = d + "/" + stream + "/data.csv";
+           std::string text = slurp(path);
+           std::size_t end = text.size() - 1;
+           for (int k = 0; k < 600; ++k) {
+             end = text.rfind('\n', end - 1);
+           }
+           std::ofstream(path, std::ios::trunc) << text.substr(0, end + 1);
+         }
+       },
+       "joints/data.csv: fewer complete ticks than meta.yaml's streams says"},
+      // A count that would size the replay's memory beyond anything the file holds.
+      {"rows-beyond-the-file",
+       [&](const std::string& d) {
+         add_to_rows(d, "joints", 1'000'000'000'000);
+         add_to_rows(d, "estimates", 1'000'000'000'000);
+       },
+       "were written, more than its data.csv"},
+      {"no-rows", [&](const std::string& d) { add_to_rows(d, "joints", -1'000'000'000'000); },
+       "meta.yaml: streams says no rows"},
   };
   for (const Case& c : cases) {
     const std::string data = base + "/" + c.name;

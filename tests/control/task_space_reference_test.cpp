@@ -4,6 +4,8 @@
 // (15) by central differences along a moving arm.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
 
@@ -55,8 +57,14 @@ struct Evaluated {
   task_space::JointReference ref;
 };
 
+kinematics::DampingPolicy undamped() {
+  kinematics::DampingPolicy policy;
+  policy.manipulability_threshold = 0.0;  // (16) is exact only where λ = 0
+  return policy;
+}
+
 template <int M>
-Evaluated<M> evaluate(const Motion& m, double t) {
+Evaluated<M> evaluate(const Motion& m, double t, const kinematics::DampingPolicy& damping = undamped()) {
   static const kinematics::RobotModel robot = testing::shipped_robot();
   adaptive::EstimatedKinematics model(robot, Isometry3::Identity());
   model.evaluate(m.q(t));
@@ -66,11 +74,9 @@ Evaluated<M> evaluate(const Motion& m, double t) {
   task_space::TaskErrors<M> err{};
   err.xr_dot = m.xr_dot<M>(t);
   err.xr_ddot = m.xr_ddot<M>(t);
-  kinematics::DampingPolicy undamped;
-  undamped.manipulability_threshold = 0.0;  // (16) is exact only where λ = 0
   Evaluated<M> e;
   e.task = task_space::task_jacobian<M>(model, in.state.dq);
-  e.ref = task_space::joint_reference<M>(e.task, err, in, m.q_posture, kNullSpaceGain, undamped);
+  e.ref = task_space::joint_reference<M>(e.task, err, in, m.q_posture, kNullSpaceGain, damping);
   return e;
 }
 
@@ -80,6 +86,9 @@ void check_reference_velocity() {
   for (double t : {0.0, 0.4, 1.3, 2.9}) {
     const Evaluated<M> e = evaluate<M>(m, t);
     const MatrixM7<M>& J = e.task.J;
+    // J's condition number from the eigenvalues of J Jᵀ (its singular values squared), ascending.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, M, M>> eig(J * J.transpose());
+    ASSERT_LT(std::sqrt(eig.eigenvalues()(M - 1) / eig.eigenvalues()(0)), 10.0) << "the bound below assumes it";
     const Eigen::Matrix<double, 7, M> J_pinv = J.completeOrthogonalDecomposition().pseudoInverse();
     const core::Matrix7 N = core::Matrix7::Identity() - J_pinv * J;
     const Vector7 expected = J_pinv * m.xr_dot<M>(t) + N * (kNullSpaceGain * (m.q_posture - m.q(t)));
@@ -105,6 +114,44 @@ void check_reference_acceleration() {
                                                      << eta_r_ddot.transpose() << "\n"
                                                      << difference.transpose();
   }
+}
+
+// In the damped region (λ > 0) (16) is the derivative with λ held: the same as its matrices
+// written out, J̇⁺ = J̇ᵀA⁻¹ − J⁺ȦA⁻¹, N = I − J⁺J and Ṅ = −(J̇⁺J + J⁺J̇), formed here with Eigen's
+// inverse of A = JJᵀ + λ²I at the λ the law used. Both sides are sums of O(1) products formed in
+// another order: a few ulps, times A's condition number (the damping keeps it small).
+template <int M>
+void check_damped_reference() {
+  using MatrixM = Eigen::Matrix<double, M, M>;
+  const Motion m;
+  kinematics::DampingPolicy damped;
+  damped.manipulability_threshold = 1.0;  // far above this arm's manipulability: always damped
+  damped.max_damping = 0.05;
+  for (double t : {0.0, 1.3}) {
+    const Evaluated<M> e = evaluate<M>(m, t, damped);
+    const MatrixM7<M>& J = e.task.J;
+    const MatrixM7<M>& J_dot = e.task.J_dot;
+    kinematics::PseudoInverse<M> used;
+    kinematics::damped_pseudo_inverse<M>(J, damped, used);
+    ASSERT_GT(used.damping, 0.0);
+    const MatrixM A_inv = (J * J.transpose() + used.damping * used.damping * MatrixM::Identity()).inverse();
+    const Eigen::Matrix<double, 7, M> J_pinv = J.transpose() * A_inv;
+    const MatrixM A_dot = J_dot * J.transpose() + J * J_dot.transpose();
+    const Eigen::Matrix<double, 7, M> J_pinv_dot = J_dot.transpose() * A_inv - J_pinv * A_dot * A_inv;
+    const core::Matrix7 N = core::Matrix7::Identity() - J_pinv * J;
+    const core::Matrix7 N_dot = -(J_pinv_dot * J + J_pinv * J_dot);
+    const Vector7 nu = kNullSpaceGain * (m.q_posture - m.q(t));
+    const Vector7 nu_dot = -kNullSpaceGain * m.dq(t);
+    const Vector7 eta_r_dot = J_pinv * m.xr_dot<M>(t) + N * nu;
+    const Vector7 eta_r_ddot = J_pinv * m.xr_ddot<M>(t) + J_pinv_dot * m.xr_dot<M>(t) + N_dot * nu + N * nu_dot;
+    EXPECT_LT((e.ref.eta_r_dot - eta_r_dot).norm(), 1e-12) << "M " << M << " t " << t;
+    EXPECT_LT((e.ref.eta_r_ddot - eta_r_ddot).norm(), 1e-11) << "M " << M << " t " << t;
+  }
+}
+
+TEST(TaskSpaceReference, InTheDampedRegionItIsTheDerivativeWithTheDampingHeld) {
+  check_damped_reference<3>();
+  check_damped_reference<6>();
 }
 
 TEST(TaskSpaceReference, TheJointReferenceVelocityIsThePseudoInverseWithTheNullSpacePull) {

@@ -413,6 +413,23 @@ TEST(Dataset, BadInputIsRefusedNamingTheFileTheLineAndTheColumn) {
   p = first_problem(dir);
   EXPECT_NE(p.find("exoservo.dataset/2 and exoservo.dataset/1 only"), std::string::npos) << p;
   EXPECT_THROW(read_meta(dir), DatasetError);
+  // A complete recording whose meta.yaml miscounts a stream (replay goes by that count), and a
+  // count that is not a whole number.
+  const auto set_joint_rows = [](const std::string& d, const std::string& rows) {
+    std::ifstream in(d + "/meta.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t from = text.find("joints: {rows: ") + 15;
+    text.replace(from, text.find(',', from) - from, rows);
+    std::ofstream(d + "/meta.yaml", std::ios::trunc) << text;
+  };
+  dir = spoiled("miscounted", [&](const std::string& d) { set_joint_rows(d, "12"); });
+  p = first_problem(dir);
+  EXPECT_NE(p.find("meta.yaml: streams says 12 rows of joints were written, but joints/data.csv holds 10"),
+            std::string::npos)
+      << p;
+  dir = spoiled("fraction", [&](const std::string& d) { set_joint_rows(d, "10.5"); });
+  p = first_problem(dir);
+  EXPECT_NE(p.find("expected a whole number of rows"), std::string::npos) << p;
   // A truncated tail is tolerated and reported, not an error.
   dir = spoiled("tail", [](const std::string& d) { append(d + "/joints/data.csv", "5000000,0.1,0.2"); });
   const CheckResult tail = check_dataset(dir);

@@ -43,6 +43,10 @@ struct DatasetMeta {
 /// The roles `files` may hold.
 const std::vector<std::string>& file_roles();
 
+/// `streams`' count of `stream`, or nullptr where meta.yaml has none (a killed recording's, or a
+/// stream not written).
+const StreamCount* stream_count(const DatasetMeta& meta, const std::string& stream);
+
 /// A file's text, as `files` keeps it. Throws DatasetError naming the file when it cannot be read.
 std::string file_copy(const std::string& path);
 
