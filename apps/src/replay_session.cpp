@@ -114,10 +114,11 @@ std::uint64_t validate_streams(const std::string& dataset, const datasets::Datas
   }
   const std::uint64_t ticks = std::min(joints, estimates);
   if (ticks == 0) {
-    throw DatasetError(dataset + (datasets::stream_count(meta, datasets::kJoints) != nullptr && meta.complete
-                                      ? "/meta.yaml: streams says no rows of joints and estimates were written: "
-                                        "nothing to replay"
-                                      : "/joints/data.csv: no rows to replay"));
+    const char* empty = joints == 0 ? datasets::kJoints : datasets::kEstimates;
+    throw DatasetError(dataset + (meta.complete && datasets::stream_count(meta, empty) != nullptr
+                                      ? "/meta.yaml: streams says no rows of " + std::string(empty) +
+                                            " were written: nothing to replay"
+                                      : "/" + std::string(empty) + "/data.csv: no rows to replay"));
   }
   return ticks;
 }
@@ -242,16 +243,17 @@ std::string run_replay(const ReplayRequest& request) {
   if (!datasets::has_stream(request.dataset, datasets::kEstimates)) {
     throw DatasetError(request.dataset + ": no estimates/ stream to compare the replay with");
   }
-  // The streams are checked (a killed recording's rows counted) on the second core while this one
-  // loads the session's files. Setup's own errors still come first: the check's are rethrown only
-  // where it is taken.
+  // The streams are checked (a killed recording's rows counted) on a thread of their own while this
+  // one loads the session's files. Setup's own errors still come first: the check's are rethrown
+  // only where it is taken.
   std::future<std::uint64_t> counted = std::async(std::launch::async, [&request, &meta, has_images] {
     return validate_streams(request.dataset, meta, has_images);
   });
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
-  // The exercise loads on the second core (its reachability check is a third of this setup) while
-  // this one reads the session, the calibration and the nominal model; its errors come after theirs.
+  // The exercise loads on a thread of its own (its reachability check is a third of this setup)
+  // while this one reads the session, the calibration and the nominal model; its errors come after
+  // theirs.
   const std::string exercise_path = files.path("exercise");
   std::future<control::TherapyTask> exercise = std::async(std::launch::async, [&exercise_path, &robot] {
     return control::exercise_space(exercise_path) == "cartesian"

@@ -18,7 +18,9 @@ class WriteBehind {
   /// Starts a thread that runs `consume(value)` on each value handed over, in order.
   explicit WriteBehind(std::function<void(T&)> consume)
       : consume_(std::move(consume)), thread_([this] { run(); }) {}
-  ~WriteBehind() { stop(); }  // an error nobody asked for by finish() is dropped with the work
+  /// Consumes what is still queued, then ends the thread; an error the consumer threw is dropped
+  /// (finish() is what passes it on).
+  ~WriteBehind() { stop(); }
   WriteBehind(const WriteBehind&) = delete;
   WriteBehind& operator=(const WriteBehind&) = delete;
 

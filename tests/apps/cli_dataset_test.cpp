@@ -464,7 +464,7 @@ TEST(Cli, ReplayOfASpoiltDatasetNamesTheProblemAndWritesNothing) {
        },
        "were written, more than its data.csv"},
       {"no-rows", [&](const std::string& d) { add_to_rows(d, "joints", -1'000'000'000'000); },
-       "meta.yaml: streams says no rows"},
+       "meta.yaml: streams says no rows of joints were written"},
   };
   for (const Case& c : cases) {
     const std::string data = base + "/" + c.name;

@@ -74,7 +74,7 @@ TEST(WriteBehind, DroppedWithoutFinishItEndsItsThread) {
 TEST(ReplayLog, PrintsEveryRowInOrderWithItsExactNumbers) {
   ReplayLog log(3000);
   std::array<double, 10> gamma{};
-  for (int k = 0; k < 1500; ++k) {  // three blocks handed over and a partial one
+  for (int k = 0; k < 1500; ++k) {  // two blocks of 512 handed over, and 476 rows at finish()
     gamma[0] = 0.25 + 1e-17 * k;
     gamma[9] = 0.1 * k;
     log.add(0.002 * k, gamma, 1.0 / (k + 1));
@@ -92,6 +92,8 @@ TEST(ReplayLog, PrintsEveryRowInOrderWithItsExactNumbers) {
   const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
   EXPECT_EQ(last.substr(0, last.find(',')), "2.998000");
   EXPECT_EQ(std::stod(last.substr(last.find(',') + 1)), 0.25 + 1e-17 * 1499);
+  const std::string before_torque = last.substr(0, last.rfind(','));
+  EXPECT_EQ(std::stod(before_torque.substr(before_torque.rfind(',') + 1)), 0.1 * 1499);
   EXPECT_EQ(last.substr(last.rfind(',') + 1), "0.000666666667\n");
 }
 

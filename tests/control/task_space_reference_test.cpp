@@ -116,8 +116,8 @@ void check_reference_acceleration() {
   }
 }
 
-// In the damped region (λ > 0) (16) is the derivative with λ held: the same as its matrices
-// written out, J̇⁺ = J̇ᵀA⁻¹ − J⁺ȦA⁻¹, N = I − J⁺J and Ṅ = −(J̇⁺J + J⁺J̇), formed here with Eigen's
+// In the damped region (λ > 0) (16) is the derivative with λ held, not the exact one (no finite
+// difference would match it): the regrouped products must equal its matrices written out, J̇⁺ = J̇ᵀA⁻¹ − J⁺ȦA⁻¹, N = I − J⁺J and Ṅ = −(J̇⁺J + J⁺J̇), formed here with Eigen's
 // inverse of A = JJᵀ + λ²I at the λ the law used. Both sides are sums of O(1) products formed in
 // another order: a few ulps, times A's condition number (the damping keeps it small).
 template <int M>
@@ -149,7 +149,7 @@ void check_damped_reference() {
   }
 }
 
-TEST(TaskSpaceReference, InTheDampedRegionItIsTheDerivativeWithTheDampingHeld) {
+TEST(TaskSpaceReference, InTheDampedRegionItIsItsMatricesWrittenOutWithTheDampingHeld) {
   check_damped_reference<3>();
   check_damped_reference<6>();
 }

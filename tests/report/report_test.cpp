@@ -285,6 +285,16 @@ TEST(OutputFiles, FilesWrittenTogetherAreAllThereOrNoneIs) {
     ++files;
   }
   EXPECT_EQ(files, 2);
+  // Every file written, but the second cannot be moved into place (a folder stands there): the
+  // first, moved already, is taken back out.
+  std::filesystem::create_directories(dir + "/e.json/inside");
+  EXPECT_THROW(write_files_together({{dir + "/d.yaml", "d\n"}, {dir + "/e.json", "{}\n"}}), InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/d.yaml"));
+  files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 3);  // a.yaml, b.json and the folder: no temporary either
 }
 
 }  // namespace
