@@ -1,21 +1,19 @@
 #include "exoservo/report/svg_plot.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
+#include "exoservo/core/number_text.hpp"
 #include "exoservo/report/html_report.hpp"
 
 namespace exoservo::report {
 namespace {
 
-// std::to_chars with a precision writes what printf's %.*g writes, at a fraction of glibc's cost
-// (its exact big-number path dominated the drawing of a replay's report).
 std::string fmt(double v, int precision = 4) {
-  char buf[48];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
-  return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("nan");
+  std::string text;
+  core::append_significant(text, v, precision);  // printf's %.*g
+  return text;
 }
 
 // Min/max decimation: each bucket contributes its extreme values in time order. A path keeps

@@ -142,6 +142,30 @@ TEST(Cli, TheShippedSampleChecksReplaysExactlyAndExports) {
   EXPECT_EQ(e["frames_tracked"], 0);
   EXPECT_EQ(e["gamma_hat_max_difference_m"].get<double>(), 0.0);
   EXPECT_EQ(e["torque_rms_difference_nm"].get<double>(), 0.0);
+  // log.csv: one row every stride-th tick (ticks of 0.5 ms) from the first, none missing.
+  {
+    std::istringstream log(slurp(base + "/estimators/log.csv"));
+    std::string row;
+    std::getline(log, row);
+    std::vector<double> t;
+    while (std::getline(log, row)) {
+      t.push_back(std::stod(row.substr(0, row.find(','))));
+    }
+    ASSERT_GT(t.size(), 2u);
+    std::istringstream joints(slurp(kSample + "/joints/data.csv"));
+    std::string first_tick;
+    std::getline(joints, first_tick);
+    std::getline(joints, first_tick);
+    const double first_tick_s = 1e-9 * std::stod(first_tick.substr(0, first_tick.find(',')));
+    EXPECT_NEAR(t[0], first_tick_s, 1e-6);
+    const auto stride = std::llround((t[1] - t[0]) / 0.0005);
+    ASSERT_GE(stride, 1);
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      EXPECT_NEAR(t[k] - t[k - 1], stride * 0.0005, 1e-6) << k;
+    }
+    const auto ticks = e["ticks"].get<long long>();
+    EXPECT_EQ(static_cast<long long>(t.size()), (ticks + stride - 1) / stride);
+  }
 
   // The same recording as the format's first version wrote it (joints/data.csv without `fresh`,
   // every tick read as fresh, as every tick of a `sim` recording is): still checked, and replayed

@@ -35,6 +35,34 @@ TEST(NumberText, ReadsBackExactlyAndNoLongerThanPrintf) {
   }
 }
 
+// The human-read columns: the text of printf (the C library's, the reference) for fixed decimals
+// and significant digits, over random magnitudes, the edge values, and a fixed-point number longer
+// than to_chars' buffer.
+TEST(NumberText, FixedAndSignificantPrintWhatPrintfPrints) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> exponent(-40, 40);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::vector<double> values = {0.0, -0.0, 0.5, 2.5, 1e-7, 2.998, 1.0 / 1500.0, 1e300, -1e300,
+                                std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::denorm_min()};
+  for (int i = 0; i < 20000; ++i) {
+    values.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  }
+  for (double v : values) {
+    for (int precision : {0, 4, 6, 9, 17}) {
+      char printed[512];
+      std::snprintf(printed, sizeof printed, "%.*f", precision, v);
+      std::string text = "x";
+      append_fixed(text, v, precision);
+      EXPECT_EQ(text, std::string("x") + printed) << v;
+      std::snprintf(printed, sizeof printed, "%.*g", precision, v);
+      text = "x";
+      append_significant(text, v, precision);
+      EXPECT_EQ(text, std::string("x") + printed) << v;
+    }
+  }
+}
+
 TEST(NumberText, Appends) {
   std::string text = "x,";
   append_number(text, 0.5);
