@@ -1,5 +1,5 @@
 find_package(Boost 1.66 REQUIRED)
 exoservo_add_module(robotlink
   SOURCES src/faulty_channel.cpp src/memory_channel.cpp src/protocol.cpp src/robot_client.cpp src/robot_endpoint.cpp src/udp_socket.cpp
-  PUBLIC_DEPS exoservo::control
+  PUBLIC_DEPS exoservo::core
   PRIVATE_DEPS Boost::headers)

@@ -70,7 +70,7 @@ class ProtocolLink final : public sim::PlantLink {
   ProtocolLink(kinematics::RobotModel firmware_model, double brake_engage_s, const FaultCase& c, std::uint64_t seed)
       : firmware_model_(std::move(firmware_model)), brake_engage_s_(brake_engage_s), case_(c), seed_(seed) {}
 
-  control::RobotDriver& attach(sim::SimulatedExoskeleton& plant, const core::Clock& clock) override {
+  core::RobotDriver& attach(sim::SimulatedExoskeleton& plant, const core::Clock& clock) override {
     plant_ = &plant;
     auto ends = robotlink::MemoryChannel::pair();
     controller_end_ = std::move(ends.first);

@@ -107,13 +107,7 @@ struct LiveCamera::Impl {
         newest.reset();
       }
       const core::Clock* c = clock.load(std::memory_order_acquire);
-      const std::optional<core::PosePrior> prior = mailbox.prior();
-      // The same freshness rule as the simulated rig's and the replay's: the prediction's age on
-      // the loop's clock when the tracker takes the frame (a stale one would steer the region of
-      // interest to where the hand was).
-      const bool fresh = prior && c->now() - prior->t <= core::PosePrior::kMaxAge;
-      core::PoseMeasurement m =
-          tracker.track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+      core::PoseMeasurement m = tracker.track(frame, core::fresh_prior(mailbox.prior(), c->now()));
       m.t_capture = frame.t_capture;
       mailbox.post(m);
       const double delay_ms = (c->now() - frame.t_capture) * 1000.0;

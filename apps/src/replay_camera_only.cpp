@@ -84,9 +84,9 @@ Tracked track_images(const ReplayRequest& request, vision::TagTracker& tracker, 
     frame.image = std::move(*image);
     frame.t_capture = from_ns(row.t_ns);
     frame.sequence = row.sequence;
-    const bool fresh = last_pose && frame.t_capture - last_pose->t_capture <= core::PosePrior::kMaxAge;
-    const core::PoseMeasurement m =
-        tracker.track(frame, fresh ? std::optional<core::Isometry3>(last_pose->T_cam_tag) : std::nullopt);
+    const std::optional<core::PosePrior> prior =
+        last_pose ? std::optional<core::PosePrior>({last_pose->t_capture, last_pose->T_cam_tag}) : std::nullopt;
+    const core::PoseMeasurement m = tracker.track(frame, core::fresh_prior(prior, frame.t_capture));
     if (m.valid() || m.status == core::MeasurementStatus::kAmbiguous) {
       last_pose = m;
     }

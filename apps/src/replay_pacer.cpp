@@ -239,9 +239,7 @@ core::PoseMeasurement ReplayPacer::measure(const datasets::MeasurementRow& recor
     frame.sequence = recorded.measurement.sequence;
     // As the rig and a live tracker do: the loop's newest prediction, unless the loop stopped
     // publishing (the loop's clock, not the stamp).
-    const std::optional<core::PosePrior> prior = mailbox_.prior();
-    const bool fresh = prior && clock_.now() - prior->t <= core::PosePrior::kMaxAge;
-    replayed = tracker_->track(frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+    replayed = tracker_->track(frame, core::fresh_prior(mailbox_.prior(), clock_.now()));
     ++figures_.frames_tracked;
     figures_.tracked_valid += replayed.valid() ? 1 : 0;
   }

@@ -100,7 +100,7 @@ class ReplayClock final : public core::Clock {
 };
 
 /// The recorded encoders as the loop's driver; what the loop writes is kept for the comparison.
-class ReplayDriver final : public control::RobotDriver {
+class ReplayDriver final : public core::RobotDriver {
  public:
   core::RobotState read() noexcept override { return state_; }
   void write(const core::Vector7& tau) noexcept override { state_.tau = tau; }

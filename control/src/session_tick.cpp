@@ -48,7 +48,7 @@ void SessionTick::take_measurements(double t, core::MeasurementMailbox& mailbox,
   }
 }
 
-void SessionTick::operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
+void SessionTick::operator()(double t, core::RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
                              TickRecord& record) noexcept {
   core::RobotState state = driver.read();
   state.t = t;

@@ -102,9 +102,7 @@ void CameraRig::measure(double t, InFlight& f, core::MeasurementMailbox& mailbox
     // publishing: a stale prior would steer the tracker's region of interest to where the hand
     // was. Tracking on arrival, with the prior of that tick, is what replay can repeat to the bit:
     // a recording holds the arrival exactly, and the capture only as the (noisy) stamp.
-    const std::optional<core::PosePrior> prior = mailbox.prior();
-    const bool fresh = prior && t - prior->t <= core::PosePrior::kMaxAge;  // the loop's clock, not the stamp
-    m = tracker_->track(*f.frame, fresh ? std::optional<core::Isometry3>(prior->T_cam_tool) : std::nullopt);
+    m = tracker_->track(*f.frame, core::fresh_prior(mailbox.prior(), t));
   }
   if (m.valid() && f.flip) {
     // The planar ambiguity's other solution: the tag's normal mirrored about the line of sight,

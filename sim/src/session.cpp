@@ -54,7 +54,7 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   result.log.reserve(static_cast<std::size_t>(max_ticks));
   control::TeeRecorder recorder(result.log, taps.recorder);
   world.set_link(taps.link);
-  control::RobotDriver& driver = taps.link ? taps.link->attach(world.plant(), world.clock()) : world.plant();
+  core::RobotDriver& driver = taps.link ? taps.link->attach(world.plant(), world.clock()) : world.plant();
   result.loop =
       control::run_session_loop(tick, {world.clock(), driver, world.mailbox(), recorder, world}, max_ticks, progress);
 

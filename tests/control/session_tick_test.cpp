@@ -32,7 +32,7 @@ class DivergingAdaptation final : public Controller {
   std::string name_ = "diverging";
 };
 
-class StillRobot final : public RobotDriver {
+class StillRobot final : public core::RobotDriver {
  public:
   core::RobotState read() noexcept override { return state; }
   void write(const Vector7&) noexcept override {}
@@ -185,7 +185,7 @@ class StepLaw final : public Controller {
   int ticks_ = 0;
 };
 
-class LinkRobot final : public RobotDriver {
+class LinkRobot final : public core::RobotDriver {
  public:
   core::RobotState read() noexcept override { return state; }
   void write(const Vector7&) noexcept override {}

@@ -102,3 +102,18 @@ TEST(MeasurementMailbox, TwoThreadsSeeWholeValuesInOrder) {
 
 }  // namespace
 }  // namespace exoservo::core
+
+// The tracker's prior rule (every tracker feeding a loop): the prediction while it is at most
+// kMaxAge old on the loop's clock, none after, none without one.
+TEST(Mailbox, APriorSteersTheTrackerOnlyWhileItIsFresh) {
+  using exoservo::core::fresh_prior;
+  using exoservo::core::PosePrior;
+  PosePrior prior;
+  prior.t = 0.0;  // so that the age at the bound is kMaxAge exactly, not kMaxAge rounded
+  prior.T_cam_tool.translation() << 0.1, 0.2, 0.9;
+  ASSERT_TRUE(fresh_prior(prior, 0.0).has_value());
+  EXPECT_EQ(fresh_prior(prior, 0.0)->translation(), prior.T_cam_tool.translation());
+  EXPECT_TRUE(fresh_prior(prior, PosePrior::kMaxAge).has_value());
+  EXPECT_FALSE(fresh_prior(prior, PosePrior::kMaxAge + 1e-9).has_value());
+  EXPECT_FALSE(fresh_prior(std::nullopt, 2.0).has_value());
+}

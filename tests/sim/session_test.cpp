@@ -201,10 +201,10 @@ TEST(Session, TheTrackingErrorBoundStopsAnArmThatDoesNotFollow) {
 
 // The elbow's encoder frozen from t_stuck on, the plant otherwise as it is; the loop's brake
 // request reaches the plant (as the robot's firmware would engage its brakes).
-class StuckElbowEncoder final : public PlantLink, public control::RobotDriver {
+class StuckElbowEncoder final : public PlantLink, public core::RobotDriver {
  public:
   explicit StuckElbowEncoder(double t_stuck) : t_stuck_(t_stuck) {}
-  control::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock&) override {
+  core::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock&) override {
     plant_ = &plant;
     return *this;
   }

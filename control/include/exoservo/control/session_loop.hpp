@@ -12,7 +12,7 @@
 #include <functional>
 #include <vector>
 
-#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/core/robot_driver.hpp"
 #include "exoservo/control/session_tick.hpp"
 #include "exoservo/control/tick_record.hpp"
 #include "exoservo/core/clock.hpp"
@@ -32,7 +32,7 @@ class TickPacer {
 /// Everything a loop is handed.
 struct SessionIo {
   const core::Clock& clock;
-  RobotDriver& driver;
+  core::RobotDriver& driver;
   core::MeasurementMailbox& mailbox;
   Recorder& recorder;
   TickPacer& pacer;

@@ -25,7 +25,7 @@
 #include "exoservo/adaptive/estimated_kinematics.hpp"
 #include "exoservo/adaptive/joint_observer.hpp"
 #include "exoservo/control/controller.hpp"
-#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/core/robot_driver.hpp"
 #include "exoservo/control/session_phase.hpp"
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/control/therapy_task.hpp"
@@ -58,7 +58,7 @@ class SessionTick {
 
   /// One tick at loop time t; every measurement taken from the mailbox is handed to `recorder`
   /// as it was received, and the tick's record is written to `record`.
-  void operator()(double t, RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
+  void operator()(double t, core::RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
                   TickRecord& record) noexcept;
 
   const TherapyTask& task() const noexcept { return task_; }

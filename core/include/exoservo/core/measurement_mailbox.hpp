@@ -29,6 +29,18 @@ struct PosePrior {
   Isometry3 T_cam_tool = Isometry3::Identity();  ///< predicted hand (tool = bundle) pose, camera frame
 };
 
+/// The prior a tracker may use at `now` (the loop's clock when it takes the frame, not the frame's
+/// stamp): the prediction while it is at most PosePrior::kMaxAge old, else none (a loop that has
+/// stopped publishing would steer the region of interest to where the hand was). The one rule of
+/// every tracker feeding a loop: the simulated rig, the replay, the live camera, the camera-only
+/// replay (whose prior is its last pose).
+inline std::optional<Isometry3> fresh_prior(const std::optional<PosePrior>& prior, double now) noexcept {
+  if (prior && now - prior->t <= PosePrior::kMaxAge) {
+    return prior->T_cam_tool;
+  }
+  return std::nullopt;
+}
+
 class MeasurementMailbox {
  public:
   /// Measurements the queue holds: at 30 Hz the loop drains it every 0.5 ms, so 32 is a second of

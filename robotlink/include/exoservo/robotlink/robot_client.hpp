@@ -1,4 +1,4 @@
-// The controller's side of the driver protocol: a control::RobotDriver that talks to a robot over
+// The controller's side of the driver protocol: a core::RobotDriver that talks to a robot over
 // a Channel. Each read() takes every state packet waiting, keeps the newest valid one from the
 // robot's address and counts what it refused or skipped; each write() answers it with a torque
 // command. Real-time safe after connect().
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/core/robot_driver.hpp"
 #include "exoservo/core/clock.hpp"
 #include "exoservo/robotlink/channel.hpp"
 #include "exoservo/robotlink/protocol.hpp"
@@ -39,7 +39,7 @@ struct ClientConfig {
   std::size_t round_trip_capacity = 1 << 20;
 };
 
-class RobotClient final : public control::RobotDriver {
+class RobotClient final : public core::RobotDriver {
  public:
   /// `clock`: the controller's; RobotState::t is this clock's time of the read.
   RobotClient(Channel& channel, Endpoint robot, const core::Clock& clock, ClientConfig config = {});

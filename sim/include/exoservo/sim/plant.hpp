@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "exoservo/control/robot_driver.hpp"
+#include "exoservo/core/robot_driver.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
 #include "exoservo/sim/plant_config.hpp"
 #include "exoservo/sim/subject.hpp"
@@ -27,7 +27,7 @@ kinematics::RobotModel make_true_model(const kinematics::RobotModel& robot, cons
 std::string make_mjcf(const kinematics::RobotModel& model, const PlantConfig& config, const Subject& subject,
                       double dt);
 
-class SimulatedExoskeleton final : public control::RobotDriver {
+class SimulatedExoskeleton final : public core::RobotDriver {
  public:
   /// `true_model` from make_true_model; starts at rest at q0. Throws InputError if MuJoCo rejects
   /// the generated model.
@@ -45,7 +45,7 @@ class SimulatedExoskeleton final : public control::RobotDriver {
   /// a robot that powers up braked) or released (at once). The motors still apply what is
   /// written. Real-time safe.
   void set_brake(bool engaged, bool at_once = false) noexcept;
-  /// control::RobotDriver: the loop's brake request (a sensor fault).
+  /// core::RobotDriver: the loop's brake request (a sensor fault).
   void engage_brakes() noexcept override { set_brake(true); }
   bool brake_engaged() const noexcept;
 

@@ -27,7 +27,7 @@ class PlantLink {
  public:
   virtual ~PlantLink() = default;
   /// The driver the loop uses instead of the plant itself.
-  virtual control::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock& clock) = 0;
+  virtual core::RobotDriver& attach(SimulatedExoskeleton& plant, const core::Clock& clock) = 0;
   /// Before the plant steps at loop time t: the robot's side takes the loop's commands and writes
   /// the plant.
   virtual void before_step(double t) noexcept = 0;

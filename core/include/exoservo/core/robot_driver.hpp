@@ -4,15 +4,15 @@
 
 #include "exoservo/core/types.hpp"
 
-namespace exoservo::control {
+namespace exoservo::core {
 
 class RobotDriver {
  public:
   virtual ~RobotDriver() = default;
   /// The latest measured state (encoder positions, velocity estimate, time). Real-time safe.
-  virtual core::RobotState read() noexcept = 0;
+  virtual RobotState read() noexcept = 0;
   /// The joint torque command for this tick, N·m. Real-time safe.
-  virtual void write(const core::Vector7& tau) noexcept = 0;
+  virtual void write(const Vector7& tau) noexcept = 0;
   /// False once the driver has lost the robot (no new state within its timeout): the tick then
   /// stops the exercise (SafetyEventKind::kCommunication). Real-time safe.
   virtual bool link_ok() const noexcept { return true; }
@@ -22,4 +22,4 @@ class RobotDriver {
   virtual void engage_brakes() noexcept {}
 };
 
-}  // namespace exoservo::control
+}  // namespace exoservo::core
