@@ -24,7 +24,6 @@ add_library(exoservo_cli STATIC
   src/command_robot_server.cpp
   src/command_run.cpp
   src/command_sim.cpp
-  src/config_paths.cpp
   src/dataset_import.cpp
   src/dataset_recording.cpp
   src/fault_matrix.cpp
@@ -45,7 +44,6 @@ add_library(exoservo_cli STATIC
   src/robot_server.cpp
   src/run_session.cpp
   src/server_camera.cpp
-  src/session_config.cpp
   src/stop_signals.cpp)
 target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report exoservo::robotlink

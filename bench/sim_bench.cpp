@@ -22,16 +22,18 @@ void BM_PlantAndController(benchmark::State& state, const char* controller_name)
   const kinematics::RobotModel robot = testing::shipped_robot();
   const sim::Subject subject = sim::load_subject(testing::shipped_file("subjects", "s1"));
   const sim::PlantConfig plant_config = testing::default_plant();
-  const control::NominalModel nominal = testing::default_nominal(robot);
   const control::Exercise exercise =
       control::load_exercise(testing::shipped_file("exercises", "elbow-flexion-slow"), robot);
-  const control::TherapyTask task = control::TherapyTask::joint(exercise);
-  control::SessionTick tick(task,
-                            control::load_controller(testing::shipped_file("controllers", controller_name), nominal,
-                                                     task, robot, kDt),
-                            control::SafetySupervisor(nominal.model, control::SupervisorLimits{}),
-                            adaptive::CameraFusion(adaptive::FusionConfig{}),
-                            adaptive::EstimatedKinematics(nominal.model, core::Isometry3::Identity()), {});
+  session::LoopSetup loop;
+  loop.robot = robot;
+  loop.nominal = testing::default_nominal(robot);
+  loop.task = control::TherapyTask::joint(exercise);
+  loop.tick.dt = kDt;
+  control::SessionTick tick = session::make_session_tick(
+      loop,
+      control::load_controller(testing::shipped_file("controllers", controller_name), loop.nominal, loop.task, robot,
+                               kDt),
+      core::Isometry3::Identity());
   sim::SimulatedExoskeleton plant(sim::make_true_model(robot, subject, plant_config, 1), plant_config, subject, kDt,
                                   exercise.rest, 1);
   core::MeasurementMailbox mailbox;
@@ -58,14 +60,14 @@ BENCHMARK_CAPTURE(BM_PlantAndController, smc, "smc");
 void BM_CartesianSession(benchmark::State& state, sim::CameraMode mode) {
   sim::SessionSetup setup = testing::session_setup("reaching", "s1", mode);
   control::CartesianExercise exercise =
-      control::load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), setup.robot);
+      control::load_cartesian_exercise(testing::shipped_file("exercises", "reaching"), setup.loop.robot);
   exercise.targets.resize(1);
-  setup.task = control::TherapyTask::cartesian(exercise);
+  setup.loop.task = control::TherapyTask::cartesian(exercise);
   double simulated = 0.0;
   double loop_wall = 0.0;
   for (auto _ : state) {
     const sim::SessionResult r = sim::run_session(setup, testing::controller_for(setup, "adaptive-tde"));
-    simulated += static_cast<double>(r.log.size()) * setup.dt;
+    simulated += static_cast<double>(r.log.size()) * setup.loop.tick.dt;
     loop_wall += r.loop.wall_seconds;
     benchmark::DoNotOptimize(r.log.records().back());
   }

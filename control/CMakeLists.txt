@@ -7,6 +7,7 @@ exoservo_add_module(control
     src/controller_file.cpp
     src/exercise.cpp
     src/joint_controllers.cpp
+    src/loop_config.cpp
     src/patient_envelope.cpp
     src/resistance_monitor.cpp
     src/supervisor.cpp

@@ -65,6 +65,10 @@ exoservo_add_test(sim_test
   SOURCES sim/camera_rig_test.cpp sim/cuff_test.cpp sim/transmission_test.cpp sim/cartesian_session_test.cpp sim/plant_test.cpp sim/resistance_test.cpp sim/session_test.cpp sim/joint_observer_test.cpp sim/adaptive_tde_options_test.cpp
   LIBS exoservo::sim exoservo::report exoservo_test_support)
 
+exoservo_add_test(session_test
+  SOURCES session/session_test.cpp
+  LIBS exoservo::session)
+
 exoservo_add_test(robotlink_test
   SOURCES robotlink/link_test.cpp robotlink/protocol_test.cpp
   LIBS exoservo::robotlink)

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "calibrate_intrinsics.hpp"
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/calibration/extrinsics.hpp"
 #include "exoservo/core/error.hpp"
@@ -21,7 +21,7 @@
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
 #include "replay_files.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session_file.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -151,10 +151,10 @@ std::string run_calibrate_extrinsics(const ExtrinsicsRequest& request) {
   }
   const ExtractedFiles files(request.dataset, meta);
   const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
-  const SessionConfig config = load_session_config(files.self_contained_session());
-  const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  const session::SessionFile session_file = session::load_session_file(files.self_contained_session());
+  const control::NominalModel nominal = control::make_nominal_model(robot, session_file.loop.nominal);
   const std::string intrinsics_path =
-      request.intrinsics.empty() ? files.path("intrinsics") : resolve_config_file("cameras", request.intrinsics);
+      request.intrinsics.empty() ? files.path("intrinsics") : session::resolve_config_file("cameras", request.intrinsics);
   const vision::CameraModel camera = vision::load_camera(intrinsics_path);
   const vision::TagBundle bundle = vision::load_bundle(files.path("bundle"));
   vision::TagTracker tracker(camera, bundle, vision::load_detector_config(files.path("tracker")));

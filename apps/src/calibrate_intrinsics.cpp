@@ -18,8 +18,9 @@
 #include "exoservo/vision/frame_source.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/sim/board_views.hpp"
-#include "config_paths.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/config_paths.hpp"
+#include "exoservo/session/session_file.hpp"
+#include "exoservo/sim/simulation_config.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -135,13 +136,15 @@ std::string run_render_board(const RenderBoardRequest& request) {
   if (request.views < 1 || request.views > 1000) {
     throw InputError("--views: expected 1 to 1000, got " + std::to_string(request.views));
   }
-  const SessionConfig config =
-      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+  const std::string session_path =
+      request.config.empty() ? session::resolve_config_file("sim", "default") : request.config;
+  const session::SessionFile config = session::load_session_file(session_path);
+  const double camera_scale = sim::load_simulation_config(session_path).uncertainty.camera_scale;
   vision::CameraModel camera =
-      request.intrinsics.empty() ? config.camera.camera
-                                 : vision::load_camera(resolve_config_file("cameras", request.intrinsics));
-  camera.fx *= 1.0 + config.uncertainty.camera_scale;  // the true camera, as sim::run_session makes it
-  camera.fy *= 1.0 + config.uncertainty.camera_scale;
+      request.intrinsics.empty() ? config.camera.intrinsics
+                                 : vision::load_camera(session::resolve_config_file("cameras", request.intrinsics));
+  camera.fx *= 1.0 + camera_scale;  // the true camera, as sim::run_session makes it
+  camera.fy *= 1.0 + camera_scale;
   report::check_new_or_empty(request.out, "--out");
   const std::vector<sim::BoardView> views =
       pattern.board ? sim::render_board_views(camera, *pattern.board, request.views, request.seed)
@@ -153,7 +156,7 @@ std::string run_render_board(const RenderBoardRequest& request) {
   report::write_file_atomically(request.out + "/true_intrinsics.yaml",
                                 vision::camera_file_text(camera, vision::CameraFileFormat::kOpenCv));
   return fmt::format("{} views of {} through the true {} (focal length × {}) → {}\n", views.size(), request.pattern,
-                     camera.name, 1.0 + config.uncertainty.camera_scale, request.out);
+                     camera.name, 1.0 + camera_scale, request.out);
 }
 
 std::string run_calibrate_target(const TargetRequest& request) {

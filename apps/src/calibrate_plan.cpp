@@ -7,14 +7,14 @@
 #include <cmath>
 #include <filesystem>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/calibration/plan.hpp"
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "parse.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session_file.hpp"
 
 namespace exoservo::apps {
 
@@ -33,10 +33,10 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   if (!(request.max_velocity_deg_s > 0.0 && request.max_velocity_deg_s <= 100.0)) {
     throw InputError("--max-velocity-deg-s: expected (0, 100] °/s, got " + std::to_string(request.max_velocity_deg_s));
   }
-  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
-  const SessionConfig config =
-      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  const control::NominalModel nominal = make_nominal_model(robot, config.nominal);
+  const kinematics::RobotModel robot = kinematics::load_robot_model(session::resolve_config_file("robots", request.robot));
+  const session::SessionFile config =
+      session::load_session_file(request.config.empty() ? session::resolve_config_file("sim", "default") : request.config);
+  const control::NominalModel nominal = control::make_nominal_model(robot, config.loop.nominal);
   const std::vector<double> rest_values = parse_number_list("--rest-deg", request.rest_deg);
   if (rest_values.size() != static_cast<std::size_t>(core::kDof)) {
     throw InputError("--rest-deg: expected 7 joint angles in degrees, got " + std::to_string(rest_values.size()));
@@ -50,7 +50,7 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   options.seed = request.seed;
   options.torque_fraction = request.torque_fraction;
   const calibration::CalibrationPlan plan = calibration::plan_calibration(
-      nominal.model, config.camera.camera, config.camera.bundle, config.camera.T_base_cam.inverse(), rest, options);
+      nominal.model, config.camera.intrinsics, config.camera.bundle, config.camera.T_base_cam.inverse(), rest, options);
   const std::string name = out.stem().string();
   const std::string yaml =
       calibration::plan_exercise_yaml(plan, robot, rest, name, request.dwell_s, request.max_velocity_deg_s);

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/frame_source.hpp"
@@ -44,7 +44,7 @@ int run_detect(const DetectOptions& o) {
   }
   const vision::CameraModel camera = vision::load_camera(o.intrinsics);
   vision::TagBundle bundle = o.bundle.empty() ? vision::single_tag_bundle(0, o.tag_size, o.family)
-                                              : vision::load_bundle(resolve_config_file("bundles", o.bundle));
+                                              : vision::load_bundle(session::resolve_config_file("bundles", o.bundle));
   const bool has_bundle = !o.bundle.empty();
   if (!vision::known_family(o.family)) {
     throw InputError("--family: unknown tag family '" + o.family + "' (known: 36h11, 25h9, 16h5, circle21h7)");

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/dynamics.hpp"
 #include "exoservo/kinematics/jacobian.hpp"
@@ -65,7 +65,7 @@ nlohmann::json to_json(const Matrix& m) {
 }
 
 int run_fk(const FkOptions& options) {
-  const std::string path = resolve_config_file("robots", options.robot.empty() ? "ets-marse" : options.robot);
+  const std::string path = session::resolve_config_file("robots", options.robot.empty() ? "ets-marse" : options.robot);
   const RobotModel model = kinematics::load_robot_model(path);
   const Vector7 q = parse_configuration(model, options.q_deg);
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/exercise.hpp"
 #include "exoservo/core/config_node.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 std::vector<std::string> shipped(const std::string& category) {
   std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(config_dir() + "/" + category)) {
+  for (const auto& entry : std::filesystem::directory_iterator(session::config_dir() + "/" + category)) {
     if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
       files.push_back(entry.path().string());
     }
@@ -29,10 +29,10 @@ std::vector<std::string> shipped(const std::string& category) {
 }
 
 int list_exercises() {
-  const auto robot = kinematics::load_robot_model(resolve_config_file("robots", "ets-marse"));
+  const auto robot = kinematics::load_robot_model(session::resolve_config_file("robots", "ets-marse"));
   fmt::print("{:<30} {:>9} {:>5} {:>8}  {}\n", "exercise", "max speed", "reps", "length s", "what moves — description");
   for (const std::string& file : shipped("exercises")) {
-    if (control::exercise_space(file) == "cartesian") {
+    if (control::exercise_space(file) == control::TaskSpace::kCartesian) {
       const control::CartesianExercise ex = control::load_cartesian_exercise(file, robot);
       std::string targets;
       for (const control::CartesianTarget& t : ex.targets) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 
 namespace exoservo::apps {
@@ -61,7 +61,7 @@ Command add_model_command(CLI::App& app) {
   auto robot = std::make_shared<std::string>();
   sub->add_option("--robot", *robot, "Robot file, or the name of a shipped robot (default: ets-marse)");
   return {sub, [robot]() {
-            const std::string path = resolve_config_file("robots", robot->empty() ? "ets-marse" : *robot);
+            const std::string path = session::resolve_config_file("robots", robot->empty() ? "ets-marse" : *robot);
             print_model(kinematics::load_robot_model(path));
             return kExitOk;
           }};

@@ -13,15 +13,15 @@ namespace exoservo::apps {
 Command add_run_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("run", "Run a therapy session live, against a robot over UDP (docs/protocol.md)");
   auto request = std::make_shared<LiveRequest>();
-  request->controller = "ctc";
   request->subject = "s1";
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--robot", request->robot_url, "The robot's controller: udp://HOST:PORT (e.g. udp://127.0.0.1:47000)")
       ->required();
   sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file, joint-space or Cartesian (which needs --camera)")
       ->required();
-  sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
-      ->capture_default_str();
+  sub->add_option("--controller", request->controller,
+                  "Controller name (exoservo controllers) or file (default: adaptive-tde for a Cartesian exercise, "
+                  "ctc for a joint one)");
   sub->add_option("--subject", request->subject, "Subject name (exoservo subjects) or file")->capture_default_str();
   sub->add_option("--model", request->robot, "Robot model name or file")->capture_default_str();
   sub->add_option("--config", request->config,

@@ -15,12 +15,12 @@ Command add_sim_command(CLI::App& app) {
   // The main job (issue 5): seed 001's reaching task under adaptive visual TDE control, camera in
   // the loop (the session file's camera: rendered).
   request->exercise = "reaching";
-  request->controller = "adaptive-tde";
   request->subject = "s1";
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--exercise", request->exercise, "Exercise name (exoservo exercises) or file")->capture_default_str();
-  sub->add_option("--controller", request->controller, "Controller name (exoservo controllers) or file")
-      ->capture_default_str();
+  sub->add_option("--controller", request->controller,
+                  "Controller name (exoservo controllers) or file (default: adaptive-tde for a Cartesian exercise, "
+                  "ctc for a joint one)");
   sub->add_option("--subject", request->subject, "Subject name (exoservo subjects) or file")->capture_default_str();
   add_seed_option(*sub, request->seed, "Seed of the plant's perturbations and noise");
   sub->add_option("--config", request->config, "Session file (default: the shipped sim/default.yaml)");

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <vector>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/version.hpp"
 #include "exoservo/datasets/writer.hpp"
@@ -148,10 +148,10 @@ std::string run_import(const ImportRequest& request) {
                      "(or put a timestamps.csv of file,t_s beside the images)");
   }
   report::check_new_or_empty(request.out_dir, "--out");
-  const std::string intrinsics_path = resolve_config_file("cameras", request.intrinsics);
+  const std::string intrinsics_path = session::resolve_config_file("cameras", request.intrinsics);
   const vision::CameraModel camera = vision::load_camera(intrinsics_path);
-  const std::string bundle_path = resolve_config_file("bundles", request.bundle);
-  const std::string tracker_path = resolve_config_file("vision", request.tracker);
+  const std::string bundle_path = session::resolve_config_file("bundles", request.bundle);
+  const std::string tracker_path = session::resolve_config_file("vision", request.tracker);
   (void)vision::load_bundle(bundle_path);  // validated now: a replay would refuse it later
   (void)vision::load_detector_config(tracker_path);
   const std::vector<Stamp> stamps = request.timestamps.empty() ? std::vector<Stamp>{} : read_timestamps(request.timestamps);

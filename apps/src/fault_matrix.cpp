@@ -10,7 +10,7 @@
 #include <map>
 #include <set>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/output_files.hpp"
@@ -22,7 +22,8 @@
 #include "link_json.hpp"
 #include "robot_firmware.hpp"
 #include "run_session.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session_file.hpp"
+#include "exoservo/sim/simulation_config.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -331,9 +332,11 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
                 cases.end());
   }
   report::prepare_output_dir(request.out_dir);
-  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", "ets-marse"));
-  const SessionConfig config = load_session_config(resolve_config_file("sim", "default"));
-  const kinematics::RobotModel firmware_model = make_nominal_model(robot, config.nominal).model;
+  const kinematics::RobotModel robot = kinematics::load_robot_model(session::resolve_config_file("robots", "ets-marse"));
+  const std::string session_path = session::resolve_config_file("sim", "default");
+  const control::LoopConfig config = session::load_session_file(session_path).loop;
+  const double brake_engage_s = sim::load_simulation_config(session_path).plant.brake_engage_s;
+  const kinematics::RobotModel firmware_model = control::make_nominal_model(robot, config.nominal).model;
 
   std::vector<FaultRow> rows;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
@@ -342,7 +345,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
     if (request.show_progress) {
       fmt::print(stderr, "[{}/{}] {}: {}\n", i + 1, cases.size(), c.name, c.what);
     }
-    ProtocolLink link(firmware_model, config.plant.brake_engage_s, c, seeds.at(c.name));
+    ProtocolLink link(firmware_model, brake_engage_s, c, seeds.at(c.name));
     RunRequest r;
     r.exercise = c.exercise;
     r.controller = c.controller;

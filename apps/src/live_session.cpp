@@ -11,7 +11,7 @@
 #include <optional>
 #include <thread>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "dataset_recording.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/base_frame_reference.hpp"
@@ -26,7 +26,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/robotlink/udp_socket.hpp"
-#include "exoservo/sim/subject.hpp"
+#include "exoservo/session/session.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/frame_source.hpp"
 #include "link_json.hpp"
@@ -34,7 +34,6 @@
 #include "live_pacer.hpp"
 #include "realtime_setup.hpp"
 #include "run_session.hpp"
-#include "session_config.hpp"
 #include "stop_signals.hpp"
 
 namespace exoservo::apps {
@@ -102,19 +101,6 @@ std::vector<core::TruthSample> encoder_truth(const std::vector<control::TickReco
     out.push_back(s);
   }
   return out;
-}
-
-// The tracker's lens, as `sim` chooses it: --intrinsics, else the calibration's, else the session
-// file's.
-vision::CameraModel tracker_lens(const LiveRequest& request, const SessionConfig& config,
-                                 const std::optional<calibration::CalibrationFile>& calibration) {
-  if (!request.intrinsics.empty()) {
-    return vision::load_camera(resolve_config_file("cameras", request.intrinsics));
-  }
-  if (calibration && calibration->camera) {
-    return *calibration->camera;
-  }
-  return config.camera.camera;
 }
 
 double ms(double s) { return s * 1000.0; }
@@ -194,39 +180,30 @@ class StatusLine {
 LiveOutcome run_live(const LiveRequest& request) {
   // Everything is read and checked before the robot is contacted, and the robot before any torque.
   const robotlink::Endpoint robot_address = robotlink::parse_udp_url(request.robot_url, "--robot");
-  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
-  const SessionConfig config =
-      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  const CalibratedNominal calibrated = calibrated_nominal(robot, config.nominal, request.calibration);
-  const control::NominalModel& nominal = calibrated.nominal;
-  const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;
-  const std::string exercise_path = resolve_config_file("exercises", request.exercise);
-  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
+  if (!std::isfinite(request.camera_latency_ms) || request.camera_latency_ms < 0.0 || request.camera_latency_ms > 1000.0) {
+    throw InputError(fmt::format("--camera-latency-ms {}: expected a delay in [0, 1000] ms", request.camera_latency_ms));
+  }
+  session::LoadedSession loaded = session::load_session({request.exercise, request.controller, request.subject,
+                                                         request.robot, request.config, request.calibration,
+                                                         request.intrinsics});
+  const control::LoopConfig& config = loaded.file.loop;
+  const session::CameraFiles& camera_files = loaded.file.camera;
+  const kinematics::RobotModel& robot = loaded.loop.robot;
+  const control::NominalModel& nominal = loaded.loop.nominal;
+  const control::TherapyTask& task = loaded.loop.task;
+  const std::optional<calibration::CalibrationFile>& calibration = loaded.calibration;
+  const bool cartesian = task.is_cartesian();
   if (cartesian && request.camera.empty()) {
     throw InputError("--exercise " + request.exercise +
                      ": a Cartesian exercise needs the camera in the loop: --camera SOURCE (e.g. "
                      "http://127.0.0.1:47001/camera.mjpg from robot-server --camera-stream 47001)");
   }
-  if (!std::isfinite(request.camera_latency_ms) || request.camera_latency_ms < 0.0 || request.camera_latency_ms > 1000.0) {
-    throw InputError(fmt::format("--camera-latency-ms {}: expected a delay in [0, 1000] ms", request.camera_latency_ms));
-  }
-  const control::TherapyTask task =
-      cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
-                : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
-  const std::string subject_path = resolve_config_file("subjects", request.subject);
-  const sim::Subject subject = sim::load_subject(subject_path);
-  control::check_envelope(subject.envelope, robot);
-  control::check_task_within(subject.envelope, task, robot);
-  const std::string controller_path = resolve_config_file("controllers", request.controller);
-  std::unique_ptr<control::Controller> controller =
-      control::load_controller(controller_path, nominal, task, robot, config.dt);
-  const std::string controller_name = controller->name();
   report::check_new_or_empty(request.out_dir, "--out");
   if (!request.record_dir.empty()) {
     report::check_new_or_empty(request.record_dir, "--record");
   }
-  const core::Isometry3 T_base_cam = calibration ? calibration->T_base_cam : config.camera.T_base_cam;
-  const vision::CameraModel lens = tracker_lens(request, config, calibration);
+  const core::Isometry3 T_base_cam = loaded.T_base_cam();
+  const vision::CameraModel& lens = loaded.lens;
 
   // The session's own clock, zero at its first tick (a joint task's reference starts at its rest
   // posture, wherever the time spent connecting and preparing went); the camera stamps on it, so
@@ -239,7 +216,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   if (!request.camera.empty()) {
     camera = std::make_unique<LiveCamera>(
         vision::open_frame_source(request.camera, lens.rate_hz), request.camera,
-        LiveCameraConfig{lens, config.camera.bundle, config.camera.detector, request.camera_latency_ms / 1000.0},
+        LiveCameraConfig{lens, camera_files.bundle, camera_files.detector, request.camera_latency_ms / 1000.0},
         mailbox);
   }
 
@@ -247,8 +224,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   robotlink::UdpSocket socket({robot_address.is_loopback() ? robotlink::kLoopback : 0u, 0});
   core::SteadyClock clock;
   const std::int64_t stop_ticks = static_cast<std::int64_t>(std::ceil((config.supervisor.hold_time + 0.5) / config.dt));
-  const control::SessionTickConfig tick_config = session_tick_config(config, robot, nominal.model);
-  const std::int64_t max_ticks = control::session_max_ticks(task, tick_config, config.supervisor) + stop_ticks;
+  const std::int64_t max_ticks = session::max_ticks(loaded.loop) + stop_ticks;
   robotlink::RobotClient client(socket, robot_address, clock,
                                 {request.state_timeout, static_cast<std::size_t>(max_ticks)});
   const core::RobotState first = client.connect(request.connect_timeout);
@@ -261,14 +237,10 @@ LiveOutcome run_live(const LiveRequest& request) {
     RecordingSource source;
     source.producer = "run";
     source.truth = false;
-    source.files = {{"robot", resolve_config_file("robots", request.robot)},
-                    {"exercise", exercise_path},
-                    {"controller", controller_path},
-                    {"subject", subject_path},
-                    {"session", config.source}};
+    source.files = loaded.files;
     if (camera) {  // what a replay of the images needs: the tracker, its lens, the bundle
-      source.files.emplace_back("bundle", config.bundle_file);
-      source.files.emplace_back("tracker", config.detector_file);
+      source.files.emplace_back("bundle", camera_files.bundle_file);
+      source.files.emplace_back("tracker", camera_files.detector_file);
       source.texts.emplace_back("intrinsics", vision::camera_file_text(lens, vision::CameraFileFormat::kOpenCv));
       source.images = true;
       source.camera = request.camera;
@@ -279,9 +251,7 @@ LiveOutcome run_live(const LiveRequest& request) {
     recording = std::make_unique<Recording>(request.record_dir, source);
   }
 
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(kinematics::with_armature_of(nominal.model, robot), config.supervisor, subject.envelope),
-                            adaptive::CameraFusion(config.fusion),
-                            adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
+  control::SessionTick tick = session::make_session_tick(loaded.loop, std::move(loaded.controller), T_base_cam);
   if (camera && recording) {
     camera->set_frame_sink(recording->taps().frames);
   }
@@ -339,11 +309,11 @@ LiveOutcome run_live(const LiveRequest& request) {
   report::RunInfo info;
   info.live = true;
   info.scored_against = "the encoders through the nominal model (a live run has no truth)";
-  info.controller = controller_name;
+  info.controller = loaded.controller_name;
   info.exercise = task.name();
-  info.subject = subject.name;
+  info.subject = loaded.subject_name;
   info.dt = config.dt;
-  report::set_robot(info, robot, subject.envelope);
+  report::set_robot(info, robot, loaded.loop.envelope);
   info.moving_joints = task.moving_joints();
   const control::PhaseMachine& phases = tick.phases();
   const bool path_finished = cartesian && phases.phase() == control::SessionPhase::kExercising &&
@@ -436,7 +406,7 @@ LiveOutcome run_live(const LiveRequest& request) {
                            {"delay_ms_max", report::percentile(f.delay_ms, 100)},
                            {"ended", f.ended}};
   }
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  const int stride = static_cast<int>(control::log_stride(config));
   report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(view, stride));
   report::write_file_atomically(request.out_dir + "/report.html", report::html_report(view, info, metrics));
   report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");

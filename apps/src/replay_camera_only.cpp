@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/datasets/reader.hpp"
 #include "exoservo/report/html_report.hpp"
@@ -115,7 +115,10 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
   if (!datasets::has_stream(request.dataset, datasets::kCamera)) {
     throw DatasetError(request.dataset + "/cam0/data.csv: missing (a camera-only dataset is its images)");
   }
-  const std::unique_ptr<vision::TagTracker> tracker = make_tracker(request, files);
+  const std::unique_ptr<vision::TagTracker> tracker = make_tracker(
+      request, files,
+      vision::load_camera(request.intrinsics.empty() ? files.path("intrinsics")
+                                                     : session::resolve_config_file("cameras", request.intrinsics)));
   const std::uint64_t frames_total = check_images_present(request.dataset);
   if (frames_total == 0) {
     throw DatasetError(request.dataset + "/cam0/data.csv: no images to track");

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/datasets/reader.hpp"
@@ -87,14 +87,11 @@ std::string ExtractedFiles::path(const std::string& role) const {
 }
 
 std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files,
-                                                 const vision::CameraModel* lens) {
+                                                 const vision::CameraModel& lens) {
   const auto chosen = [&](const std::string& option, const char* category, const char* role) {
-    return option.empty() ? files.path(role) : resolve_config_file(category, option);
+    return option.empty() ? files.path(role) : session::resolve_config_file(category, option);
   };
-  return std::make_unique<vision::TagTracker>(request.intrinsics.empty() && lens != nullptr
-                                                  ? *lens
-                                                  : vision::load_camera(chosen(request.intrinsics, "cameras", "intrinsics")),
-                                              vision::load_bundle(chosen(request.bundle, "bundles", "bundle")),
+  return std::make_unique<vision::TagTracker>(lens, vision::load_bundle(chosen(request.bundle, "bundles", "bundle")),
                                               vision::load_detector_config(chosen(request.tracker, "vision", "tracker")));
 }
 

@@ -43,10 +43,10 @@ class ExtractedFiles {
   std::vector<std::string> roles_;
 };
 
-/// The tracker the request asks for: each of --intrinsics, --bundle and --tracker (a name or a
-/// file) or else the dataset's copy; without --intrinsics, `lens` when given (a --calibration's).
+/// The tracker on `lens` (the session's: --intrinsics, a --calibration's, or the dataset's copy),
+/// with --bundle and --tracker (a name or a file) or else the dataset's copies.
 std::unique_ptr<vision::TagTracker> make_tracker(const ReplayRequest& request, const ExtractedFiles& files,
-                                                 const vision::CameraModel* lens = nullptr);
+                                                 const vision::CameraModel& lens);
 
 /// Every image cam0/data.csv names exists (decoding them is the replay's); their number. Throws
 /// DatasetError naming the line of the first that is missing.

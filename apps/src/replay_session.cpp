@@ -13,7 +13,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/controller_file.hpp"
 #include "exoservo/control/session_loop.hpp"
@@ -23,7 +23,6 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/report/svg_plot.hpp"
-#include "exoservo/sim/subject.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
@@ -31,7 +30,7 @@
 #include "replay_camera_only.hpp"
 #include "replay_files.hpp"
 #include "replay_pacer.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -250,56 +249,41 @@ std::string run_replay(const ReplayRequest& request) {
     return validate_streams(request.dataset, meta, has_images);
   });
   const ExtractedFiles files(request.dataset, meta);
-  const kinematics::RobotModel robot = kinematics::load_robot_model(files.path("robot"));
-  // The exercise loads on a thread of its own (its reachability check is a third of this setup)
-  // while this one reads the session, the calibration and the nominal model; its errors come after
-  // theirs.
-  const std::string exercise_path = files.path("exercise");
-  std::future<control::TherapyTask> exercise = std::async(std::launch::async, [&exercise_path, &robot] {
-    return control::exercise_space(exercise_path) == "cartesian"
-               ? control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot))
-               : control::TherapyTask::joint(control::load_exercise(exercise_path, robot));
-  });
-  const SessionConfig config = [&] {
+  // The session as it was recorded, from the dataset's copies of its files: the calibration the
+  // loop used (or --calibration, its corrections applied to the nominal model), the law (or
+  // --controller). The tracker's lens: --intrinsics, else the dataset's copy, unless a
+  // --calibration brings its own (load_session's rule: the session copy's intrinsics is the
+  // dataset's copy too).
+  session::SessionRequest session_request;
+  session_request.robot = files.path("robot");
+  session_request.exercise = files.path("exercise");
+  session_request.controller =
+      request.controller.empty() ? files.path("controller") : session::resolve_config_file("controllers", request.controller);
+  session_request.subject = files.path("subject");
+  session_request.calibration = request.calibration.empty() ? files.path("calibration") : request.calibration;
+  session_request.intrinsics = request.intrinsics.empty() && request.calibration.empty() && files.has("intrinsics")
+                                   ? files.path("intrinsics")
+                                   : request.intrinsics;
+  session::LoadedSession loaded = [&] {
     try {
-      return load_session_config(files.self_contained_session());
+      session_request.config = files.self_contained_session();
+      return session::load_session(session_request);
     } catch (const YAML::Exception& e) {
       throw DatasetError(request.dataset + "/meta.yaml: the session copy does not parse: " + e.what());
     }
   }();
-  // The calibration: the dataset's copy, or --calibration (its kinematic corrections applied to the
-  // nominal model the law and the estimators use).
-  const calibration::CalibrationFile calibration =
-      calibration::load_calibration_file(request.calibration.empty() ? files.path("calibration") : request.calibration);
-  calibration::check_robot(calibration, robot, request.calibration.empty() ? request.dataset + "/meta.yaml (calibration)"
-                                                                           : request.calibration);
-  control::NominalModel nominal = make_nominal_model(robot, config.nominal);
-  nominal.model = calibration::apply_corrections(nominal.model, calibration);
-  const control::TherapyTask task = exercise.get();
-  const std::string controller_path =
-      request.controller.empty() ? files.path("controller") : resolve_config_file("controllers", request.controller);
-  std::unique_ptr<control::Controller> controller =
-      control::load_controller(controller_path, nominal, task, robot, config.dt);
-  const core::Isometry3& T_base_cam = calibration.T_base_cam;
-  // A --calibration's lens tracks the images unless --intrinsics says otherwise (the dataset's own
-  // calibration copy has its lens in the dataset's intrinsics copy already).
-  const vision::CameraModel* lens =
-      !request.calibration.empty() && calibration.camera ? &*calibration.camera : nullptr;
-  const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files, lens) : nullptr;
+  const control::LoopConfig& config = loaded.file.loop;
+  const core::Isometry3& T_base_cam = loaded.T_base_cam();
+  const std::unique_ptr<vision::TagTracker> tracker = has_images ? make_tracker(request, files, loaded.lens) : nullptr;
   const std::uint64_t ticks = counted.get();
 
-  const control::SessionTickConfig tick_config = session_tick_config(config, robot, nominal.model);
-  // The patient's envelope as the session had it: the subject file's copy.
-  const control::PatientEnvelope envelope = sim::load_subject(files.path("subject")).envelope;
-  control::SessionTick tick(task, std::move(controller), control::SafetySupervisor(kinematics::with_armature_of(nominal.model, robot), config.supervisor, envelope),
-                            adaptive::CameraFusion(config.fusion),
-                            adaptive::EstimatedKinematics(nominal.model, T_base_cam.inverse()), tick_config);
+  control::SessionTick tick = session::make_session_tick(loaded.loop, std::move(loaded.controller), T_base_cam);
   ReplayClock clock;
   ReplayDriver driver;
   core::MeasurementMailbox mailbox;
   control::SessionLog log;
   ReplayFigures figures;
-  figures.stride = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  figures.stride = static_cast<std::size_t>(control::log_stride(config));
   figures.reserve_series(ticks);
   ReplayLog log_csv(static_cast<std::size_t>(ticks) / figures.stride + 1);
   ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures, log_csv);

@@ -7,7 +7,7 @@
 
 #include <cstdio>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/clock.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/version.hpp"
@@ -22,7 +22,8 @@
 #include "exoservo/sim/uncertainty.hpp"
 #include "robot_firmware.hpp"
 #include "server_camera.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session_file.hpp"
+#include "exoservo/sim/simulation_config.hpp"
 #include "stop_signals.hpp"
 
 namespace exoservo::apps {
@@ -78,14 +79,16 @@ class TruthLog {
 }  // namespace
 
 int run_robot_server(const ServerRequest& request) {
-  const std::string robot_path = resolve_config_file("robots", request.robot);
+  const std::string robot_path = session::resolve_config_file("robots", request.robot);
   const kinematics::RobotModel robot = kinematics::load_robot_model(robot_path);
   if (!request.truth_dir.empty()) {
     report::check_new_or_empty(request.truth_dir, "--truth");
   }
-  const SessionConfig config =
-      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  const std::string subject_path = resolve_config_file("subjects", request.subject);
+  const std::string session_path =
+      request.config.empty() ? session::resolve_config_file("sim", "default") : request.config;
+  const session::SessionFile config = session::load_session_file(session_path);
+  const sim::SimulationConfig simulation = sim::load_simulation_config(session_path);
+  const std::string subject_path = session::resolve_config_file("subjects", request.subject);
   const sim::Subject subject = sim::load_subject(subject_path);
   core::Vector7 q0;
   for (int j = 0; j < core::kDof; ++j) {
@@ -107,12 +110,12 @@ int run_robot_server(const ServerRequest& request) {
       "udp://" + request.listen + ":" + std::to_string(request.port), "--listen/--port");
   // A real robot differs from its files: the plant's dynamics and kinematics as `sim` draws them.
   const kinematics::RobotModel true_model = sim::perturb_kinematics(
-      sim::make_true_model(robot, subject, config.plant, request.seed), config.uncertainty, request.seed);
+      sim::make_true_model(robot, subject, simulation.plant, request.seed), simulation.uncertainty, request.seed);
   // The camera as it really is: where the shipped placement (what `run` believes without a
   // calibration) says, off by the calibration error `sim` draws, per seed.
-  const core::Isometry3 T_base_cam_true = sim::miscalibrate(config.camera.T_base_cam, config.uncertainty, request.seed);
-  const double dt = config.dt;
-  sim::SimulatedExoskeleton plant(true_model, config.plant, subject, dt, q0, request.seed);
+  const core::Isometry3 T_base_cam_true = sim::miscalibrate(config.camera.T_base_cam, simulation.uncertainty, request.seed);
+  const double dt = config.loop.dt;
+  sim::SimulatedExoskeleton plant(true_model, simulation.plant, subject, dt, q0, request.seed);
   plant.set_brake(true, true);  // a robot powers up braked, and stays so until a hold arms it
   robotlink::UdpSocket socket(listen);
   std::unique_ptr<ServerCamera> camera;
@@ -120,11 +123,11 @@ int run_robot_server(const ServerRequest& request) {
     // Its focal length off by the intrinsics' error, per seed, as `sim` draws it.
     ServerCameraConfig c;
     c.true_model = true_model;
-    c.camera = config.camera.camera;
-    c.camera.fx *= 1.0 + config.uncertainty.camera_scale;
-    c.camera.fy *= 1.0 + config.uncertainty.camera_scale;
+    c.camera = config.camera.intrinsics;
+    c.camera.fx *= 1.0 + simulation.uncertainty.camera_scale;
+    c.camera.fy *= 1.0 + simulation.uncertainty.camera_scale;
     c.bundle = config.camera.bundle;
-    c.simulated = config.camera.simulated;
+    c.simulated = simulation.simulated_camera;
     c.T_base_cam = T_base_cam_true;
     c.host = request.listen;
     c.port = *request.camera_stream;
@@ -136,7 +139,7 @@ int run_robot_server(const ServerRequest& request) {
   if (!request.truth_dir.empty()) {
     truth = std::make_unique<TruthLog>(request.truth_dir, request,
                                        std::vector<std::pair<std::string, std::string>>{
-                                           {"robot", robot_path}, {"subject", subject_path}, {"session", config.source}},
+                                           {"robot", robot_path}, {"subject", subject_path}, {"session", config.path}},
                                        true_model, T_base_cam_true.inverse());
   }
   robotlink::RobotEndpoint endpoint(socket, {request.watchdog_ms / 1000.0, 1.0});
@@ -146,8 +149,8 @@ int run_robot_server(const ServerRequest& request) {
              "Ctrl-C to stop\n",
              robot.name, subject.name, request.seed, socket.local().to_string(), 1.0 / dt, request.watchdog_ms);
   if (camera) {
-    fmt::print("robot-server: camera at {} ({:.0f} Hz, {}×{})\n", camera->url(), config.camera.camera.rate_hz,
-               config.camera.camera.width, config.camera.camera.height);
+    fmt::print("robot-server: camera at {} ({:.0f} Hz, {}×{})\n", camera->url(), config.camera.intrinsics.rate_hz,
+               config.camera.intrinsics.width, config.camera.intrinsics.height);
   }
   if (truth) {
     fmt::print("robot-server: the true state every tick → {} (on this server's clock; exoservo dataset add-truth "
@@ -158,7 +161,7 @@ int run_robot_server(const ServerRequest& request) {
 
   core::SteadyClock clock;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  RobotFirmware firmware(make_nominal_model(robot, config.nominal).model, q0, config.plant.brake_engage_s);
+  RobotFirmware firmware(control::make_nominal_model(robot, config.loop.nominal).model, q0, simulation.plant.brake_engage_s);
   bool had_controller = false;
   std::size_t brakes_shown = 0;
   double worst_late = 0.0;

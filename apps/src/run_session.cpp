@@ -8,7 +8,7 @@
 #include <limits>
 #include <optional>
 
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/cartesian_exercise.hpp"
 #include "exoservo/control/controller_file.hpp"
@@ -22,7 +22,8 @@
 #include "exoservo/sim/session.hpp"
 #include "dataset_recording.hpp"
 #include "progress_bar.hpp"
-#include "session_config.hpp"
+#include "exoservo/session/session.hpp"
+#include "exoservo/sim/simulation_config.hpp"
 
 namespace exoservo::apps {
 
@@ -90,15 +91,16 @@ std::vector<std::string> session_notes(const std::vector<adaptive::FusionEvent>&
 namespace {
 
 // What the run tells the report: names, the task, the events, the timing, the camera.
-report::RunInfo run_info(const RunRequest& request, const SessionConfig& config, const sim::SessionSetup& setup,
-                         const std::string& controller_name, const sim::SessionResult& result) {
+report::RunInfo run_info(const RunRequest& request, const session::LoadedSession& loaded, const sim::SessionSetup& setup,
+                         sim::CameraMode camera_mode, const sim::SessionResult& result) {
+  const session::LoopSetup& loop = setup.loop;
   report::RunInfo info;
-  info.controller = controller_name;
-  info.exercise = setup.task.name();
+  info.controller = loaded.controller_name;
+  info.exercise = loop.task.name();
   info.subject = setup.subject.name;
   info.seed = request.seed;
-  info.dt = config.dt;
-  report::set_robot(info, setup.robot, setup.subject.envelope);
+  info.dt = loop.tick.dt;
+  report::set_robot(info, loop.robot, loop.envelope);
   info.stopped = result.stopped || result.camera_lost;
   for (const control::SafetyEvent& e : result.events) {
     info.events.push_back(
@@ -108,14 +110,13 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   info.wall_seconds = result.loop.wall_seconds;
   record_camera(result, info);
   info.mailbox_dropped = result.mailbox_dropped;
-  if (!setup.task.is_cartesian()) {
-    info.moving_joints = setup.task.moving_joints();
-    info.measured_source =
-        config.camera.mode == sim::CameraMode::kOff ? "encoders" : "camera (fused with the encoders)";
+  if (!loop.task.is_cartesian()) {
+    info.moving_joints = loop.task.moving_joints();
+    info.measured_source = camera_mode == sim::CameraMode::kOff ? "encoders" : "camera (fused with the encoders)";
     return info;
   }
   info.cartesian = true;
-  info.task = setup.task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
+  info.task = loop.task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
   info.moves = result.moves;
   const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
   info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
@@ -125,40 +126,41 @@ report::RunInfo run_info(const RunRequest& request, const SessionConfig& config,
   return info;
 }
 
-// The session a request describes, every file read and checked.
-sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& config,
-                                const kinematics::RobotModel& robot, const control::NominalModel& nominal,
-                                const std::string& exercise_path) {
+// The simulated session around a loaded one: the plant's subject, the simulator's sections of the
+// session file, the camera rig on the session file's camera.
+sim::SessionSetup simulated_setup(const RunRequest& request, session::LoadedSession& loaded,
+                                  const sim::SimulationConfig& simulation, sim::CameraMode camera_mode) {
   sim::SessionSetup setup;
-  setup.robot = robot;
-  setup.subject = sim::load_subject(resolve_config_file("subjects", request.subject));
-  const bool cartesian = control::exercise_space(exercise_path) == "cartesian";
-  bool calibration_plan = false;
-  if (cartesian) {
-    setup.task = control::TherapyTask::cartesian(control::load_cartesian_exercise(exercise_path, robot));
-  } else {
-    const control::Exercise exercise = control::load_exercise(exercise_path, robot);
-    calibration_plan = exercise.calibration;
-    setup.task = control::TherapyTask::joint(exercise);
-  }
-  control::check_envelope(setup.subject.envelope, robot);
-  control::check_task_within(setup.subject.envelope, setup.task, robot);
-  setup.plant = config.plant;
+  setup.subject = sim::load_subject(session::resolve_config_file("subjects", request.subject));
+  const bool cartesian = loaded.loop.task.is_cartesian();
   // The arm's and camera's uncertainty is what seed 001's adaptation handles: drawn for Cartesian
   // exercises and for calibration plans (which must see the arm as it really is); joint-space
   // therapy (seed 000) runs the arm and camera as the files give them.
-  setup.uncertainty = cartesian || calibration_plan ? config.uncertainty : sim::KinematicUncertainty::none();
-  setup.supervisor = config.supervisor;
-  setup.nominal_model = nominal.model;
-  setup.camera = config.camera;
-  if (cartesian && setup.camera.mode == sim::CameraMode::kOff) {
+  setup.uncertainty =
+      cartesian || loaded.loop.task.calibration_plan() ? simulation.uncertainty : sim::KinematicUncertainty::none();
+  setup.plant = simulation.plant;
+  const session::CameraFiles& camera = loaded.file.camera;
+  setup.camera.mode = camera_mode;
+  if (cartesian && camera_mode == sim::CameraMode::kOff) {
     throw InputError("a Cartesian exercise needs the camera: --camera sim or ideal");
   }
-  setup.fusion = config.fusion;
-  setup.tick = session_tick_config(config, robot, nominal.model);
+  setup.camera.camera = camera.intrinsics;
+  setup.camera.bundle = camera.bundle;
+  setup.camera.simulated = simulation.simulated_camera;
+  setup.camera.detector = camera.detector;
+  setup.camera.T_base_cam = camera.T_base_cam;
+  setup.camera.blackouts = simulation.blackouts;
+  setup.camera.blackouts.insert(setup.camera.blackouts.end(), request.extra_blackouts.begin(),
+                                request.extra_blackouts.end());
+  setup.camera.faults = request.camera_faults;
+  if (loaded.calibration) {
+    setup.calibrated_T_base_cam = loaded.calibration->T_base_cam;
+  }
+  if (!loaded.lens_source.empty()) {
+    setup.tracker_intrinsics = loaded.lens;
+  }
   setup.seed = request.seed;
-  setup.dt = config.dt;
-  setup.settle_time = config.settle_s;
+  setup.loop = std::move(loaded.loop);
   return setup;
 }
 
@@ -166,44 +168,19 @@ sim::SessionSetup session_setup(const RunRequest& request, const SessionConfig& 
 
 RunOutcome run_session(const RunRequest& request) {
   // Everything is read and validated before the output folder is touched.
-  const kinematics::RobotModel robot = kinematics::load_robot_model(resolve_config_file("robots", request.robot));
-  SessionConfig config =
-      load_session_config(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
-  if (!request.camera.empty()) {
-    config.camera.mode = parse_camera_mode("--camera", request.camera);
-  }
-  config.camera.blackouts.insert(config.camera.blackouts.end(), request.extra_blackouts.begin(),
-                                 request.extra_blackouts.end());
-  config.camera.faults = request.camera_faults;
-  const CalibratedNominal calibrated = calibrated_nominal(robot, config.nominal, request.calibration);
-  const control::NominalModel& nominal = calibrated.nominal;
-  const std::optional<calibration::CalibrationFile>& calibration = calibrated.calibration;
-  const std::string exercise_path = resolve_config_file("exercises", request.exercise);
-  sim::SessionSetup setup = session_setup(request, config, robot, nominal, exercise_path);
-  if (calibration) {
-    setup.calibrated_T_base_cam = calibration->T_base_cam;
-  }
-  const std::string intrinsics_file =
-      request.intrinsics.empty() ? config.intrinsics_file : resolve_config_file("cameras", request.intrinsics);
-  if (request.intrinsics.empty() && calibration && calibration->camera) {
-    setup.tracker_intrinsics = calibration->camera;  // the lens the calibration's placement is right for
-  } else if (!request.intrinsics.empty()) {
-    setup.tracker_intrinsics = vision::load_camera(intrinsics_file);
-  }
-  if (setup.tracker_intrinsics) {
-    if (setup.tracker_intrinsics->width != setup.camera.camera.width ||
-        setup.tracker_intrinsics->height != setup.camera.camera.height) {
-      const std::string lens = request.intrinsics.empty() ? "--calibration " + request.calibration + " (its camera)"
-                                                          : "--intrinsics " + request.intrinsics;
-      throw InputError(lens + ": a " + std::to_string(setup.tracker_intrinsics->width) +
-                       "×" + std::to_string(setup.tracker_intrinsics->height) + " camera, the session's is " +
-                       std::to_string(setup.camera.camera.width) + "×" + std::to_string(setup.camera.camera.height));
-    }
-  }
-  const std::string controller_path = resolve_config_file("controllers", request.controller);
-  std::unique_ptr<control::Controller> controller =
-      control::load_controller(controller_path, nominal, setup.task, robot, config.dt);
-  const std::string controller_name = controller->name();
+  session::LoadedSession loaded = session::load_session(
+      {request.exercise, request.controller, request.subject, request.robot, request.config, request.calibration,
+       request.intrinsics});
+  const sim::SimulationConfig simulation = sim::load_simulation_config(loaded.file.path);
+  const sim::CameraMode camera_mode =
+      request.camera.empty() ? simulation.camera_mode : sim::parse_camera_mode("--camera", request.camera);
+  const std::string intrinsics_file = request.intrinsics.empty()
+                                          ? loaded.file.camera.intrinsics_file
+                                          : session::resolve_config_file("cameras", request.intrinsics);
+  const control::LoopConfig config = loaded.file.loop;
+  const std::optional<calibration::CalibrationFile> calibration = loaded.calibration;
+  std::unique_ptr<control::Controller> controller = std::move(loaded.controller);
+  const std::string controller_name = loaded.controller_name;
   if (!request.record_dir.empty()) {
     report::check_new_or_empty(request.record_dir, "--record");
     std::error_code ec;
@@ -211,18 +188,15 @@ RunOutcome run_session(const RunRequest& request) {
       throw InputError("--record " + request.record_dir + ": the same folder as --out (a dataset needs its own)");
     }
   }
+  const sim::SessionSetup setup = simulated_setup(request, loaded, simulation, camera_mode);
   report::prepare_output_dir(request.out_dir);
   std::unique_ptr<Recording> recording;
   if (!request.record_dir.empty()) {
     RecordingSource source;
-    source.files = {{"robot", resolve_config_file("robots", request.robot)},
-                    {"exercise", exercise_path},
-                    {"controller", controller_path},
-                    {"subject", resolve_config_file("subjects", request.subject)},
-                    {"session", config.source},
-                    {"bundle", config.bundle_file},
-                    {"tracker", config.detector_file},
-                    {"simulated_camera", config.simulated_file}};
+    source.files = loaded.files;
+    source.files.emplace_back("bundle", loaded.file.camera.bundle_file);
+    source.files.emplace_back("tracker", loaded.file.camera.detector_file);
+    source.files.emplace_back("simulated_camera", simulation.simulated_camera_file);
     // The tracker's intrinsics: a replay tracks with the same (the file, or the calibration's lens).
     if (setup.tracker_intrinsics && request.intrinsics.empty()) {
       source.texts.emplace_back("intrinsics",
@@ -240,7 +214,7 @@ RunOutcome run_session(const RunRequest& request) {
     recording = std::make_unique<Recording>(request.record_dir, source);
   }
 
-  ProgressBar bar(fmt::format("{} · {} · {}", setup.task.name(), controller_name, setup.subject.name),
+  ProgressBar bar(fmt::format("{} · {} · {}", setup.loop.task.name(), controller_name, setup.subject.name),
                   request.show_progress);
   sim::SessionTaps taps = recording ? recording->taps() : sim::SessionTaps{};
   taps.link = request.link;
@@ -251,7 +225,7 @@ RunOutcome run_session(const RunRequest& request) {
   RunOutcome out;
   out.request = request;
   out.out_dir = request.out_dir;
-  out.info = run_info(request, config, setup, controller_name, result);
+  out.info = run_info(request, loaded, setup, camera_mode, result);
   out.log_rows_dropped = result.log.dropped();
   if (recording) {
     const datasets::WriterStats w = recording->close();
@@ -282,7 +256,7 @@ RunOutcome run_session(const RunRequest& request) {
     out.cartesian_error_mm.push_back(no_reference ? std::numeric_limits<double>::quiet_NaN()
                                                   : 1000.0 * (s.truth.x_ref - s.truth.x).norm());
   }
-  const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (config.dt * config.log_rate_hz))));
+  const int stride = static_cast<int>(control::log_stride(config));
   report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
   report::write_file_atomically(request.out_dir + "/report.html", report::html_report(log, out.info, out.metrics));
   report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, out.info));

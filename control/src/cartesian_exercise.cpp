@@ -17,9 +17,17 @@ using core::rad_to_deg;
 
 }  // namespace
 
-std::string exercise_space(const std::string& path) {
+TaskSpace exercise_space(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
-  return root.at("space").as_string();
+  const ConfigNode space = root.at("space");
+  const std::string text = space.as_string();
+  if (text == "joint") {
+    return TaskSpace::kJoint;
+  }
+  if (text == "cartesian") {
+    return TaskSpace::kCartesian;
+  }
+  space.fail("expected joint or cartesian");
 }
 
 CartesianPath cartesian_path(const CartesianExercise& ex) {

@@ -86,6 +86,10 @@ std::unique_ptr<JointController> parse_joint_controller(const ConfigNode& root, 
   kind.fail(kLaws);
 }
 
+namespace {
+
+// Whether a controller file holds a joint-space law (pid, ctc, smc) or a Cartesian one
+// (adaptive-tde, adaptive-jacobian); ConfigError on an unknown law.
 bool is_cartesian_controller(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
   const ConfigNode kind = root.at("controller");
@@ -97,6 +101,12 @@ bool is_cartesian_controller(const std::string& path) {
     return true;
   }
   kind.fail(kLaws);
+}
+
+}  // namespace
+
+const char* default_controller(TaskSpace space) noexcept {
+  return space == TaskSpace::kCartesian ? "adaptive-tde" : "ctc";
 }
 
 AdaptiveTdeFile load_adaptive_tde_file(const std::string& path) {

@@ -105,4 +105,14 @@ void check_task_within(const PatientEnvelope& e, const TherapyTask& task, const 
   }
 }
 
+Patient load_patient(const std::string& subject_file) {
+  const core::ConfigNode root = core::ConfigNode::load_file(subject_file);
+  Patient patient;
+  patient.name = root.at("name").as_string();
+  if (const auto envelope = root.find("envelope")) {
+    patient.envelope = parse_envelope(*envelope);
+  }
+  return patient;
+}
+
 }  // namespace exoservo::control

@@ -11,6 +11,7 @@ TherapyTask TherapyTask::joint(const Exercise& exercise) {
   t.rest_ = exercise.rest;
   t.joints_.emplace(exercise_trajectory(exercise));
   t.moving_joints_ = control::moving_joints(exercise);
+  t.calibration_plan_ = exercise.calibration;
   return t;
 }
 
@@ -46,6 +47,11 @@ PathSample<3> TherapyTask::path_sample(double tau) const noexcept {
 
 std::vector<std::pair<double, double>> TherapyTask::moves() const {
   return joints_ ? joints_->moves() : path_ ? path_->moves() : std::vector<std::pair<double, double>>{};
+}
+
+TherapyTask load_therapy_task(const std::string& path, const kinematics::RobotModel& robot) {
+  return exercise_space(path) == TaskSpace::kCartesian ? TherapyTask::cartesian(load_cartesian_exercise(path, robot))
+                                                       : TherapyTask::joint(load_exercise(path, robot));
 }
 
 }  // namespace exoservo::control

@@ -7,7 +7,7 @@
 namespace exoservo::sim {
 
 kinematics::RobotModel true_model(const SessionSetup& setup) {
-  return perturb_kinematics(make_true_model(setup.robot, setup.subject, setup.plant, setup.seed), setup.uncertainty,
+  return perturb_kinematics(make_true_model(setup.loop.robot, setup.subject, setup.plant, setup.seed), setup.uncertainty,
                             setup.seed);
 }
 
@@ -25,16 +25,10 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   result.T_base_cam_true = setup.camera.T_base_cam;
   result.T_base_cam_nominal = nominal_calibration(setup);
 
-  control::SessionTickConfig tick_config = setup.tick;
-  tick_config.dt = setup.dt;
-  tick_config.settle_after = setup.settle_time;
-  control::SessionTick tick(setup.task, std::move(controller),
-                            control::SafetySupervisor(kinematics::with_armature_of(setup.nominal_model, setup.robot), setup.supervisor,
-                                                      setup.subject.envelope),
-                            adaptive::CameraFusion(setup.fusion),
-                            adaptive::EstimatedKinematics(setup.nominal_model, result.T_base_cam_nominal.inverse()),
-                            tick_config);
-  const std::int64_t max_ticks = control::session_max_ticks(setup.task, tick_config, setup.supervisor);
+  const session::LoopSetup& loop = setup.loop;
+  const double dt = loop.tick.dt;
+  control::SessionTick tick = session::make_session_tick(loop, std::move(controller), result.T_base_cam_nominal);
+  const std::int64_t max_ticks = session::max_ticks(loop);
 
   // The camera as it really is: its focal length differs from what the intrinsics file says.
   CameraRigConfig rig = setup.camera;
@@ -43,10 +37,10 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
   // The tracker's intrinsics: the file's, or a calibration's. The ideal camera's depths scale as
   // the tracker's focal length to the true one.
   const vision::CameraModel& tracker_camera = setup.tracker_intrinsics ? *setup.tracker_intrinsics : setup.camera.camera;
-  SimulatedWorld world({result.true_model, result.T_base_cam_true.inverse(), setup.task.is_cartesian(),
+  SimulatedWorld world({result.true_model, result.T_base_cam_true.inverse(), loop.task.is_cartesian(),
                         result.T_base_cam_nominal.inverse().linear()},
                        setup.plant,
-                       setup.subject, setup.dt, setup.task.rest(), rig, tracker_camera,
+                       setup.subject, dt, loop.task.rest(), rig, tracker_camera,
                        setup.tracker_intrinsics ? tracker_camera.fx / rig.camera.fx : 1.0 / (1.0 + setup.uncertainty.camera_scale),
                        setup.seed, static_cast<std::size_t>(max_ticks));
   world.set_truth_sink(taps.truth);
@@ -60,12 +54,12 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
 
   result.truth = world.take_truth();
   const control::PhaseMachine& phases = tick.phases();
-  result.finished = setup.task.is_cartesian() && phases.phase() == control::SessionPhase::kExercising &&
+  result.finished = loop.task.is_cartesian() && phases.phase() == control::SessionPhase::kExercising &&
                     tick.finished(result.loop.end_time);
   result.camera_lost = phases.phase() == control::SessionPhase::kHolding;
   result.exercise_start = phases.exercise_start();
   if (result.exercise_start >= 0.0) {
-    for (const auto& [a, b] : setup.task.moves()) {
+    for (const auto& [a, b] : loop.task.moves()) {
       result.moves.emplace_back(result.exercise_start + a, result.exercise_start + b);
     }
   }

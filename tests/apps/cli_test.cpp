@@ -181,7 +181,8 @@ TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
   const std::string bad_exercise = testing::write_temp_file("bad_ex", "name: x\nspace: joint\n");
   for (const std::string& args : std::vector<std::string>{
            "--controller lqr", "--subject nobody", "--controller smc --exercise " + bad_exercise,
-           "--config /nonexistent/session.yaml", "--exercise wrist-deviation", "--seed -3", "--seed 1.5"}) {
+           "--config /nonexistent/session.yaml", "--exercise wrist-deviation --controller adaptive-tde", "--seed -3",
+           "--seed 1.5"}) {
     const CliRun r = run("sim --quiet --out " + dir + " " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
@@ -190,8 +191,9 @@ TEST(Cli, SimRejectsBadNamesAndFilesBeforeWritingAnything) {
   const CliRun r = run("sim --quiet --out " + dir + " --controller smc --exercise " + bad_exercise);
   EXPECT_NE(r.err.find(bad_exercise), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("missing key"), std::string::npos) << r.err;
-  // The default controller is the Cartesian adaptive-tde: with a joint exercise it says what fits.
-  const CliRun mismatch = run("sim --quiet --out " + dir + " --exercise wrist-deviation");
+  // A Cartesian law with a joint exercise: the message says what fits (without --controller the
+  // task's own law runs: tests/session/session_test.cpp).
+  const CliRun mismatch = run("sim --quiet --out " + dir + " --exercise wrist-deviation --controller adaptive-tde");
   EXPECT_NE(mismatch.err.find("use pid, ctc or smc"), std::string::npos) << mismatch.err;
   // A negative seed is refused, not wrapped around to 2⁶⁴ − 3.
   const CliRun negative = run("sim --quiet --out " + dir + " --seed -3");

@@ -30,10 +30,10 @@ namespace {
 // The cuff rendered at the reaching exercise's rest posture, from the shipped camera placement.
 struct Scene {
   sim::SessionSetup setup = testing::session_setup("reaching", "s1", sim::CameraMode::kRendered);
-  core::Vector7 q = setup.task.rest();
+  core::Vector7 q = setup.loop.task.rest();
   core::Isometry3 T_cam_tool() const {
     kinematics::Frames frames;
-    kinematics::forward_kinematics(setup.robot, q, frames);
+    kinematics::forward_kinematics(setup.loop.robot, q, frames);
     return setup.camera.T_base_cam.inverse() * frames.T_base_tool;
   }
   vision::Frame render() const {
@@ -90,7 +90,7 @@ TEST(MjpegStream, RefusesAPortInUse) {
 TEST(LiveCamera, MeasuresTheServedHandAndStampsItOnTheSessionClock) {
   const Scene scene;
   ServerCameraConfig c;
-  c.true_model = scene.setup.robot;
+  c.true_model = scene.setup.loop.robot;
   c.camera = scene.setup.camera.camera;
   c.bundle = scene.setup.camera.bundle;
   c.simulated = scene.setup.camera.simulated;

@@ -15,7 +15,7 @@ std::vector<std::string> shipped_cartesian_exercises() {
   std::vector<std::string> files;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(EXOSERVO_SOURCE_DIR) + "/config/exercises")) {
-    if (exercise_space(entry.path().string()) == "cartesian") {
+    if (exercise_space(entry.path().string()) == TaskSpace::kCartesian) {
       files.push_back(entry.path().string());
     }
   }

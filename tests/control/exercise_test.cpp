@@ -33,7 +33,7 @@ TEST(Exercise, EveryShippedExerciseStaysInsideTheWorkspaceWithContinuousVelocity
   int count = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(EXOSERVO_SOURCE_DIR) + "/config/exercises")) {
-    if (exercise_space(entry.path().string()) != "joint") continue;  // tests/control/cartesian_exercise_test.cpp
+    if (exercise_space(entry.path().string()) != TaskSpace::kJoint) continue;  // tests/control/cartesian_exercise_test.cpp
     const Exercise ex = load_exercise(entry.path().string(), model);
     const JointTrajectory traj = exercise_trajectory(ex);
     ++count;

@@ -22,7 +22,7 @@ CameraRigConfig rig(CameraMode mode) {
   c.camera = vision::load_camera(testing::shipped_file("cameras", "kinect-v1"));
   c.bundle = vision::load_bundle(testing::shipped_file("bundles", "hand-cuff"));
   c.simulated.drop_probability = 0.0;
-  c.T_base_cam = look_at(Vector3(0.0, 0.0, -1.0), Vector3::Zero(), Vector3::UnitX());
+  c.T_base_cam = vision::look_at(Vector3(0.0, 0.0, -1.0), Vector3::Zero(), Vector3::UnitX());
   return c;
 }
 
@@ -37,12 +37,12 @@ Isometry3 hand() {
 }
 
 TEST(CameraRig, LookAtPutsTheTargetOnTheOpticalAxisWithTheRequestedUp) {
-  const Isometry3 T = look_at(Vector3(1, 2, 3), Vector3(1, 2, 5), Vector3::UnitX());
+  const Isometry3 T = vision::look_at(Vector3(1, 2, 3), Vector3(1, 2, 5), Vector3::UnitX());
   EXPECT_TRUE(T.linear().isUnitary(1e-12));
   EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
   EXPECT_LT((T.linear().col(2) - Vector3::UnitZ()).norm(), 1e-12);  // looks along +z
   EXPECT_LT((T.linear().col(1) + Vector3::UnitX()).norm(), 1e-12);  // image down = −up
-  EXPECT_THROW(look_at(Vector3::Zero(), Vector3::UnitX(), Vector3::UnitX()), InputError);
+  EXPECT_THROW(vision::look_at(Vector3::Zero(), Vector3::UnitX(), Vector3::UnitX()), InputError);
 }
 
 TEST(CameraRig, FramesComeAtTheCameraRateAndArriveAfterTheLatency) {

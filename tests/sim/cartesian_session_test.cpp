@@ -26,7 +26,7 @@ SessionResult run(const SessionSetup& setup, const std::string& controller = "ad
 SessionSetup setup_for(const std::string& exercise, const std::string& subject, int repetitions = -1) {
   SessionSetup s = testing::session_setup(exercise, subject, CameraMode::kIdeal);
   if (repetitions > 0) {
-    s.task = testing::cartesian_task(exercise, repetitions);
+    s.loop.task = testing::cartesian_task(exercise, repetitions);
   }
   return s;
 }
@@ -79,7 +79,7 @@ TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel
   EXPECT_FALSE(r.stopped);
   // The plant differs: true lengths and tool offset, camera placement and scale.
   const kinematics::Vector5 truth = kinematics::kinematic_parameters(r.true_model);
-  const kinematics::Vector5 nominal = kinematics::kinematic_parameters(setup.nominal_model);
+  const kinematics::Vector5 nominal = kinematics::kinematic_parameters(setup.loop.nominal.model);
   EXPECT_GT((truth - nominal).cwiseAbs().maxCoeff(), 0.005);
   EXPECT_GT((r.T_base_cam_true.translation() - r.T_base_cam_nominal.translation()).norm(), 0.001);
   // Issue 5's goal is 10 mm; the figure is reported by `exoservo compare` (docs/results.md).
@@ -92,7 +92,7 @@ TEST(CartesianSession, AdaptiveTdeTracksTheReachingTaskOnAPlantThatIsNotItsModel
   ASSERT_NE(first, records.end());
   EXPECT_TRUE(std::none_of(last, records.end(), [](const auto& x) { return x.tracking; }));
   EXPECT_NEAR(first->t, r.exercise_start, 1e-12);
-  EXPECT_NEAR(static_cast<double>(last - first) * setup.dt, setup.task.duration(), setup.dt);
+  EXPECT_NEAR(static_cast<double>(last - first) * setup.loop.tick.dt, setup.loop.task.duration(), setup.loop.tick.dt);
 }
 
 // The conventional controller (Cheah, Liu and Slotine's adaptive Jacobian law) on the same plant:
@@ -182,7 +182,7 @@ TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOf
     const SessionResult adapted = run(setup, "adaptive-tde");
     const SessionResult frozen = run(setup, "adaptive-tde-fixed");
     ASSERT_TRUE(adapted.finished && frozen.finished) << seed;
-    EXPECT_EQ(frozen.log.records().back().gamma_hat, kinematics::kinematic_parameters(setup.nominal_model)) << seed;
+    EXPECT_EQ(frozen.log.records().back().gamma_hat, kinematics::kinematic_parameters(setup.loop.nominal.model)) << seed;
     EXPECT_LT(true_rms_error(adapted), true_rms_error(frozen)) << seed;
     std::printf("seed %d: true RMS error %.2f mm adapted, %.2f mm frozen\n", seed, 1e3 * true_rms_error(adapted),
                 1e3 * true_rms_error(frozen));
@@ -200,16 +200,16 @@ TEST(CartesianSession, AdaptingTheKinematicsLowersTheErrorWhenTheLengthsAreFarOf
 // apart after the first 0.25 s).
 TEST(CartesianSession, FedTheTorqueSentTdeDoesNotWindUpWhileTheRateLimiterClips) {
   SessionSetup setup = setup_for("reaching", "s1");
-  setup.supervisor.torque_rate = 250.0;
-  const control::NominalModel nominal = testing::default_nominal(setup.robot);
+  setup.loop.supervisor.torque_rate = 250.0;
+  const control::NominalModel nominal = testing::default_nominal(setup.loop.robot);
   const auto run_with = [&](bool on_sent) {
     control::AdaptiveTdeFile file = control::load_adaptive_tde_file(testing::shipped_file("controllers", "adaptive-tde"));
     EXPECT_TRUE(file.gains.tde_on_sent_torque);  // as shipped
     file.gains.tde_on_sent_torque = on_sent;
     return run_session(setup, std::make_unique<control::AdaptiveTdeController>(
-                                  nominal, control::adaptive_tde_config(file, nominal, setup.robot,
-                                                                        setup.task.cartesian_task(),
-                                                                        setup.task.rest(), setup.dt)));
+                                  nominal, control::adaptive_tde_config(file, nominal, setup.loop.robot,
+                                                                        setup.loop.task.cartesian_task(),
+                                                                        setup.loop.task.rest(), setup.loop.tick.dt)));
   };
   const SessionResult sent = run_with(true);
   ASSERT_TRUE(sent.finished);
@@ -251,7 +251,7 @@ TEST(CartesianSession, TheRecursiveEstimatorLowersTheTrackingErrorAtASmallCostIn
   ASSERT_TRUE(with.finished);
   ASSERT_TRUE(without.finished);
   report::RunInfo info;
-  info.dt = setup.dt;
+  info.dt = setup.loop.tick.dt;
   info.cartesian = true;
   const report::Metrics a = report::compute_metrics(report::SessionView(with.log.records(), with.truth), info);
   const report::Metrics b = report::compute_metrics(report::SessionView(without.log.records(), without.truth), info);
@@ -284,8 +284,8 @@ TEST(CartesianSession, ASpasticCatchPausesThePathWhichResumesWhereItStoppedAndRu
   EXPECT_EQ(resumes, pauses);
   // The unpaused path's top speed, in the base frame (the calibration's rotation keeps lengths).
   double v_max = 0.0;
-  for (double tau = 0.0; tau < setup.task.duration(); tau += 1e-3) {
-    v_max = std::max(v_max, setup.task.path_sample(tau).dq.norm());
+  for (double tau = 0.0; tau < setup.loop.task.duration(); tau += 1e-3) {
+    v_max = std::max(v_max, setup.loop.task.path_sample(tau).dq.norm());
   }
   const auto& records = r.log.records();
   double still = 0.0;
@@ -298,7 +298,7 @@ TEST(CartesianSession, ASpasticCatchPausesThePathWhichResumesWhereItStoppedAndRu
       EXPECT_LT(step, 1e-12) << b.t;
       still += b.t - a.t;
     }
-    EXPECT_LE(step, v_max * setup.dt * (1.0 + 1e-6)) << b.t;
+    EXPECT_LE(step, v_max * setup.loop.tick.dt * (1.0 + 1e-6)) << b.t;
   }
   EXPECT_GT(still, 0.5);
 }

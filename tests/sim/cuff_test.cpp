@@ -95,7 +95,7 @@ TEST(CompliantCuff, InTheWorldTheCameraSeesTheCuffAndTheArmCarriesItsWeight) {
   camera.simulated.drop_probability = 0.0;
   camera.simulated.ideal_position_std_m = 0.0;
   camera.simulated.ideal_rotation_std_deg = 0.0;
-  camera.T_base_cam = look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
+  camera.T_base_cam = vision::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
   WorldTruth truth;
   truth.model = model;
   truth.T_cam_base = camera.T_base_cam.inverse();

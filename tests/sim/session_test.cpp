@@ -23,7 +23,7 @@ using testing::default_plant;
 
 SessionSetup setup_for(const std::string& exercise, const std::string& subject_name) {
   SessionSetup s = testing::session_setup(exercise, subject_name, CameraMode::kOff);
-  s.settle_time = 0.5;
+  s.loop.tick.settle_after = 0.5;
   return s;
 }
 
@@ -77,7 +77,7 @@ TEST(Session, ComputedTorqueOnAPlantEqualToItsModelDecaysAsEquationSevenPredicts
 
 TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
   SessionSetup s = setup_for("elbow-flexion-slow", "s1");
-  const control::NominalModel nominal = default_nominal(s.robot);
+  const control::NominalModel nominal = default_nominal(s.loop.robot);
   auto law = control::load_joint_controller(testing::shipped_file("controllers", "smc"), nominal);
   adaptive::EstimatedKinematics estimated(nominal.model, core::Isometry3::Identity());
   const control::Exercise exercise = exercise_file("elbow-flexion-slow");
@@ -89,7 +89,7 @@ TEST(Session, SlidingModeReachesItsBoundaryLayerAndStaysInIt) {
   // Start 20° off on the elbow: Σ = 15 · 0.35 rad/s, outside the 2.75 rad/s layer.
   Vector7 q0 = exercise.rest;
   q0[3] -= core::deg_to_rad(20);
-  const kinematics::RobotModel true_model = make_true_model(s.robot, s.subject, s.plant, 1);
+  const kinematics::RobotModel true_model = make_true_model(s.loop.robot, s.subject, s.plant, 1);
   SimulatedExoskeleton plant(true_model, s.plant, s.subject, kDt, q0, 1);
   const control::JointTrajectory reference = control::exercise_trajectory(exercise);
   // Reaching: Σ starts outside; from some time on it never leaves again (the boundary layer is
@@ -127,7 +127,7 @@ TEST(Session, TheSameSeedGivesABitIdenticalLogAndAnotherSeedDoesNot) {
     control::Exercise e = exercise_file("wrist-deviation");
     e.repetitions = 1;  // a short session: determinism does not need length
     e.waypoints.resize(1);
-    s.task = control::TherapyTask::joint(e);
+    s.loop.task = control::TherapyTask::joint(e);
     s.seed = seed;
     return run_session(s, testing::controller_for(s, "ctc"));
   };
@@ -180,21 +180,21 @@ TEST(Session, ADisturbanceBeyondTheActuatorsStopsTheExerciseSafely) {
     ASSERT_TRUE(record.tau_sent.allFinite());
   }
   EXPECT_EQ(r.log.records().back().safety, control::SafetyState::kStopped);
-  EXPECT_NEAR(r.log.records().back().t - r.events.front().t, s.supervisor.hold_time, 2 * s.dt);
+  EXPECT_NEAR(r.log.records().back().t - r.events.front().t, s.loop.supervisor.hold_time, 2 * s.loop.tick.dt);
 }
 
 TEST(Session, TheTrackingErrorBoundStopsAnArmThatDoesNotFollow) {
   // CTC tracks this exercise within about 0.3° (docs/results.md): a bound below that must trip,
   // one well above it must not.
   SessionSetup tight = setup_for("elbow-flexion-slow", "s1");
-  tight.supervisor.tracking_error_joint = core::deg_to_rad(0.05);
+  tight.loop.supervisor.tracking_error_joint = core::deg_to_rad(0.05);
   const SessionResult stopped = run_session(tight, testing::controller_for(tight, "ctc"));
   ASSERT_FALSE(stopped.events.empty());
   EXPECT_EQ(stopped.events.front().kind, control::SafetyEventKind::kTrackingError);
   EXPECT_GT(stopped.events.front().value, core::deg_to_rad(0.05));
   EXPECT_GE(stopped.events.front().joint, 0);  // the joint, named (a held one may go first)
   SessionSetup loose = setup_for("elbow-flexion-slow", "s1");
-  loose.supervisor.tracking_error_joint = core::deg_to_rad(5.0);
+  loose.loop.supervisor.tracking_error_joint = core::deg_to_rad(5.0);
   EXPECT_TRUE(run_session(loose, testing::controller_for(loose, "ctc")).events.empty());
 }
 
@@ -256,8 +256,8 @@ TEST(Session, ASpasticCatchPausesTheExerciseWhichThenResumesAndRunsToItsEnd) {
   EXPECT_EQ(resumes, pauses);
   // Paused, the reference stands still; it never jumps (the task's clock ramps).
   double dq_step_max = 0.0;  // the unpaused trajectory's largest change of speed in a tick
-  for (double t = 0.0; t < s.task.duration(); t += kDt) {
-    dq_step_max = std::max(dq_step_max, std::abs(s.task.joint_sample(t + kDt).dq[3] - s.task.joint_sample(t).dq[3]));
+  for (double t = 0.0; t < s.loop.task.duration(); t += kDt) {
+    dq_step_max = std::max(dq_step_max, std::abs(s.loop.task.joint_sample(t + kDt).dq[3] - s.loop.task.joint_sample(t).dq[3]));
   }
   const auto& records = r.log.records();
   double still = 0.0;  // time at rate 0
@@ -275,19 +275,19 @@ TEST(Session, ASpasticCatchPausesTheExerciseWhichThenResumesAndRunsToItsEnd) {
     // The reference's speed changes by its own acceleration (at most the unpaused trajectory's,
     // per tick) and by the ramp's (at most the exercise's 60°/s over the ramp time) only;
     // stopping it at once would change it by up to 1 rad/s in one tick.
-    const double ramp = core::deg_to_rad(60.0) / s.tick.pause_ramp_time;
+    const double ramp = core::deg_to_rad(60.0) / s.loop.tick.pause_ramp_time;
     EXPECT_LE(std::abs(b.dq_ref[3] - a.dq_ref[3]), ramp * kDt + dq_step_max + 1e-12) << b.t;
   }
   EXPECT_GT(still, 0.5);
   // The whole reference ran, and the session ended when it had: on the task's clock, at the tick
   // the unpaused session ends at (its reference and settle time), within the loops' tick budget.
-  control::SessionTickConfig c = s.tick;
-  c.dt = s.dt;
-  c.settle_after = s.settle_time;
-  const double unpaused_end = static_cast<double>(s.task.max_ticks(s.settle_time, c.settle_time, s.dt) - 1) * s.dt;
+  control::SessionTickConfig c = s.loop.tick;
+  c.dt = s.loop.tick.dt;
+  c.settle_after = s.loop.tick.settle_after;
+  const double unpaused_end = static_cast<double>(s.loop.task.max_ticks(s.loop.tick.settle_after, c.settle_time, s.loop.tick.dt) - 1) * s.loop.tick.dt;
   EXPECT_NEAR(records.back().t - lag, unpaused_end, 1.5 * kDt);
-  EXPECT_LT(static_cast<std::int64_t>(records.size()), control::session_max_ticks(s.task, c, s.supervisor));
-  EXPECT_NEAR(records.back().q_ref[3], s.task.joint_sample(s.task.duration()).q[3], 1e-9);
+  EXPECT_LT(static_cast<std::int64_t>(records.size()), control::session_max_ticks(s.loop.task, c, s.loop.supervisor));
+  EXPECT_NEAR(records.back().q_ref[3], s.loop.task.joint_sample(s.loop.task.duration()).q[3], 1e-9);
 }
 
 // Progress (the command line's bar) is the task's: it never goes back, stands still while paused,
@@ -343,7 +343,7 @@ TEST(Session, AStuckEncoderBrakesInsteadOfHoldingOnItsReading) {
   EXPECT_TRUE(link.braked());  // the brakes held by the session's end
   // The true elbow never left its workspace (the hold, trusting the frozen reading, let it go
   // 7° beyond: docs/safety.md).
-  const auto& limits = s.robot.joints[3].limits;
+  const auto& limits = s.loop.robot.joints[3].limits;
   for (const core::TruthSample& t : r.truth) {
     ASSERT_GE(t.q[3], limits.lower);
     ASSERT_LE(t.q[3], limits.upper);

@@ -29,7 +29,7 @@ struct ExtrinsicsScene {
     arm.joints[kinematics::kForearmJoint - 1].dh.d -= 0.008;
     arm.joints[1].dh.theta_offset += 0.005;
     arm.joints[3].dh.theta_offset -= 0.004;
-    T_cam_base = sim::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX()).inverse();
+    T_cam_base = vision::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX()).inverse();
     T_tool_bundle.linear() = Eigen::AngleAxisd(core::deg_to_rad(2.0), core::Vector3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
     T_tool_bundle.translation() = core::Vector3(0.005, -0.003, 0.004);
   }

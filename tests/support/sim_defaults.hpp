@@ -69,14 +69,13 @@ inline control::NominalModel default_nominal(const kinematics::RobotModel& robot
 /// supervisor limits.
 inline sim::SessionSetup session_setup(const std::string& exercise, const std::string& subject, sim::CameraMode mode) {
   sim::SessionSetup s;
-  s.robot = shipped_robot();
+  s.loop.robot = shipped_robot();
   s.subject = sim::load_subject(shipped_file("subjects", subject));
   s.plant = default_plant();
-  s.nominal_model = default_nominal(s.robot).model;
-  const std::string path = shipped_file("exercises", exercise);
-  const bool cartesian = control::exercise_space(path) == "cartesian";
-  s.task = cartesian ? control::TherapyTask::cartesian(control::load_cartesian_exercise(path, s.robot))
-                     : control::TherapyTask::joint(control::load_exercise(path, s.robot));
+  s.loop.envelope = s.subject.envelope;
+  s.loop.nominal = default_nominal(s.loop.robot);
+  s.loop.task = control::load_therapy_task(shipped_file("exercises", exercise), s.loop.robot);
+  const bool cartesian = s.loop.task.is_cartesian();
   s.uncertainty.camera_scale = 0.005;
   if (!cartesian) {
     s.uncertainty = sim::KinematicUncertainty::none();
@@ -88,11 +87,11 @@ inline sim::SessionSetup session_setup(const std::string& exercise, const std::s
   s.camera.simulated = vision::parse_simulated_camera_config(simulated.at("simulated_camera"));
   s.camera.detector = vision::load_detector_config(shipped_file("vision", "default"));
   s.camera.T_base_cam =
-      sim::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
-  s.tick.observer.bandwidth_hz = 8.0;  // config/sim/default.yaml's loop.observer_bandwidth_hz
-  s.tick.observer.rotor_inertia = kinematics::armature_of(s.robot);  // the nominal model has none
-  s.tick.observer.coulomb = default_nominal(s.robot).coulomb;
-  s.tick.observer.coulomb_smoothing = default_nominal(s.robot).coulomb_smoothing;
+      vision::look_at(core::Vector3(0.45, 0.25, -0.55), core::Vector3(0.30, 0.17, 0.40), core::Vector3::UnitX());
+  s.loop.tick.observer.bandwidth_hz = 8.0;  // config/sim/default.yaml's loop.observer_bandwidth_hz
+  s.loop.tick.observer.rotor_inertia = kinematics::armature_of(s.loop.robot);  // the nominal model has none
+  s.loop.tick.observer.coulomb = default_nominal(s.loop.robot).coulomb;
+  s.loop.tick.observer.coulomb_smoothing = default_nominal(s.loop.robot).coulomb_smoothing;
   return s;
 }
 
@@ -100,15 +99,15 @@ inline sim::SessionSetup session_setup(const std::string& exercise, const std::s
 /// file's k_n (Cartesian laws only).
 inline std::unique_ptr<control::Controller> controller_for(const sim::SessionSetup& s, const std::string& name,
                                                            double null_space_gain = -1.0) {
-  const control::NominalModel nominal = default_nominal(s.robot);
+  const control::NominalModel nominal = default_nominal(s.loop.robot);
   const std::string path = shipped_file("controllers", name);
-  if (null_space_gain < 0.0 || !s.task.is_cartesian()) {
-    return control::load_controller(path, nominal, s.task, s.robot, s.dt);
+  if (null_space_gain < 0.0 || !s.loop.task.is_cartesian()) {
+    return control::load_controller(path, nominal, s.loop.task, s.loop.robot, s.loop.tick.dt);
   }
   control::AdaptiveTdeFile file = control::load_adaptive_tde_file(path);
   file.gains.null_space_gain = null_space_gain;
   return std::make_unique<control::AdaptiveTdeController>(
-      nominal, control::adaptive_tde_config(file, nominal, s.robot, s.task.cartesian_task(), s.task.rest(), s.dt));
+      nominal, control::adaptive_tde_config(file, nominal, s.loop.robot, s.loop.task.cartesian_task(), s.loop.task.rest(), s.loop.tick.dt));
 }
 
 /// A Cartesian exercise file with its repetitions changed.

@@ -124,4 +124,18 @@ void CameraModel::validate(const std::string& where) const {
   }
 }
 
+core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& target, const core::Vector3& image_up) {
+  const core::Vector3 z = (target - position).normalized();
+  const core::Vector3 y = (-image_up + image_up.dot(z) * z).normalized();  // image down
+  if (!z.allFinite() || !y.allFinite() || y.norm() < 0.5) {
+    throw InputError("camera placement: the view direction and the image's up direction must not be parallel");
+  }
+  core::Isometry3 T = core::Isometry3::Identity();
+  T.linear().col(0) = y.cross(z);
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = position;
+  return T;
+}
+
 }  // namespace exoservo::vision

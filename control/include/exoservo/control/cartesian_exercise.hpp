@@ -8,12 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "exoservo/control/task_space.hpp"
 #include "exoservo/control/trajectory.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
 
 namespace exoservo::control {
-
-enum class CartesianTask { kPosition, kPose };  ///< 3-D hand position, or 6-D hand pose
 
 struct CartesianTarget {
   std::string name;
@@ -32,8 +31,9 @@ struct CartesianExercise {
   std::vector<CartesianTarget> targets;
 };
 
-/// "joint" or "cartesian", as the exercise file says (its `space:` key).
-std::string exercise_space(const std::string& path);
+/// The space an exercise file's task lives in (its `space:` key, joint or cartesian); anything
+/// else is a ConfigError naming the file and the line.
+TaskSpace exercise_space(const std::string& path);
 
 /// Reads and validates a Cartesian exercise file; the whole path must be reachable from the rest
 /// posture with every joint 5° inside its workspace (checked by following it with the nominal

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
+#include "exoservo/control/task_space.hpp"
 #include "exoservo/control/trajectory.hpp"
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
@@ -27,9 +28,6 @@ struct NominalModel {
   /// speed does not chatter the friction term, rad/s.
   double coulomb_smoothing = 0.02;
 };
-
-/// Which reference a law follows.
-enum class TaskSpace { kJoint, kCartesian };
 
 /// The hand reference in the camera frame: x_d, ẋ_d, ẍ_d and, for the pose task, the orientation.
 struct CartesianReference {

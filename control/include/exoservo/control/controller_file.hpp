@@ -28,9 +28,9 @@ std::unique_ptr<Controller> load_controller(const std::string& path, const Nomin
 std::unique_ptr<JointController> load_joint_controller(const std::string& path, const NominalModel& nominal);
 std::unique_ptr<JointController> parse_joint_controller(const core::ConfigNode& root, const NominalModel& nominal);
 
-/// Whether a controller file holds a joint-space law (pid, ctc, smc) or a Cartesian one
-/// (adaptive-tde, adaptive-jacobian); throws ConfigError on an unknown law.
-bool is_cartesian_controller(const std::string& path);
+/// The shipped law a session runs when none is named: adaptive-tde for a Cartesian task (seed
+/// 001), ctc for a joint one (seed 000's computed torque with its integral term).
+const char* default_controller(TaskSpace space) noexcept;
 
 /// An adaptive-tde controller file: its name, gains and the adaptation bounds (fractions of the
 /// nominal lengths, metres around the nominal tool offset).

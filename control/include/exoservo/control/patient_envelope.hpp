@@ -29,6 +29,14 @@ struct PatientEnvelope {
   int line = 0;
 };
 
+/// The loop's part of a subject file: who the patient is and the envelope their therapist set
+/// (the body the simulator draws its plant from is sim::load_subject's).
+struct Patient {
+  std::string name;
+  PatientEnvelope envelope;
+};
+Patient load_patient(const std::string& subject_file);
+
 /// `envelope: {lower_deg: [7], upper_deg: [7], max_velocity_deg_s: [7], max_hand_speed_m_s: v}`
 /// (each lower < upper; the speeds optional).
 PatientEnvelope parse_envelope(const core::ConfigNode& node);

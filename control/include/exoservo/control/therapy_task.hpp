@@ -41,6 +41,9 @@ class TherapyTask {
   std::int64_t max_ticks(double settle_after, double cartesian_settle, double dt) const noexcept;
   /// Joints that move (joint tasks; all seven for Cartesian ones).
   const std::vector<int>& moving_joints() const noexcept { return moving_joints_; }
+  /// A calibration plan's dwells (a joint exercise with `calibration: true`), which must see the
+  /// arm as it really is.
+  bool calibration_plan() const noexcept { return calibration_plan_; }
 
  private:
   std::string name_;
@@ -50,6 +53,11 @@ class TherapyTask {
   std::optional<JointTrajectory> joints_;
   std::optional<CartesianPath> path_;
   std::vector<int> moving_joints_;
+  bool calibration_plan_ = false;
 };
+
+/// The task an exercise file describes, joint or Cartesian by its `space:` (the one place that
+/// tells them apart); the file is read and checked as load_exercise or load_cartesian_exercise do.
+TherapyTask load_therapy_task(const std::string& path, const kinematics::RobotModel& robot);
 
 }  // namespace exoservo::control

@@ -47,10 +47,6 @@ struct CameraRigConfig {
   CameraFaults faults;
 };
 
-/// A camera pose in the base frame from where it is, what it looks at and which base direction
-/// shows as "up" in the image (camera frame: z along the optical axis, y down in the image).
-core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& target, const core::Vector3& image_up);
-
 class CameraRig {
  public:
   CameraRig(CameraRigConfig config, std::uint64_t seed);

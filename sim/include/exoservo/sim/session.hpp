@@ -17,6 +17,7 @@
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/control/therapy_task.hpp"
 #include "exoservo/core/truth_sample.hpp"
+#include "exoservo/session/session.hpp"
 #include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/sim/plant_config.hpp"
 #include "exoservo/sim/simulated_world.hpp"
@@ -26,14 +27,13 @@
 namespace exoservo::sim {
 
 struct SessionSetup {
-  kinematics::RobotModel robot;  ///< as the robot file describes it
-  Subject subject;
+  /// What the loop is built from (session/session.hpp): the robot file, the nominal model, the
+  /// task, the envelope, the limits, the fusion, the tick's settings (its dt the plant's step).
+  session::LoopSetup loop;
+  Subject subject;  ///< the plant's patient: body, passive joints, spasticity
   PlantConfig plant;
   /// The arm's and camera's differences from the files (none: KinematicUncertainty::none()).
   KinematicUncertainty uncertainty;
-  control::SupervisorLimits supervisor;
-  kinematics::RobotModel nominal_model;  ///< what the loop knows
-  control::TherapyTask task;
   CameraRigConfig camera;  ///< intrinsics and placement as the files say (the truth is derived); kOff: none
   /// The camera placement the loop believes when a calibration gives it (--calibration); unset:
   /// the truth off by the uncertainty's draw.
@@ -41,11 +41,7 @@ struct SessionSetup {
   /// The intrinsics the loop's tracker uses when not the file's (a calibrated camera); the true
   /// camera stays the file's with the uncertainty's focal-length scale.
   std::optional<vision::CameraModel> tracker_intrinsics;
-  adaptive::FusionConfig fusion;
-  control::SessionTickConfig tick;  ///< its dt is set from `dt`
   std::uint64_t seed = 1;
-  double dt = 0.0005;        ///< 2 kHz (Rahman et al. §IV, Brahmi et al. §4.1)
-  double settle_time = 1.0;  ///< s simulated after the reference ends (joint tasks)
 };
 
 struct SessionResult {

@@ -66,4 +66,9 @@ struct CameraModel {
   void validate(const std::string& where) const;
 };
 
+/// A camera pose in the base frame from where it is, what it looks at and which base direction
+/// shows as "up" in the image (camera frame: z along the optical axis, y down in the image).
+/// Throws InputError when the view and the up direction are parallel.
+core::Isometry3 look_at(const core::Vector3& position, const core::Vector3& target, const core::Vector3& image_up);
+
 }  // namespace exoservo::vision

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace exoservo::apps {
+namespace exoservo::session {
 
 /// The configuration directory; throws InputError naming every place tried when none exists.
 std::string config_dir();
@@ -13,4 +13,4 @@ std::string config_dir();
 /// Throws InputError when neither exists.
 std::string resolve_config_file(const std::string& category, const std::string& name_or_path);
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::session

@@ -1,4 +1,4 @@
-#include "config_paths.hpp"
+#include "exoservo/session/config_paths.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -6,7 +6,7 @@
 
 #include "exoservo/core/error.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::session {
 namespace fs = std::filesystem;
 
 std::string config_dir() {
@@ -44,4 +44,4 @@ std::string resolve_config_file(const std::string& category, const std::string& 
                    shipped.string() + ")");
 }
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::session
