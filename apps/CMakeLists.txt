@@ -25,7 +25,6 @@ add_library(exoservo_cli STATIC
   src/command_run.cpp
   src/command_sim.cpp
   src/dataset_import.cpp
-  src/dataset_recording.cpp
   src/fault_matrix.cpp
   src/link_json.cpp
   src/live_camera.cpp

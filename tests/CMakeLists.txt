@@ -32,7 +32,7 @@ function(exoservo_add_test name)
 endfunction()
 
 exoservo_add_test(core_test
-  SOURCES core/clock_test.cpp core/config_node_test.cpp core/error_test.cpp core/mailbox_test.cpp core/number_text_test.cpp
+  SOURCES core/clock_test.cpp core/config_node_test.cpp core/error_test.cpp core/mailbox_test.cpp core/number_text_test.cpp core/statistics_test.cpp
   LIBS exoservo::core)
 
 exoservo_add_test(kinematics_test

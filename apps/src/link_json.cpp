@@ -1,5 +1,6 @@
 #include "link_json.hpp"
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/report/metrics.hpp"
 
 namespace exoservo::apps {
@@ -20,9 +21,9 @@ nlohmann::ordered_json link_json(const robotlink::RobotClient& client) {
           {"stale_ticks", c.stale_ticks},
           {"commands_sent", c.commands_sent},
           {"send_failures", c.send_failures},
-          {"round_trip_ms_p50", 1000.0 * report::percentile(rtt, 50)},
-          {"round_trip_ms_p99", 1000.0 * report::percentile(rtt, 99)},
-          {"round_trip_ms_max", 1000.0 * report::percentile(rtt, 100)}};
+          {"round_trip_ms_p50", 1000.0 * core::percentile(rtt, 50)},
+          {"round_trip_ms_p99", 1000.0 * core::percentile(rtt, 99)},
+          {"round_trip_ms_max", 1000.0 * core::percentile(rtt, 100)}};
 }
 
 }  // namespace exoservo::apps

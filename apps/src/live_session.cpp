@@ -11,8 +11,10 @@
 #include <optional>
 #include <thread>
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/session/config_paths.hpp"
-#include "dataset_recording.hpp"
+#include "exoservo/session/recording.hpp"
+#include "exoservo/session/run_description.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/base_frame_reference.hpp"
 #include "exoservo/control/cartesian_exercise.hpp"
@@ -232,9 +234,9 @@ LiveOutcome run_live(const LiveRequest& request) {
   check_start(first, task, robot, request.robot_url);
 
   report::prepare_output_dir(request.out_dir);
-  std::unique_ptr<Recording> recording;
+  std::unique_ptr<session::Recording> recording;
   if (!request.record_dir.empty()) {
-    RecordingSource source;
+    session::RecordingSource source;
     source.producer = "run";
     source.truth = false;
     source.files = loaded.files;
@@ -248,16 +250,16 @@ LiveOutcome run_live(const LiveRequest& request) {
     calibration::CalibrationFile placement;
     placement.T_base_cam = T_base_cam;
     source.calibration_yaml = calibration::calibration_yaml(calibration ? *calibration : placement);
-    recording = std::make_unique<Recording>(request.record_dir, source);
+    recording = std::make_unique<session::Recording>(request.record_dir, source);
   }
 
   control::SessionTick tick = session::make_session_tick(loaded.loop, std::move(loaded.controller), T_base_cam);
   if (camera && recording) {
-    camera->set_frame_sink(recording->taps().frames);
+    camera->set_frame_sink(recording->frame_sink());
   }
   control::SessionLog log;
   log.reserve(static_cast<std::size_t>(max_ticks));
-  control::TeeRecorder recorder(log, recording ? recording->taps().recorder : nullptr);
+  control::TeeRecorder recorder(log, recording ? recording->recorder() : nullptr);
   LiveStatus status;
   const StopSignals signals;
 
@@ -306,37 +308,11 @@ LiveOutcome run_live(const LiveRequest& request) {
     std::rethrow_exception(failure);
   }
 
-  report::RunInfo info;
+  report::RunInfo info = session::describe_run(loaded.loop, loaded.subject_name, tick, stats, camera != nullptr);
   info.live = true;
   info.scored_against = "the encoders through the nominal model (a live run has no truth)";
-  info.controller = loaded.controller_name;
-  info.exercise = task.name();
-  info.subject = loaded.subject_name;
-  info.dt = config.dt;
-  report::set_robot(info, robot, loaded.loop.envelope);
-  info.moving_joints = task.moving_joints();
-  const control::PhaseMachine& phases = tick.phases();
-  const bool path_finished = cartesian && phases.phase() == control::SessionPhase::kExercising &&
-                             tick.finished(stats.end_time);
-  figures.finished = figures.finished || path_finished;
-  if (cartesian) {
-    info.cartesian = true;
-    info.task = task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
-    info.measured_source = "camera (fused with the encoders)";
-    if (phases.exercise_start() >= 0.0) {
-      for (const auto& [a, b] : task.moves()) {
-        info.moves.emplace_back(phases.exercise_start() + a, phases.exercise_start() + b);
-      }
-    }
-    std::vector<adaptive::FusionEvent> fusion_events;
-    for (std::size_t i = 0; i < tick.fusion().event_count(); ++i) {
-      fusion_events.push_back(tick.fusion().event(i));
-    }
-    info.notes = session_notes(fusion_events, phases.exercise_start(), path_finished,
-                               phases.phase() == control::SessionPhase::kHolding);
-  } else if (camera) {
-    info.measured_source = "camera (fused with the encoders)";
-  }
+  info.moving_joints = task.moving_joints();  // a Cartesian task's too (all seven), as a live report has them
+  figures.finished = figures.finished || session::path_finished(tick, stats);
   if (camera) {
     const LiveCameraFigures& f = camera->figures();
     info.camera_frames = static_cast<int>(f.frames);
@@ -350,29 +326,15 @@ LiveOutcome run_live(const LiveRequest& request) {
   }
   info.mailbox_dropped = mailbox.dropped();
   const control::SafetySupervisor& supervisor = tick.supervisor();
-  info.stopped = supervisor.stopped();
-  for (std::size_t i = 0; i < supervisor.event_count(); ++i) {
-    const control::SafetyEvent& e = supervisor.event(i);
-    info.events.push_back(
-        {e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit, control::stops_session(e.kind)});
-  }
-  info.tick_us = stats.tick_us;
-  info.wall_seconds = stats.wall_seconds;
   // The robot's clock on the loop's: the median over the ticks (each state's age at its tick, up
   // to a robot tick plus the latency, is the spread about it).
   const bool have_offset = !figures.robot_clock_offset.empty();
-  const double robot_clock_offset = have_offset ? report::percentile(figures.robot_clock_offset, 50) : 0.0;
+  const double robot_clock_offset = have_offset ? core::percentile(figures.robot_clock_offset, 50) : 0.0;
   if (recording) {
     const datasets::WriterStats w = recording->close(
         have_offset ? std::optional<std::int64_t>(datasets::to_ns(robot_clock_offset)) : std::nullopt);
     info.recording_dir = request.record_dir;
-    info.recording = {{"joint_rows", static_cast<double>(w.joints)},
-                      {"measurement_rows", static_cast<double>(w.measurements)},
-                      {"event_rows", static_cast<double>(w.events)},
-                      {"estimate_rows", static_cast<double>(w.estimates)},
-                      {"rows_dropped", static_cast<double>(w.joints_dropped + w.measurements_dropped +
-                                                           w.events_dropped + w.estimates_dropped)},
-                      {"megabytes", static_cast<double>(w.bytes) / 1e6}};
+    info.recording = session::recording_counts(w, false, 0.0);
   }
   const std::vector<core::TruthSample> truth = encoder_truth(log.records(), nominal.model, cartesian, T_base_cam.inverse());
   const report::SessionView view(log.records(), truth);
@@ -381,10 +343,10 @@ LiveOutcome run_live(const LiveRequest& request) {
   j["link"] = link_json(client);
   const bool robot_braked = (client.last_state().faults & robotlink::fault::kWatchdog) != 0;
   j["live"] = {{"stop_cause", stop_cause(figures, supervisor, robot_braked)},
-               {"tick_lateness_ms_p50", ms(report::percentile(figures.lateness, 50))},
-               {"tick_lateness_ms_p99", ms(report::percentile(figures.lateness, 99))},
-               {"tick_lateness_ms_p999", ms(report::percentile(figures.lateness, 99.9))},
-               {"tick_lateness_ms_max", ms(report::percentile(figures.lateness, 100))},
+               {"tick_lateness_ms_p50", ms(core::percentile(figures.lateness, 50))},
+               {"tick_lateness_ms_p99", ms(core::percentile(figures.lateness, 99))},
+               {"tick_lateness_ms_p999", ms(core::percentile(figures.lateness, 99.9))},
+               {"tick_lateness_ms_max", ms(core::percentile(figures.lateness, 100))},
                {"overruns", figures.overruns},
                {"robot_clock_offset_s", have_offset ? nlohmann::ordered_json(robot_clock_offset) : nullptr},
                {"log_rows_dropped", log.dropped()},
@@ -401,15 +363,12 @@ LiveOutcome run_live(const LiveRequest& request) {
                            {"skipped", f.skipped},
                            {"before_start", f.before_start},
                            {"latency_compensation_ms", request.camera_latency_ms},
-                           {"delay_ms_p50", report::percentile(f.delay_ms, 50)},
-                           {"delay_ms_p99", report::percentile(f.delay_ms, 99)},
-                           {"delay_ms_max", report::percentile(f.delay_ms, 100)},
+                           {"delay_ms_p50", core::percentile(f.delay_ms, 50)},
+                           {"delay_ms_p99", core::percentile(f.delay_ms, 99)},
+                           {"delay_ms_max", core::percentile(f.delay_ms, 100)},
                            {"ended", f.ended}};
   }
-  const int stride = static_cast<int>(control::log_stride(config));
-  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(view, stride));
-  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(view, info, metrics));
-  report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
+  session::write_run_files(request.out_dir, view, info, metrics, config, j.dump(2) + "\n");
 
   const auto& live = j["live"];
   const robotlink::ClientCounters& c = client.counters();

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/session/config_paths.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/datasets/reader.hpp"
@@ -126,7 +127,7 @@ std::string replay_camera_only(const ReplayRequest& request, const ExtractedFile
   const Tracked tracked = track_images(request, *tracker, frames_total);
 
   const double duration = tracked.last_t - tracked.first_t;
-  const double median_px = median(tracked.reprojection_px);
+  const double median_px = core::median(tracked.reprojection_px);
   nlohmann::ordered_json replay;
   replay["mode"] = "tracker on a camera-only dataset";
   replay["camera_only"] = true;

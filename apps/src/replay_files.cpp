@@ -120,12 +120,5 @@ std::string replay_html_head(const std::string& dataset, const std::string& what
   return html + "</table>\n";
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  return values[values.size() / 2];
-}
 
 }  // namespace exoservo::apps

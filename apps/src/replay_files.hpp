@@ -55,7 +55,5 @@ std::uint64_t check_images_present(const std::string& dataset);
 /// report.html's head, title and a table of the replay section's figures.
 std::string replay_html_head(const std::string& dataset, const std::string& what, const nlohmann::ordered_json& replay);
 
-/// The median (0 for none).
-double median(std::vector<double> values);
 
 }  // namespace exoservo::apps

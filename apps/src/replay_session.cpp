@@ -13,6 +13,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/session/config_paths.hpp"
 #include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/control/controller_file.hpp"
@@ -157,7 +158,7 @@ nlohmann::ordered_json replay_section(const ReplayFigures& figures, const contro
       figures.ticks > 0 ? std::sqrt(figures.torque_sq / static_cast<double>(figures.ticks)) : 0.0;
   replay["real_time_factor"] = stats.wall_seconds > 0 ? duration / stats.wall_seconds : 0.0;
   // The tick body's own wall time bounds the factor at dt / tick: the rest is the pacer's.
-  replay["tick_us_median"] = median(stats.tick_us);
+  replay["tick_us_median"] = core::median(stats.tick_us);
   return replay;
 }
 

@@ -20,7 +20,8 @@
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/sim/session.hpp"
-#include "dataset_recording.hpp"
+#include "exoservo/session/recording.hpp"
+#include "exoservo/session/run_description.hpp"
 #include "progress_bar.hpp"
 #include "exoservo/session/session.hpp"
 #include "exoservo/sim/simulation_config.hpp"
@@ -67,62 +68,21 @@ void record_camera(const sim::SessionResult& result, report::RunInfo& info) {
 
 }  // namespace
 
-std::vector<std::string> session_notes(const std::vector<adaptive::FusionEvent>& fusion_events, double exercise_start,
-                                       bool finished, bool camera_lost) {
-  std::vector<std::pair<double, std::string>> notes;
-  for (const adaptive::FusionEvent& e : fusion_events) {
-    notes.emplace_back(
-        e.t, fmt::format("t = {:.3f} s: {} → {}", e.t, adaptive::to_string(e.from), adaptive::to_string(e.to)));
-  }
-  if (exercise_start >= 0.0) {
-    notes.emplace_back(exercise_start, fmt::format("t = {:.3f} s: the path starts", exercise_start));
-  }
-  std::stable_sort(notes.begin(), notes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::string> out;
-  for (auto& [t, text] : notes) {
-    out.push_back(std::move(text));
-  }
-  if (!finished) {
-    out.push_back(camera_lost ? "the camera was lost: the posture was held" : "the path did not finish");
-  }
-  return out;
-}
-
 namespace {
 
-// What the run tells the report: names, the task, the events, the timing, the camera.
-report::RunInfo run_info(const RunRequest& request, const session::LoadedSession& loaded, const sim::SessionSetup& setup,
-                         sim::CameraMode camera_mode, const sim::SessionResult& result) {
-  const session::LoopSetup& loop = setup.loop;
-  report::RunInfo info;
-  info.controller = loaded.controller_name;
-  info.exercise = loop.task.name();
-  info.subject = setup.subject.name;
+// What the run tells the report: session's description, with what only the simulator knows (the
+// seed, the camera's figures, the plant's true parameters).
+report::RunInfo run_info(const RunRequest& request, const sim::SessionSetup& setup, const sim::SessionResult& result) {
+  report::RunInfo info = result.info;
   info.seed = request.seed;
-  info.dt = loop.tick.dt;
-  report::set_robot(info, loop.robot, loop.envelope);
   info.stopped = result.stopped || result.camera_lost;
-  for (const control::SafetyEvent& e : result.events) {
-    info.events.push_back(
-        {e.t, control::to_string(e.kind), e.joint + 1, e.value, e.limit, control::stops_session(e.kind)});
-  }
-  info.tick_us = result.loop.tick_us;
-  info.wall_seconds = result.loop.wall_seconds;
   record_camera(result, info);
   info.mailbox_dropped = result.mailbox_dropped;
-  if (!loop.task.is_cartesian()) {
-    info.moving_joints = loop.task.moving_joints();
-    info.measured_source = camera_mode == sim::CameraMode::kOff ? "encoders" : "camera (fused with the encoders)";
-    return info;
+  if (info.cartesian) {
+    const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
+    info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
+    info.camera_scale = setup.uncertainty.camera_scale;
   }
-  info.cartesian = true;
-  info.task = loop.task.cartesian_task() == control::CartesianTask::kPosition ? "position" : "pose";
-  info.moves = result.moves;
-  const kinematics::Vector5 gamma_true = kinematics::kinematic_parameters(result.true_model);
-  info.gamma_true.assign(gamma_true.data(), gamma_true.data() + 5);
-  info.camera_scale = setup.uncertainty.camera_scale;
-  info.notes = session_notes(result.fusion_events, result.exercise_start, result.finished, result.camera_lost);
-  info.measured_source = "camera (fused with the encoders)";
   return info;
 }
 
@@ -190,9 +150,9 @@ RunOutcome run_session(const RunRequest& request) {
   }
   const sim::SessionSetup setup = simulated_setup(request, loaded, simulation, camera_mode);
   report::prepare_output_dir(request.out_dir);
-  std::unique_ptr<Recording> recording;
+  std::unique_ptr<session::Recording> recording;
   if (!request.record_dir.empty()) {
-    RecordingSource source;
+    session::RecordingSource source;
     source.files = loaded.files;
     source.files.emplace_back("bundle", loaded.file.camera.bundle_file);
     source.files.emplace_back("tracker", loaded.file.camera.detector_file);
@@ -211,12 +171,17 @@ RunOutcome run_session(const RunRequest& request) {
     source.images = setup.camera.mode == sim::CameraMode::kRendered;
     source.seed = request.seed;
     source.camera = request.camera;
-    recording = std::make_unique<Recording>(request.record_dir, source);
+    recording = std::make_unique<session::Recording>(request.record_dir, source);
   }
 
   ProgressBar bar(fmt::format("{} · {} · {}", setup.loop.task.name(), controller_name, setup.subject.name),
                   request.show_progress);
-  sim::SessionTaps taps = recording ? recording->taps() : sim::SessionTaps{};
+  sim::SessionTaps taps;
+  if (recording) {
+    taps.recorder = recording->recorder();
+    taps.truth = recording->truth_sink();
+    taps.frames = recording->frame_sink();
+  }
   taps.link = request.link;
   const sim::SessionResult result =
       sim::run_session(setup, std::move(controller), [&bar](double f) { bar.update(f); }, taps);
@@ -225,22 +190,11 @@ RunOutcome run_session(const RunRequest& request) {
   RunOutcome out;
   out.request = request;
   out.out_dir = request.out_dir;
-  out.info = run_info(request, loaded, setup, camera_mode, result);
+  out.info = run_info(request, setup, result);
   out.log_rows_dropped = result.log.dropped();
   if (recording) {
-    const datasets::WriterStats w = recording->close();
-    const double minutes = out.info.wall_seconds > 0 ? (result.loop.end_time + config.dt) / 60.0 : 0.0;
-    out.info.recording = {{"joint_rows", static_cast<double>(w.joints)},
-                          {"measurement_rows", static_cast<double>(w.measurements)},
-                          {"event_rows", static_cast<double>(w.events)},
-                          {"truth_rows", static_cast<double>(w.truth)},
-                          {"estimate_rows", static_cast<double>(w.estimates)},
-                          {"images", static_cast<double>(w.images)},
-                          {"rows_dropped", static_cast<double>(w.joints_dropped + w.measurements_dropped +
-                                                               w.events_dropped + w.truth_dropped + w.estimates_dropped)},
-                          {"images_dropped", static_cast<double>(w.images_dropped)},
-                          {"megabytes", static_cast<double>(w.bytes) / 1e6},
-                          {"megabytes_per_recorded_minute", minutes > 0 ? static_cast<double>(w.bytes) / 1e6 / minutes : 0.0}};
+    out.info.recording = session::recording_counts(
+        recording->close(), true, out.info.wall_seconds > 0 ? result.loop.end_time + config.dt : 0.0);
     out.info.recording_dir = request.record_dir;
   }
   const report::SessionView log(result.log.records(), result.truth);
@@ -256,10 +210,8 @@ RunOutcome run_session(const RunRequest& request) {
     out.cartesian_error_mm.push_back(no_reference ? std::numeric_limits<double>::quiet_NaN()
                                                   : 1000.0 * (s.truth.x_ref - s.truth.x).norm());
   }
-  const int stride = static_cast<int>(control::log_stride(config));
-  report::write_file_atomically(request.out_dir + "/log.csv", report::log_csv(log, stride));
-  report::write_file_atomically(request.out_dir + "/report.html", report::html_report(log, out.info, out.metrics));
-  report::write_file_atomically(request.out_dir + "/metrics.json", report::metrics_json(out.metrics, out.info));
+  session::write_run_files(request.out_dir, log, out.info, out.metrics, config,
+                           report::metrics_json(out.metrics, out.info));
   return out;
 }
 

@@ -50,11 +50,6 @@ struct RunOutcome {
 /// Loads everything first (so a bad file fails before any simulation), runs, writes the files.
 RunOutcome run_session(const RunRequest& request);
 
-/// The report's notes of a Cartesian session: the fusion's changes of state and the path's start
-/// in time order, and why the path did not finish if it did not (`sim` and `run`).
-std::vector<std::string> session_notes(const std::vector<adaptive::FusionEvent>& fusion_events, double exercise_start,
-                                       bool finished, bool camera_lost);
-
 /// runs/<YYYYmmdd-HHMMSS>[-N]: a folder name that does not exist yet.
 std::string fresh_run_dir(const std::string& parent);
 

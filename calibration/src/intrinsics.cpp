@@ -1,3 +1,4 @@
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/calibration/intrinsics.hpp"
 
 #include <ceres/ceres.h>
@@ -40,12 +41,6 @@ constexpr double kMinTiltDeg = 10.0;
 constexpr double kMinSpreadDeg = 10.0;
 // Below this share of the image's coverage cells reached, distortion is learnt from too little.
 constexpr double kMinCoverage = 0.6;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Starting values: the focal length and principal point from the views' homographies
 // (cv::initCameraMatrix2D, Zhang's closed form with square pixels), each view's pose by PnP
@@ -220,7 +215,7 @@ IntrinsicsResult calibrate_intrinsics(const std::vector<ViewDetections>& views, 
       residuals_of(*active[a], s.intrinsics, s.fisheye, s.poses[a], fit);
       rms.push_back(fit.rms_px);
     }
-    const double med = median(rms);
+    const double med = core::median(rms);
     const std::size_t worst = static_cast<std::size_t>(std::max_element(rms.begin(), rms.end()) - rms.begin());
     const double limit = std::max(options.outlier_factor * med, options.outlier_floor_px);
     if (rms[worst] <= limit || static_cast<int>(active.size()) <= needed) {

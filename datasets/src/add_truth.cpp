@@ -1,3 +1,4 @@
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/datasets/add_truth.hpp"
 
 #include <fmt/core.h>
@@ -33,12 +34,6 @@ constexpr double kMismatchDeg = 0.5;
 // the server was late by that much, or its writer dropped rows. Counted and reported.
 constexpr std::int64_t kFarNs = 1'000'000;
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const auto at = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size()))));
-  std::nth_element(v.begin(), at, v.end());
-  return *at;
-}
 
 }  // namespace
 
@@ -137,8 +132,8 @@ AddTruthResult add_truth(const std::string& recording, const std::string& truth_
     if (result.rows == 0) {
       throw DatasetError(recording + "/joints/data.csv: no ticks to add the truth to");
     }
-    result.joint_difference_median_deg = percentile(difference_deg, 0.5);
-    result.joint_difference_p95_deg = percentile(difference_deg, 0.95);
+    result.joint_difference_median_deg = core::median(difference_deg);
+    result.joint_difference_p95_deg = core::percentile(difference_deg, 95);
     result.joint_difference_max_deg = *std::max_element(difference_deg.begin(), difference_deg.end());
     if (result.joint_difference_p95_deg > kMismatchDeg) {
       throw DatasetError(fmt::format(

@@ -1,3 +1,4 @@
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/report/metrics.hpp"
 
 #include <algorithm>
@@ -77,16 +78,6 @@ SessionView::SessionView(const std::vector<control::TickRecord>& records, const 
     throw InputError("report: " + std::to_string(records.size()) + " tick records but " +
                      std::to_string(truth.size()) + " truth samples");
   }
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::sort(values.begin(), values.end());
-  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
-  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
-  return values[index];
 }
 
 void set_robot(RunInfo& info, const kinematics::RobotModel& robot, const control::PatientEnvelope& envelope) {
@@ -233,8 +224,8 @@ Metrics compute_metrics(const SessionView& log, const RunInfo& info) {
       m.gamma_hat_final.push_back(samples.back().rec.gamma_hat[i]);
     }
   }
-  m.tick_us_p50 = percentile(info.tick_us, 50);
-  m.tick_us_p99 = percentile(info.tick_us, 99);
+  m.tick_us_p50 = core::percentile(info.tick_us, 50);
+  m.tick_us_p99 = core::percentile(info.tick_us, 99);
   m.tick_us_max = info.tick_us.empty() ? 0.0 : *std::max_element(info.tick_us.begin(), info.tick_us.end());
   m.real_time_factor = info.wall_seconds > 0.0 ? m.duration_s / info.wall_seconds : 0.0;
   for (int j : info.moving_joints) {
@@ -316,7 +307,7 @@ std::string metrics_json(const Metrics& m, const RunInfo& info) {
   }
   j["vision"] = {{"frames", info.camera_frames},
                  {"detections", info.camera_detections},
-                 {"latency_ms_p50", percentile(info.camera_latency_ms, 50)},
+                 {"latency_ms_p50", core::percentile(info.camera_latency_ms, 50)},
                  {"mailbox_dropped", info.mailbox_dropped},
                  {"by_status", statuses}};
   j["timing"] = {{"tick_us_p50", m.tick_us_p50},

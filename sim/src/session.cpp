@@ -1,6 +1,7 @@
 #include "exoservo/sim/session.hpp"
 
 #include "exoservo/core/error.hpp"
+#include "exoservo/session/run_description.hpp"
 #include "exoservo/sim/plant.hpp"
 #include "exoservo/sim/simulated_world.hpp"
 
@@ -53,9 +54,9 @@ SessionResult run_session(const SessionSetup& setup, std::unique_ptr<control::Co
       control::run_session_loop(tick, {world.clock(), driver, world.mailbox(), recorder, world}, max_ticks, progress);
 
   result.truth = world.take_truth();
+  result.info = session::describe_run(loop, setup.subject.name, tick, result.loop, setup.camera.mode != CameraMode::kOff);
   const control::PhaseMachine& phases = tick.phases();
-  result.finished = loop.task.is_cartesian() && phases.phase() == control::SessionPhase::kExercising &&
-                    tick.finished(result.loop.end_time);
+  result.finished = session::path_finished(tick, result.loop);
   result.camera_lost = phases.phase() == control::SessionPhase::kHolding;
   result.exercise_start = phases.exercise_start();
   if (result.exercise_start >= 0.0) {

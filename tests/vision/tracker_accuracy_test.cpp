@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/report/metrics.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/simulated_camera.hpp"
@@ -80,13 +81,13 @@ Errors measure(const TagBundle& bundle, int frames, std::uint64_t seed) {
 
 TEST(TrackerAccuracy, SixCentimetreTagAtOneToOneAndAHalfMetres) {
   const Errors e = measure(single_tag_bundle(0, 0.06), 200, 101);
-  const double p50 = report::percentile(e.position_mm, 50);
-  const double p95 = report::percentile(e.position_mm, 95);
-  const double r50 = report::percentile(e.orientation_deg, 50);
+  const double p50 = core::percentile(e.position_mm, 50);
+  const double p95 = core::percentile(e.position_mm, 95);
+  const double r50 = core::percentile(e.orientation_deg, 50);
   std::printf(
       "6 cm tag, 0.8–1.5 m, ≤50° tilt: detected %d/%d, position median %.2f mm p95 %.2f mm, "
       "orientation median %.3f° p95 %.3f°\n",
-      e.detected, e.frames, p50, p95, r50, report::percentile(e.orientation_deg, 95));
+      e.detected, e.frames, p50, p95, r50, core::percentile(e.orientation_deg, 95));
   EXPECT_GE(e.detected, 0.95 * e.frames);
   EXPECT_LE(p50, 2.0);
   EXPECT_LE(p95, 6.0);

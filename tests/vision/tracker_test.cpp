@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "exoservo/core/statistics.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/report/metrics.hpp"
 #include "exoservo/vision/camera_file.hpp"
@@ -147,12 +148,12 @@ TEST(Tracker, TheBundlePoseBeatsASingleTagPose) {
     }
   }
   ASSERT_GE(bundle_mm.size(), 100u);
-  const double b50 = report::percentile(bundle_mm, 50);
-  const double o50 = report::percentile(one_mm, 50);
+  const double b50 = core::percentile(bundle_mm, 50);
+  const double o50 = core::percentile(one_mm, 50);
   std::printf("hand-cuff bundle: median %.2f mm, p95 %.2f mm; its middle tag alone: median %.2f mm, p95 %.2f mm\n", b50,
-              report::percentile(bundle_mm, 95), o50, report::percentile(one_mm, 95));
+              core::percentile(bundle_mm, 95), o50, core::percentile(one_mm, 95));
   EXPECT_LT(b50, 0.75 * o50);
-  EXPECT_LT(report::percentile(bundle_mm, 95), report::percentile(one_mm, 95));
+  EXPECT_LT(core::percentile(bundle_mm, 95), core::percentile(one_mm, 95));
 }
 
 TEST(Tracker, APartlyOccludedBundleIsStillMeasured) {
@@ -227,7 +228,7 @@ TEST(Tracker, DecisionMarginMatchesApriltagsOwn) {
   apriltag_detector_destroy(detector);
   tag36h11_destroy(family);
   ASSERT_GE(relative.size(), 25u);
-  EXPECT_LT(report::percentile(relative, 50), 0.2);
+  EXPECT_LT(core::percentile(relative, 50), 0.2);
 }
 
 TEST(Tracker, BundleFilesAreValidated) {

@@ -197,7 +197,4 @@ std::string metrics_json(const Metrics& metrics, const RunInfo& info);
 /// log.csv text: one row every `stride` ticks; the columns are documented in report/README.md.
 std::string log_csv(const SessionView& log, int stride);
 
-/// Value of the p-th percentile (0..100) of `values` (nearest rank); 0 for an empty list.
-double percentile(std::vector<double> values, double p);
-
 }  // namespace exoservo::report

@@ -17,6 +17,7 @@
 #include "exoservo/control/supervisor.hpp"
 #include "exoservo/control/therapy_task.hpp"
 #include "exoservo/core/truth_sample.hpp"
+#include "exoservo/report/metrics.hpp"
 #include "exoservo/session/session.hpp"
 #include "exoservo/sim/camera_rig.hpp"
 #include "exoservo/sim/plant_config.hpp"
@@ -45,6 +46,9 @@ struct SessionSetup {
 };
 
 struct SessionResult {
+  /// The run as its report describes it (session/run_description.hpp); the rest of this result
+  /// is what only the simulator adds, and the same facts as values for the tests.
+  report::RunInfo info;
   control::SessionLog log;              ///< what the loop knew, every tick
   std::vector<core::TruthSample> truth; ///< what only the simulator knows, every tick (same index)
   kinematics::RobotModel true_model;

@@ -1,11 +1,11 @@
-#include "dataset_recording.hpp"
+#include "exoservo/session/recording.hpp"
 
 #include <fstream>
 
 #include "exoservo/core/error.hpp"
 #include "exoservo/core/version.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::session {
 namespace {
 
 datasets::SupervisorState supervisor_state(control::SafetyState s) noexcept {
@@ -106,12 +106,12 @@ Recording::Recording(const std::string& dir, const RecordingSource& source) : ga
 
 Recording::~Recording() = default;
 
-sim::SessionTaps Recording::taps() {
-  sim::SessionTaps taps;
-  taps.recorder = recorder_.get();
+control::Recorder* Recording::recorder() noexcept { return recorder_.get(); }
+
+std::function<void(const core::TruthSample&)> Recording::truth_sink() {
   datasets::DatasetWriter* writer = writer_.get();
   const kinematics::Vector5 gamma = gamma_true_;
-  taps.truth = [writer, gamma](const core::TruthSample& s) {
+  return [writer, gamma](const core::TruthSample& s) {
     datasets::TruthRow row;
     row.t_ns = datasets::to_ns(s.t);
     row.q = s.q;
@@ -121,10 +121,11 @@ sim::SessionTaps Recording::taps() {
     }
     writer->truth(row);
   };
-  taps.frames = [writer](const vision::Frame& f) {
-    writer->frame(datasets::to_ns(f.t_capture), f.sequence, f.image);
-  };
-  return taps;
+}
+
+std::function<void(const vision::Frame&)> Recording::frame_sink() {
+  datasets::DatasetWriter* writer = writer_.get();
+  return [writer](const vision::Frame& f) { writer->frame(datasets::to_ns(f.t_capture), f.sequence, f.image); };
 }
 
 datasets::WriterStats Recording::close(std::optional<std::int64_t> robot_clock_offset_ns) {
@@ -132,4 +133,30 @@ datasets::WriterStats Recording::close(std::optional<std::int64_t> robot_clock_o
   return writer_->stats();
 }
 
-}  // namespace exoservo::apps
+std::vector<std::pair<std::string, double>> recording_counts(const datasets::WriterStats& w, bool simulated,
+                                                             double recorded_seconds) {
+  const auto n = [](std::uint64_t v) { return static_cast<double>(v); };
+  const double megabytes = n(w.bytes) / 1e6;
+  if (!simulated) {
+    return {{"joint_rows", n(w.joints)},
+            {"measurement_rows", n(w.measurements)},
+            {"event_rows", n(w.events)},
+            {"estimate_rows", n(w.estimates)},
+            {"rows_dropped", n(w.joints_dropped + w.measurements_dropped + w.events_dropped + w.estimates_dropped)},
+            {"megabytes", megabytes}};
+  }
+  const double minutes = recorded_seconds / 60.0;
+  return {{"joint_rows", n(w.joints)},
+          {"measurement_rows", n(w.measurements)},
+          {"event_rows", n(w.events)},
+          {"truth_rows", n(w.truth)},
+          {"estimate_rows", n(w.estimates)},
+          {"images", n(w.images)},
+          {"rows_dropped",
+           n(w.joints_dropped + w.measurements_dropped + w.events_dropped + w.truth_dropped + w.estimates_dropped)},
+          {"images_dropped", n(w.images_dropped)},
+          {"megabytes", megabytes},
+          {"megabytes_per_recorded_minute", minutes > 0 ? megabytes / minutes : 0.0}};
+}
+
+}  // namespace exoservo::session

@@ -3,14 +3,20 @@
 // and the rendered images, each into the dataset writer's streams.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "exoservo/control/tick_record.hpp"
 #include "exoservo/datasets/writer.hpp"
-#include "exoservo/sim/session.hpp"
+#include "exoservo/core/truth_sample.hpp"
+#include "exoservo/vision/image.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::session {
 
 /// What a recording needs from the session it records.
 struct RecordingSource {
@@ -30,8 +36,11 @@ class Recording {
   /// Creates the dataset (DIR new or empty) and its writer. Throws DatasetError / InputError.
   Recording(const std::string& dir, const RecordingSource& source);
   ~Recording();
-  /// The taps a session feeds.
-  sim::SessionTaps taps();
+  /// What the loop feeds: its records and measurements (real-time safe).
+  control::Recorder* recorder() noexcept;
+  /// What a simulator feeds: each tick's truth, each rendered frame; a live camera its frames.
+  std::function<void(const core::TruthSample&)> truth_sink();
+  std::function<void(const vision::Frame&)> frame_sink();
   /// Closes the dataset (meta.yaml complete: true, with a live run's robot clock offset); its counts.
   datasets::WriterStats close(std::optional<std::int64_t> robot_clock_offset_ns = std::nullopt);
 
@@ -42,4 +51,9 @@ class Recording {
   kinematics::Vector5 gamma_true_;
 };
 
-}  // namespace exoservo::apps
+/// metrics.json's `recording` counts of a closed recording: rows and megabytes, and for a
+/// simulated one (truth and rendered images) those streams and the size per recorded minute.
+std::vector<std::pair<std::string, double>> recording_counts(const datasets::WriterStats& w, bool simulated,
+                                                             double recorded_seconds);
+
+}  // namespace exoservo::session
