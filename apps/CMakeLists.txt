@@ -26,13 +26,10 @@ add_library(exoservo_cli STATIC
   src/command_sim.cpp
   src/dataset_import.cpp
   src/fault_matrix.cpp
-  src/link_json.cpp
   src/live_camera.cpp
   src/live_pacer.cpp
   src/live_session.cpp
   src/mjpeg_stream.cpp
-  src/parse.cpp
-  src/progress_bar.cpp
   src/realtime_setup.cpp
   src/replay_camera_only.cpp
   src/replay_files.cpp
@@ -41,9 +38,10 @@ add_library(exoservo_cli STATIC
   src/replay_session.cpp
   src/robot_firmware.cpp
   src/robot_server.cpp
-  src/run_session.cpp
+  src/seed_option.cpp
+  src/summary.cpp
   src/server_camera.cpp
-  src/stop_signals.cpp)
+)
 target_include_directories(exoservo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(exoservo_cli PUBLIC exoservo::sim exoservo::vision exoservo::datasets exoservo::calibration exoservo::report exoservo::robotlink
                                    PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp PkgConfig::HTTPLIB)

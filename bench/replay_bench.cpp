@@ -18,7 +18,7 @@
 #include "exoservo/datasets/reader.hpp"
 #include "replay_pacer.hpp"
 #include "replay_session.hpp"
-#include "run_session.hpp"
+#include "exoservo/sim/simulated_run.hpp"
 
 namespace {
 
@@ -28,14 +28,14 @@ std::string g_dataset;
 double g_duration_s = 0.0;
 
 void record_reaching(const std::string& dir) {
-  exoservo::apps::RunRequest r;
+  exoservo::sim::SimulationRequest r;
   r.exercise = "reaching";
   r.controller = "adaptive-tde";
   r.subject = "s1";
   r.out_dir = dir + "/run";
   r.record_dir = dir + "/data";
   r.show_progress = false;
-  exoservo::apps::run_session(r);
+  exoservo::sim::run_simulation(r);
   g_dataset = r.record_dir;
 }
 

@@ -13,7 +13,7 @@
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/output_files.hpp"
-#include "parse.hpp"
+#include "exoservo/core/number_list.hpp"
 #include "exoservo/session/session_file.hpp"
 
 namespace exoservo::apps {
@@ -37,7 +37,7 @@ std::string run_calibrate_plan(const PlanRequest& request) {
   const session::SessionFile config =
       session::load_session_file(request.config.empty() ? session::resolve_config_file("sim", "default") : request.config);
   const control::NominalModel nominal = control::make_nominal_model(robot, config.loop.nominal);
-  const std::vector<double> rest_values = parse_number_list("--rest-deg", request.rest_deg);
+  const std::vector<double> rest_values = core::parse_number_list("--rest-deg", request.rest_deg);
   if (rest_values.size() != static_cast<std::size_t>(core::kDof)) {
     throw InputError("--rest-deg: expected 7 joint angles in degrees, got " + std::to_string(rest_values.size()));
   }

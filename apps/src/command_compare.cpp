@@ -15,7 +15,7 @@
 #include "exoservo/report/html_report.hpp"
 #include "exoservo/report/output_files.hpp"
 #include "exoservo/report/svg_plot.hpp"
-#include "run_session.hpp"
+#include "summary.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -50,12 +50,12 @@ std::vector<std::string> split_names(const std::string& option, const std::strin
 
 const char* const kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
-std::string markdown_table(const std::vector<RunOutcome>& runs) {
+std::string markdown_table(const std::vector<sim::SimulationOutcome>& runs) {
   std::string md =
       "| exercise | subject | controller | max \\|error\\| deg (joint) | RMS error deg (same joint) | "
       "measured max \\|error\\| deg (joint) | tool RMS mm | tool RMS mm, tracking | RMS ‖τ‖ N·m | chattering N·m/tick | "
       "stopped |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
-  for (const RunOutcome& r : runs) {
+  for (const sim::SimulationOutcome& r : runs) {
     const report::Metrics& m = r.metrics;
     const int j = m.worst_moving_joint;
     if (r.info.cartesian) {  // no joint reference: the joint columns do not apply
@@ -79,12 +79,12 @@ std::string markdown_table(const std::vector<RunOutcome>& runs) {
 // (m) and RMS torque norm (N·m) per controller, plus figures the paper does not give: the error
 // in the base (patient's) frame, the torque above 10 Hz and the chattering. The errors are taken
 // while the path runs (Metrics::tracking), not over the settle before it and the dwell after.
-std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::string>& exercises,
+std::string table4(const std::vector<sim::SimulationOutcome>& runs, const std::vector<std::string>& exercises,
                    const std::vector<std::string>& controllers, const std::vector<std::string>& subjects) {
   std::string md;
   for (const std::string& exercise : exercises) {
-    std::vector<const RunOutcome*> block;
-    for (const RunOutcome& r : runs) {
+    std::vector<const sim::SimulationOutcome*> block;
+    for (const sim::SimulationOutcome& r : runs) {
       if (r.request.exercise == exercise && r.info.cartesian) {
         block.push_back(&r);
       }
@@ -97,7 +97,7 @@ std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::s
         "in the base frame, ‖τ‖ above 10 Hz, chattering)\n\n| subject |",
         block.front()->info.exercise);
     std::string rule = "|---|";
-    for (const RunOutcome* r : block) {
+    for (const sim::SimulationOutcome* r : block) {
       if (r->request.subject != block.front()->request.subject) {
         break;
       }
@@ -109,7 +109,7 @@ std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::s
     for (const std::string& subject : subjects) {
       std::string row = "| " + subject + " |";
       for (const std::string& controller : controllers) {
-        for (const RunOutcome* r : block) {
+        for (const sim::SimulationOutcome* r : block) {
           if (r->request.subject == subject && r->request.controller == controller) {
             row += fmt::format(" {:.4f}{} | {:.3f} | {:.4f} | {:.3f} | {:.3f} |", r->metrics.tracking.rms_m,
                                r->info.stopped ? " (stopped)" : "", r->metrics.torque_rms_norm_nm,
@@ -124,9 +124,9 @@ std::string table4(const std::vector<RunOutcome>& runs, const std::vector<std::s
   return md;
 }
 
-std::string json_table(const std::vector<RunOutcome>& runs) {
+std::string json_table(const std::vector<sim::SimulationOutcome>& runs) {
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
-  for (const RunOutcome& r : runs) {
+  for (const sim::SimulationOutcome& r : runs) {
     const report::Metrics& m = r.metrics;
     nlohmann::ordered_json max_abs = nlohmann::ordered_json::array();
     nlohmann::ordered_json rms = nlohmann::ordered_json::array();
@@ -161,7 +161,7 @@ std::string json_table(const std::vector<RunOutcome>& runs) {
   return nlohmann::ordered_json{{"schema", "exoservo.comparison/1"}, {"runs", all}}.dump(2) + "\n";
 }
 
-std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector<std::string>& exercises,
+std::string combined_html(const std::vector<sim::SimulationOutcome>& runs, const std::vector<std::string>& exercises,
                           const std::vector<std::string>& subjects, const std::string& markdown) {
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>exoservo comparison</title>\n"
@@ -183,7 +183,7 @@ std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector
     html += "</tr>\n";
   }
   html += "</table>\n<p>Each run's own report: ";
-  for (const RunOutcome& r : runs) {
+  for (const sim::SimulationOutcome& r : runs) {
     const std::string rel = r.out_dir.substr(r.out_dir.find_last_of('/') + 1) + "/report.html";
     html += "<a href=\"" + report::html_escape(rel) + "\">" + report::html_escape(rel) + "</a> ";
   }
@@ -194,7 +194,7 @@ std::string combined_html(const std::vector<RunOutcome>& runs, const std::vector
       std::size_t color = 0;
       std::string joint_label;
       std::vector<report::Series> cartesian;
-      for (const RunOutcome& r : runs) {
+      for (const sim::SimulationOutcome& r : runs) {
         if (r.request.exercise != exercise || r.request.subject != subject) {
           continue;
         }
@@ -243,12 +243,12 @@ int run_compare(const CompareOptions& o) {
     }
   }
   report::prepare_output_dir(o.out_dir);
-  std::vector<RunOutcome> runs;
+  std::vector<sim::SimulationOutcome> runs;
   const std::size_t total = exercises.size() * controllers.size() * subjects.size();
   for (const std::string& exercise : exercises) {
     for (const std::string& subject : subjects) {
       for (const std::string& controller : controllers) {
-        RunRequest request;
+        sim::SimulationRequest request;
         request.exercise = exercise;
         request.controller = controller;
         request.subject = subject;
@@ -268,7 +268,7 @@ int run_compare(const CompareOptions& o) {
         if (!o.quiet) {
           fmt::print(stderr, "run {}/{}\n", runs.size() + 1, total);
         }
-        runs.push_back(run_session(request));
+        runs.push_back(sim::run_simulation(request));
       }
     }
   }

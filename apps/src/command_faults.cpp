@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "fault_matrix.hpp"
-#include "run_session.hpp"
+#include "summary.hpp"
 
 namespace exoservo::apps {
 

@@ -12,7 +12,7 @@
 #include "exoservo/kinematics/dynamics.hpp"
 #include "exoservo/kinematics/jacobian.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
-#include "parse.hpp"
+#include "exoservo/core/number_list.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -30,7 +30,7 @@ struct FkOptions {
 };
 
 Vector7 parse_configuration(const RobotModel& model, const std::string& text) {
-  const std::vector<double> values = parse_number_list("--q-deg", text);
+  const std::vector<double> values = core::parse_number_list("--q-deg", text);
   if (values.size() != static_cast<std::size_t>(kDof)) {
     throw InputError("--q-deg: expected " + std::to_string(kDof) + " joint angles in degrees, got " +
                      std::to_string(values.size()));

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "live_session.hpp"
-#include "run_session.hpp"
+#include "summary.hpp"
 
 namespace exoservo::apps {
 

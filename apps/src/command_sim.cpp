@@ -5,13 +5,13 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "run_session.hpp"
+#include "summary.hpp"
 
 namespace exoservo::apps {
 
 Command add_sim_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("sim", "Simulate a therapy session on the simulated exoskeleton and subject");
-  auto request = std::make_shared<RunRequest>();
+  auto request = std::make_shared<sim::SimulationRequest>();
   // The main job (issue 5): seed 001's reaching task under adaptive visual TDE control, camera in
   // the loop (the session file's camera: rendered).
   request->exercise = "reaching";
@@ -38,12 +38,12 @@ Command add_sim_command(CLI::App& app) {
                   "the session's file with its camera_scale)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [request, quiet]() {
-            RunRequest r = *request;
+            sim::SimulationRequest r = *request;
             if (r.out_dir.empty()) {
               r.out_dir = fresh_run_dir("runs");
             }
             r.show_progress = !*quiet;
-            fmt::print("{}", summary_table(run_session(r)));
+            fmt::print("{}", summary_table(sim::run_simulation(r)));
             return kExitOk;
           }};
 }

@@ -19,9 +19,9 @@
 #include "exoservo/robotlink/robot_client.hpp"
 #include "exoservo/robotlink/robot_endpoint.hpp"
 #include "exoservo/sim/plant.hpp"
-#include "link_json.hpp"
+#include "exoservo/robotlink/link_json.hpp"
 #include "robot_firmware.hpp"
-#include "run_session.hpp"
+#include "exoservo/sim/simulated_run.hpp"
 #include "exoservo/session/session_file.hpp"
 #include "exoservo/sim/simulation_config.hpp"
 
@@ -278,7 +278,7 @@ std::vector<FaultCase> fault_cases() {
   return cases;
 }
 
-std::string outcome(const RunOutcome& o, const ProtocolLink& link, double& silent_ms) {
+std::string outcome(const sim::SimulationOutcome& o, const ProtocolLink& link, double& silent_ms) {
   std::string s;
   const auto& events = o.info.events;
   const auto stop = std::find_if(events.begin(), events.end(), [](const report::SafetyEventRecord& e) { return e.stops; });
@@ -346,7 +346,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
       fmt::print(stderr, "[{}/{}] {}: {}\n", i + 1, cases.size(), c.name, c.what);
     }
     ProtocolLink link(firmware_model, brake_engage_s, c, seeds.at(c.name));
-    RunRequest r;
+    sim::SimulationRequest r;
     r.exercise = c.exercise;
     r.controller = c.controller;
     r.subject = c.subject;
@@ -356,7 +356,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
     r.extra_blackouts = c.blackouts;
     r.camera_faults = c.camera_faults;
     r.link = &link;
-    const RunOutcome o = run_session(r);
+    const sim::SimulationOutcome o = sim::run_simulation(r);
     FaultRow row;
     row.name = c.name;
     row.what = c.what;
@@ -391,7 +391,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
                     {"tracking_error", row.tracking_error},
                     {"tracking_error_unit", row.error_unit},
                     {"watchdog_silent_ms", row.watchdog_silent_ms},
-                    {"link", link_json(link.client())},
+                    {"link", nlohmann::ordered_json::parse(robotlink::link_json(link.client()))},
                     {"robot", {{"commands", link.endpoint().counters().commands},
                                {"corrupt", link.endpoint().counters().corrupt},
                                {"out_of_order", link.endpoint().counters().out_of_order},

@@ -31,12 +31,11 @@
 #include "exoservo/session/session.hpp"
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/frame_source.hpp"
-#include "link_json.hpp"
+#include "exoservo/robotlink/link_json.hpp"
 #include "live_camera.hpp"
 #include "live_pacer.hpp"
 #include "realtime_setup.hpp"
-#include "run_session.hpp"
-#include "stop_signals.hpp"
+#include "exoservo/core/stop_signals.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -261,7 +260,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   log.reserve(static_cast<std::size_t>(max_ticks));
   control::TeeRecorder recorder(log, recording ? recording->recorder() : nullptr);
   LiveStatus status;
-  const StopSignals signals;
+  const core::StopSignals signals;
 
   // The loop on its own thread (real-time attributes with --rt); the status line on this one.
   std::vector<std::string> rt_warnings;
@@ -283,7 +282,7 @@ LiveOutcome run_live(const LiveRequest& request) {
         camera->begin(now);
       }
       LivePacer pacer(now, config.dt, 0.0, static_cast<double>(max_ticks - stop_ticks) * config.dt, client, tick,
-                      StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
+                      core::StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
       stats = control::run_session_loop(tick, {now, client, mailbox, recorder, pacer}, max_ticks);
       figures = pacer.figures();
       brake(client, clock);
@@ -340,7 +339,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   const report::SessionView view(log.records(), truth);
   const report::Metrics metrics = report::compute_metrics(view, info);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
-  j["link"] = link_json(client);
+  j["link"] = nlohmann::ordered_json::parse(robotlink::link_json(client));
   const bool robot_braked = (client.last_state().faults & robotlink::fault::kWatchdog) != 0;
   j["live"] = {{"stop_cause", stop_cause(figures, supervisor, robot_braked)},
                {"tick_lateness_ms_p50", ms(core::percentile(figures.lateness, 50))},

@@ -21,7 +21,7 @@
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
-#include "progress_bar.hpp"
+#include "exoservo/session/progress_bar.hpp"
 #include "replay_pacer.hpp"
 
 namespace exoservo::apps {
@@ -70,7 +70,7 @@ struct Tracked {
 Tracked track_images(const ReplayRequest& request, vision::TagTracker& tracker, std::uint64_t frames_total) {
   Tracked out;
   std::optional<core::PoseMeasurement> last_pose;
-  ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
+  session::ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
   const auto started = std::chrono::steady_clock::now();
   FramePrefetcher images(request.dataset);
   datasets::StreamReader<datasets::CameraRow> rows(request.dataset, datasets::kCamera);

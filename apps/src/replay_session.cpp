@@ -27,7 +27,7 @@
 #include "exoservo/vision/camera_file.hpp"
 #include "exoservo/vision/tag_bundle.hpp"
 #include "exoservo/vision/tag_tracker.hpp"
-#include "progress_bar.hpp"
+#include "exoservo/session/progress_bar.hpp"
 #include "replay_camera_only.hpp"
 #include "replay_files.hpp"
 #include "replay_pacer.hpp"
@@ -289,7 +289,7 @@ std::string run_replay(const ReplayRequest& request) {
   ReplayLog log_csv(static_cast<std::size_t>(ticks) / figures.stride + 1);
   ReplayPacer pacer(request.dataset, config.dt, clock, driver, mailbox, tracker.get(), figures, log_csv);
   pacer.start();
-  ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
+  session::ProgressBar bar(fmt::format("replay {}", fs::path(request.dataset).filename().string()), request.show_progress);
   const control::LoopStats stats = control::run_session_loop(tick, {clock, driver, mailbox, log, pacer},
                                                              static_cast<std::int64_t>(ticks),
                                                              [&bar](double f) { bar.update(f); });

@@ -24,7 +24,7 @@
 #include "server_camera.hpp"
 #include "exoservo/session/session_file.hpp"
 #include "exoservo/sim/simulation_config.hpp"
-#include "stop_signals.hpp"
+#include "exoservo/core/stop_signals.hpp"
 
 namespace exoservo::apps {
 namespace {
@@ -143,7 +143,7 @@ int run_robot_server(const ServerRequest& request) {
                                        true_model, T_base_cam_true.inverse());
   }
   robotlink::RobotEndpoint endpoint(socket, {request.watchdog_ms / 1000.0, 1.0});
-  const StopSignals signals;
+  const core::StopSignals signals;
 
   fmt::print("robot-server: the simulated {} with subject {} (seed {}) on udp://{} at {:.0f} Hz; watchdog {} ms; "
              "Ctrl-C to stop\n",
@@ -173,7 +173,7 @@ int run_robot_server(const ServerRequest& request) {
     const double t = clock.now();
     const double late = t - deadline;
     worst_late = std::max(worst_late, late);
-    if (StopSignals::requested() || (request.duration_s > 0.0 && t >= request.duration_s)) {
+    if (core::StopSignals::requested() || (request.duration_s > 0.0 && t >= request.duration_s)) {
       break;
     }
     const robotlink::RobotCommand command = endpoint.poll(t);

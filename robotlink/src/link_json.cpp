@@ -1,15 +1,16 @@
-#include "link_json.hpp"
+#include "exoservo/robotlink/link_json.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include "exoservo/core/statistics.hpp"
-#include "exoservo/report/metrics.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::robotlink {
 
-nlohmann::ordered_json link_json(const robotlink::RobotClient& client) {
-  const robotlink::ClientCounters& c = client.counters();
+std::string link_json(const RobotClient& client) {
+  const ClientCounters& c = client.counters();
   const std::vector<double>& rtt = client.round_trips();
-  return {{"robot", "udp://" + client.robot().to_string()},
-          {"protocol_version", robotlink::kProtocolVersion},
+  const nlohmann::ordered_json j = {{"robot", "udp://" + client.robot().to_string()},
+          {"protocol_version", kProtocolVersion},
           {"states", c.states},
           {"lost", c.lost},
           {"duplicates", c.duplicates},
@@ -24,6 +25,7 @@ nlohmann::ordered_json link_json(const robotlink::RobotClient& client) {
           {"round_trip_ms_p50", 1000.0 * core::percentile(rtt, 50)},
           {"round_trip_ms_p99", 1000.0 * core::percentile(rtt, 99)},
           {"round_trip_ms_max", 1000.0 * core::percentile(rtt, 100)}};
+  return j.dump();
 }
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::robotlink

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace exoservo::apps {
+namespace exoservo::session {
 
 class ProgressBar {
  public:
@@ -18,4 +18,4 @@ class ProgressBar {
   int last_shown_ = -1;
 };
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::session

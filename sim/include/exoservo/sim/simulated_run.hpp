@@ -9,9 +9,9 @@
 #include "exoservo/report/metrics.hpp"
 #include "exoservo/sim/simulated_world.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::sim {
 
-struct RunRequest {
+struct SimulationRequest {
   std::string exercise;    ///< name of a shipped exercise or a file
   std::string controller;  ///< name of a shipped controller or a file
   std::string subject;     ///< name of a shipped subject or a file
@@ -35,8 +35,8 @@ struct RunRequest {
   sim::PlantLink* link = nullptr;
 };
 
-struct RunOutcome {
-  RunRequest request;  ///< what was asked for (names as given)
+struct SimulationOutcome {
+  SimulationRequest request;  ///< what was asked for (names as given)
   report::RunInfo info;
   report::Metrics metrics;
   std::string out_dir;
@@ -48,12 +48,6 @@ struct RunOutcome {
 };
 
 /// Loads everything first (so a bad file fails before any simulation), runs, writes the files.
-RunOutcome run_session(const RunRequest& request);
+SimulationOutcome run_simulation(const SimulationRequest& request);
 
-/// runs/<YYYYmmdd-HHMMSS>[-N]: a folder name that does not exist yet.
-std::string fresh_run_dir(const std::string& parent);
-
-/// The summary table printed at the end of a run.
-std::string summary_table(const RunOutcome& outcome);
-
-}  // namespace exoservo::apps
+}  // namespace exoservo::sim

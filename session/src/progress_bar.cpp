@@ -1,11 +1,11 @@
-#include "progress_bar.hpp"
+#include "exoservo/session/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 
-namespace exoservo::apps {
+namespace exoservo::session {
 
 ProgressBar::ProgressBar(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
@@ -43,4 +43,4 @@ void ProgressBar::finish() {
   }
 }
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::session

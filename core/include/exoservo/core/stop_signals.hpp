@@ -6,7 +6,7 @@
 #include <atomic>
 #include <csignal>
 
-namespace exoservo::apps {
+namespace exoservo::core {
 
 class StopSignals {
  public:
@@ -26,4 +26,4 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::core

@@ -1,6 +1,6 @@
-#include "stop_signals.hpp"
+#include "exoservo/core/stop_signals.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::core {
 namespace {
 
 std::atomic<bool> g_stop_requested{false};
@@ -28,4 +28,4 @@ const std::atomic<bool>& StopSignals::flag() noexcept { return g_stop_requested;
 
 void StopSignals::request() noexcept { g_stop_requested.store(true, std::memory_order_relaxed); }
 
-}  // namespace exoservo::apps
+}  // namespace exoservo::core

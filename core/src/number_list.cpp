@@ -1,14 +1,12 @@
-#include "parse.hpp"
+#include "exoservo/core/number_list.hpp"
 
-#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
-#include "commands.hpp"
 #include "exoservo/core/error.hpp"
 
-namespace exoservo::apps {
+namespace exoservo::core {
 
 std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
   std::vector<double> values;
@@ -38,18 +36,4 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
   return values;
 }
 
-void add_seed_option(CLI::App& sub, std::uint64_t& seed, const std::string& description) {
-  const CLI::Validator whole_number(
-      [](const std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-        errno = 0;
-        if (digits) {
-          std::strtoull(text.c_str(), nullptr, 10);
-        }
-        return digits && errno == 0 ? std::string() : "'" + text + "' is not a whole number from 0 to 2^64 - 1";
-      },
-      "UINT");
-  sub.add_option("--seed", seed, description)->check(whole_number)->capture_default_str();
-}
-
-}  // namespace exoservo::apps
+}  // namespace exoservo::core
