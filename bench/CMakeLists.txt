@@ -41,7 +41,7 @@ if(EXOSERVO_BUILD_TESTS)
 endif()
 
 add_executable(bench_replay replay_bench.cpp)
-target_link_libraries(bench_replay PRIVATE exoservo_cli exoservo::datasets benchmark::benchmark)
+target_link_libraries(bench_replay PRIVATE exoservo::replay exoservo::sim benchmark::benchmark)
 target_compile_definitions(bench_replay PRIVATE EXOSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 exoservo_warnings(bench_replay)
 if(EXOSERVO_BUILD_TESTS)

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "exoservo/datasets/reader.hpp"
-#include "replay_pacer.hpp"
-#include "replay_session.hpp"
+#include "exoservo/replay/replay_pacer.hpp"
+#include "exoservo/replay/replay_session.hpp"
 #include "exoservo/sim/simulated_run.hpp"
 
 namespace {
@@ -46,12 +46,12 @@ void BM_Replay(benchmark::State& state, bool tracker) {
     state.PauseTiming();
     fs::remove_all(out);
     state.ResumeTiming();
-    exoservo::apps::ReplayRequest request;
+    exoservo::replay::ReplayRequest request;
     request.dataset = g_dataset;
     request.out_dir = out;
     request.recorded_measurements = !tracker;
     request.show_progress = false;
-    benchmark::DoNotOptimize(exoservo::apps::run_replay(request));
+    benchmark::DoNotOptimize(exoservo::replay::run_replay(request));
     state.PauseTiming();
     std::ifstream metrics(out + "/metrics.json");
     loop_factors.push_back(nlohmann::json::parse(metrics)["replay"]["real_time_factor"].get<double>());
@@ -70,7 +70,7 @@ void BM_Replay(benchmark::State& state, bool tracker) {
 // the replay without images runs no faster than this, whatever its tick costs.
 void BM_ReadRecordedTicks(benchmark::State& state) {
   for (auto _ : state) {
-    exoservo::apps::TickPrefetcher ticks(g_dataset);
+    exoservo::replay::TickPrefetcher ticks(g_dataset);
     std::int64_t n = 0;
     while (ticks.next() != nullptr) {
       ++n;

@@ -69,6 +69,10 @@ exoservo_add_test(session_test
   SOURCES session/session_test.cpp
   LIBS exoservo::session)
 
+exoservo_add_test(replay_test
+  SOURCES replay/read_ahead_test.cpp replay/write_behind_test.cpp
+  LIBS exoservo::replay)
+
 exoservo_add_test(robotlink_test
   SOURCES robotlink/link_test.cpp robotlink/protocol_test.cpp
   LIBS exoservo::robotlink)
@@ -130,12 +134,15 @@ exoservo_add_test(cli_live_camera_test SERIAL
 target_compile_definitions(cli_live_camera_test PRIVATE EXOSERVO_BINARY="$<TARGET_FILE:exoservo>")
 add_dependencies(cli_live_camera_test exoservo)
 
-# The live camera path of `robot-server` and `run` (apps' own sources), on loopback.
-exoservo_add_test(apps_test
-  SOURCES apps/live_camera_test.cpp apps/read_ahead_test.cpp apps/robot_firmware_test.cpp apps/stop_cause_test.cpp
-          apps/write_behind_test.cpp
-  LIBS exoservo_cli exoservo_test_support ${OpenCV_LIBS})
-target_include_directories(apps_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The live runtime's pieces (its stop cause; the camera path of `robot-server` and `run`, on
+# loopback) and the simulated robot's firmware.
+exoservo_add_test(live_test
+  SOURCES live/live_camera_test.cpp live/stop_cause_test.cpp
+  LIBS exoservo::live exoservo::robotsim exoservo_test_support ${OpenCV_LIBS})
+target_include_directories(live_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+exoservo_add_test(robotsim_test
+  SOURCES robotsim/robot_firmware_test.cpp
+  LIBS exoservo::robotsim exoservo_test_support)
 
 # Seed 000's and seed 001's figures against their spread over seeds (twelve joint sessions, six
 # rendered Cartesian ones): `heavy`, the sanitizer stage runs the same sessions' code in cli_test

@@ -5,9 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
-#include "calibrate_extrinsics.hpp"
-#include "calibrate_intrinsics.hpp"
-#include "calibrate_plan.hpp"
+#include "exoservo/calibrate/calibrate_extrinsics.hpp"
+#include "exoservo/calibrate/calibrate_intrinsics.hpp"
+#include "exoservo/calibrate/calibrate_plan.hpp"
 #include "commands.hpp"
 
 namespace exoservo::apps {
@@ -18,7 +18,7 @@ Command add_calibrate_command(CLI::App& app) {
   CLI::App* intrinsics = sub->add_subcommand(
       "intrinsics", "Camera intrinsics from views of a chessboard or a tag grid: OpenCV FileStorage and ROS "
                     "camera_info, a report");
-  auto r = std::make_shared<IntrinsicsRequest>();
+  auto r = std::make_shared<calibrate::IntrinsicsRequest>();
   auto quiet = std::make_shared<bool>(false);
   intrinsics->add_option("INPUT", r->input, "A folder of images, a video, a camera (v4l2:/dev/video0), or a dataset")
       ->required();
@@ -38,7 +38,7 @@ Command add_calibrate_command(CLI::App& app) {
 
   CLI::App* render = sub->add_subcommand(
       "render-board", "Simulation: render views of a chessboard through a session's true camera, to calibrate it from");
-  auto b = std::make_shared<RenderBoardRequest>();
+  auto b = std::make_shared<calibrate::RenderBoardRequest>();
   render->add_option("--pattern", b->pattern, "chessboard:COLSxROWS:SQUARE_M or apriltag-grid:FILE")->required();
   render->add_option("--config", b->config, "Session file whose true camera renders (default: sim/default.yaml)");
   render->add_option("--intrinsics", b->intrinsics, "Intrinsics name or file in place of the session's");
@@ -48,7 +48,7 @@ Command add_calibrate_command(CLI::App& app) {
   CLI::App* extrinsics = sub->add_subcommand(
       "extrinsics", "Camera placement (T_cam_base), the cuff's mounting and, with --kinematics, the arm's corrections "
                     "from a recorded calibration dataset (exoservo calibrate plan, then sim/run --record)");
-  auto e = std::make_shared<ExtrinsicsRequest>();
+  auto e = std::make_shared<calibrate::ExtrinsicsRequest>();
   extrinsics->add_option("DATASET", e->dataset, "The recorded calibration dataset")->required();
   extrinsics->add_flag("--kinematics", e->kinematics,
                        "Also solve the upper-arm and forearm lengths and the joint offsets the dwells determine");
@@ -58,7 +58,7 @@ Command add_calibrate_command(CLI::App& app) {
   extrinsics->add_flag("--quiet", *quiet, "No progress");
 
   CLI::App* target = sub->add_subcommand("target", "A printable SVG of an AprilTag grid, and its grid file");
-  auto t = std::make_shared<TargetRequest>();
+  auto t = std::make_shared<calibrate::TargetRequest>();
   target->add_option("--family", t->family, "Tag family")->capture_default_str();
   target->add_option("--grid", t->grid, "COLSxROWS tags")->capture_default_str();
   target->add_option("--tag-size", t->tag_size, "Each tag's black square, m")->capture_default_str();
@@ -70,7 +70,7 @@ Command add_calibrate_command(CLI::App& app) {
   CLI::App* plan = sub->add_subcommand(
       "plan", "A joint-space exercise whose dwells make the extrinsics and the kinematics observable, each pose "
               "showing the cuff's tags to the camera (greedy on the information's log-determinant)");
-  auto p = std::make_shared<PlanRequest>();
+  auto p = std::make_shared<calibrate::PlanRequest>();
   plan->add_option("--poses", p->poses, "How many dwell poses")->capture_default_str();
   plan->add_option("--config", p->config,
                    "Session file: the camera's placement, intrinsics and bundle, and the nominal arm the torque check "
@@ -90,23 +90,23 @@ Command add_calibrate_command(CLI::App& app) {
 
   return {sub, [r, quiet, intrinsics, b, render, e, extrinsics, p, plan, t, target]() {
             if (target->parsed()) {
-              fmt::print("{}", run_calibrate_target(*t));
+              fmt::print("{}", calibrate::run_calibrate_target(*t));
             }
             if (plan->parsed()) {
-              fmt::print("{}", run_calibrate_plan(*p));
+              fmt::print("{}", calibrate::run_calibrate_plan(*p));
             }
             if (extrinsics->parsed()) {
-              ExtrinsicsRequest request = *e;
+              calibrate::ExtrinsicsRequest request = *e;
               request.show_progress = !*quiet;
-              fmt::print("{}", run_calibrate_extrinsics(request));
+              fmt::print("{}", calibrate::run_calibrate_extrinsics(request));
             }
             if (render->parsed()) {
-              fmt::print("{}", run_render_board(*b));
+              fmt::print("{}", calibrate::run_render_board(*b));
             }
             if (intrinsics->parsed()) {
-              IntrinsicsRequest request = *r;
+              calibrate::IntrinsicsRequest request = *r;
               request.show_progress = !*quiet;
-              fmt::print("{}", run_calibrate_intrinsics(request));
+              fmt::print("{}", calibrate::run_calibrate_intrinsics(request));
             }
             return kExitOk;
           }};

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "dataset_import.hpp"
+#include "exoservo/replay/dataset_import.hpp"
 #include "exoservo/datasets/add_truth.hpp"
 #include "exoservo/datasets/reader.hpp"
 
@@ -87,7 +87,7 @@ Command add_dataset_command(CLI::App& app) {
       "add-truth", "Give a `run --record` recording the true state a `robot-server --truth` logged (for scoring)");
   add_truth->add_option("RECORDING", *dir, "The run's dataset folder")->required();
   add_truth->add_option("TRUTH_LOG", *log, "The server's --truth folder")->required();
-  auto import = std::make_shared<ImportRequest>();
+  auto import = std::make_shared<replay::ImportRequest>();
   auto quiet = std::make_shared<bool>(false);
   CLI::App* imp = sub->add_subcommand("import", "A camera-only dataset from a folder of images or a video file");
   imp->add_option("INPUT", import->input, "A folder of images (name order) or a video file")->required();
@@ -103,9 +103,9 @@ Command add_dataset_command(CLI::App& app) {
   imp->add_flag("--quiet", *quiet, "No progress");
   return {sub, [check, info, exp, imp, add_truth, dir, tum, truth, log, import, quiet]() {
             if (imp->parsed()) {
-              ImportRequest request = *import;
+              replay::ImportRequest request = *import;
               request.show_progress = !*quiet;
-              fmt::print("{}", run_import(request));
+              fmt::print("{}", replay::run_import(request));
               return kExitOk;
             }
             if (check->parsed()) {

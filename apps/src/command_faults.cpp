@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "fault_matrix.hpp"
+#include "exoservo/robotsim/fault_matrix.hpp"
 #include "summary.hpp"
 
 namespace exoservo::apps {
@@ -14,7 +14,7 @@ namespace exoservo::apps {
 Command add_faults_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "faults", "Run every fault case in virtual time through the driver protocol and the supervisor (docs/safety.md)");
-  auto request = std::make_shared<FaultRequest>();
+  auto request = std::make_shared<robotsim::FaultRequest>();
   auto list = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--out", request->out_dir, "Output folder, new or empty (default: runs/<timestamp>)");
@@ -23,15 +23,15 @@ Command add_faults_command(CLI::App& app) {
   sub->add_flag("--quiet", *quiet, "No progress");
   return {sub, [request, list, quiet]() {
             if (*list) {
-              for (const std::string& name : fault_case_names()) fmt::print("{}\n", name);
+              for (const std::string& name : robotsim::fault_case_names()) fmt::print("{}\n", name);
               return kExitOk;
             }
-            FaultRequest r = *request;
+            robotsim::FaultRequest r = *request;
             if (r.out_dir.empty()) r.out_dir = fresh_run_dir("runs");
             r.show_progress = !*quiet;
-            const std::vector<FaultRow> rows = run_fault_matrix(r);
-            fmt::print("{}→ {}/faults.md\n", fault_table(rows), r.out_dir);
-            const bool all_safe = std::all_of(rows.begin(), rows.end(), [](const FaultRow& row) { return row.safe; });
+            const std::vector<robotsim::FaultRow> rows = robotsim::run_fault_matrix(r);
+            fmt::print("{}→ {}/faults.md\n", robotsim::fault_table(rows), r.out_dir);
+            const bool all_safe = std::all_of(rows.begin(), rows.end(), [](const robotsim::FaultRow& row) { return row.safe; });
             return all_safe ? kExitOk : kExitFailure;
           }};
 }

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "replay_session.hpp"
+#include "exoservo/replay/replay_session.hpp"
 
 namespace exoservo::apps {
 
@@ -14,7 +14,7 @@ Command add_replay_command(CLI::App& app) {
       "replay",
       "Run a recorded dataset back through the tracker, the estimators and the law (open loop); a camera-only "
       "dataset (dataset import) through the tracker alone");
-  auto r = std::make_shared<ReplayRequest>();
+  auto r = std::make_shared<replay::ReplayRequest>();
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("DATASET", r->dataset, "The dataset folder (exoservo sim --record)")->required();
   sub->add_option("--out", r->out_dir, "Output folder, new or empty")->required();
@@ -27,9 +27,9 @@ Command add_replay_command(CLI::App& app) {
                 "Replay the recorded measurements instead of tracking the images again (estimators and law only)");
   sub->add_flag("--quiet", *quiet, "No progress bar");
   return {sub, [r, quiet]() {
-            ReplayRequest request = *r;
+            replay::ReplayRequest request = *r;
             request.show_progress = !*quiet;
-            fmt::print("{}", run_replay(request));
+            fmt::print("{}", replay::run_replay(request));
             return kExitOk;
           }};
 }

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "robot_server.hpp"
+#include "exoservo/robotsim/robot_server.hpp"
 
 namespace exoservo::apps {
 
@@ -12,7 +12,7 @@ Command add_robot_server_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "robot-server", "Serve the simulated exoskeleton and subject over UDP on the wall clock, as a robot's real-time "
                       "controller would (docs/protocol.md)");
-  auto request = std::make_shared<ServerRequest>();
+  auto request = std::make_shared<robotsim::ServerRequest>();
   sub->add_option("--port", request->port, "UDP port")->capture_default_str()->check(CLI::Range(1, 65535));
   sub->add_option("--listen", request->listen,
                   "Address to listen on (default loopback only; name an interface's address to serve a network)")
@@ -36,7 +36,7 @@ Command add_robot_server_command(CLI::App& app) {
                   "Log the plant's true state every tick into this new dataset folder, for scoring a run's "
                   "recording afterwards (exoservo dataset add-truth RECORDING DIR)");
   sub->add_flag("--quiet", request->quiet, "No status line");
-  return {sub, [request]() { return run_robot_server(*request); }};
+  return {sub, [request]() { return robotsim::run_robot_server(*request); }};
 }
 
 }  // namespace exoservo::apps

@@ -5,14 +5,14 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "live_session.hpp"
+#include "exoservo/live/live_session.hpp"
 #include "summary.hpp"
 
 namespace exoservo::apps {
 
 Command add_run_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("run", "Run a therapy session live, against a robot over UDP (docs/protocol.md)");
-  auto request = std::make_shared<LiveRequest>();
+  auto request = std::make_shared<live::LiveRequest>();
   request->subject = "s1";
   auto quiet = std::make_shared<bool>(false);
   sub->add_option("--robot", request->robot_url, "The robot's controller: udp://HOST:PORT (e.g. udp://127.0.0.1:47000)")
@@ -54,13 +54,13 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 1000.0));
   sub->add_flag("--quiet", *quiet, "No status line");
   return {sub, [request, quiet, link_timeout_ms]() {
-            LiveRequest r = *request;
+            live::LiveRequest r = *request;
             r.state_timeout = *link_timeout_ms / 1000.0;
             if (r.out_dir.empty()) {
               r.out_dir = fresh_run_dir("runs");
             }
             r.show_status = !*quiet;
-            const LiveOutcome outcome = run_live(r);
+            const live::LiveOutcome outcome = live::run_live(r);
             fmt::print("{}", outcome.summary);
             if (outcome.link_lost || outcome.robot_braked) {
               fmt::print(stderr, "exoservo: error: the robot at {} {}; files written to {}\n", r.robot_url,
