@@ -3,7 +3,9 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "exoservo/calibrate/calibrate_extrinsics.hpp"
 #include "exoservo/calibrate/calibrate_intrinsics.hpp"
@@ -12,14 +14,16 @@
 
 namespace exoservo::apps {
 
-Command add_calibrate_command(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("calibrate", "Calibrate the camera (docs/calibration.md)");
-  sub->require_subcommand(1);
-  CLI::App* intrinsics = sub->add_subcommand(
+namespace {
+
+// Each registers one subcommand of `calibrate` and returns its work, which runs when it was chosen.
+using Action = std::function<void()>;
+
+Action add_intrinsics(CLI::App& sub) {
+  CLI::App* intrinsics = sub.add_subcommand(
       "intrinsics", "Camera intrinsics from views of a chessboard or a tag grid: OpenCV FileStorage and ROS "
                     "camera_info, a report");
   auto r = std::make_shared<calibrate::IntrinsicsRequest>();
-  auto quiet = std::make_shared<bool>(false);
   intrinsics->add_option("INPUT", r->input, "A folder of images, a video, a camera (v4l2:/dev/video0), or a dataset")
       ->required();
   intrinsics->add_option("--pattern", r->pattern,
@@ -34,9 +38,20 @@ Command add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   intrinsics->add_option("--max-views", r->max_views, "Stop after this many frames with the board found")
       ->capture_default_str();
-  intrinsics->add_flag("--quiet", *quiet, "No progress");
 
-  CLI::App* render = sub->add_subcommand(
+  auto quiet = std::make_shared<bool>(false);
+  intrinsics->add_flag("--quiet", *quiet, "No progress");
+  return [intrinsics, r, quiet] {
+    if (intrinsics->parsed()) {
+      calibrate::IntrinsicsRequest request = *r;
+      request.show_progress = !*quiet;
+      fmt::print("{}", calibrate::run_calibrate_intrinsics(request));
+    }
+  };
+}
+
+Action add_render_board(CLI::App& sub) {
+  CLI::App* render = sub.add_subcommand(
       "render-board", "Simulation: render views of a chessboard through a session's true camera, to calibrate it from");
   auto b = std::make_shared<calibrate::RenderBoardRequest>();
   render->add_option("--pattern", b->pattern, "chessboard:COLSxROWS:SQUARE_M or apriltag-grid:FILE")->required();
@@ -45,7 +60,14 @@ Command add_calibrate_command(CLI::App& app) {
   render->add_option("--views", b->views, "How many views")->capture_default_str();
   add_seed_option(*render, b->seed, "Seed of the poses and the pixel noise");
   render->add_option("--out", b->out, "Output folder, new or empty")->required();
-  CLI::App* extrinsics = sub->add_subcommand(
+  return [render, b] {
+    if (render->parsed()) fmt::print("{}", calibrate::run_render_board(*b));
+  };
+}
+
+Action add_extrinsics(CLI::App& sub) {
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* extrinsics = sub.add_subcommand(
       "extrinsics", "Camera placement (T_cam_base), the cuff's mounting and, with --kinematics, the arm's corrections "
                     "from a recorded calibration dataset (exoservo calibrate plan, then sim/run --record)");
   auto e = std::make_shared<calibrate::ExtrinsicsRequest>();
@@ -57,7 +79,17 @@ Command add_calibrate_command(CLI::App& app) {
   extrinsics->add_option("--out", e->out, "The calibration file to write (.yaml); NAME.json beside it")->required();
   extrinsics->add_flag("--quiet", *quiet, "No progress");
 
-  CLI::App* target = sub->add_subcommand("target", "A printable SVG of an AprilTag grid, and its grid file");
+  return [extrinsics, e, quiet] {
+    if (extrinsics->parsed()) {
+      calibrate::ExtrinsicsRequest request = *e;
+      request.show_progress = !*quiet;
+      fmt::print("{}", calibrate::run_calibrate_extrinsics(request));
+    }
+  };
+}
+
+Action add_target(CLI::App& sub) {
+  CLI::App* target = sub.add_subcommand("target", "A printable SVG of an AprilTag grid, and its grid file");
   auto t = std::make_shared<calibrate::TargetRequest>();
   target->add_option("--family", t->family, "Tag family")->capture_default_str();
   target->add_option("--grid", t->grid, "COLSxROWS tags")->capture_default_str();
@@ -67,7 +99,13 @@ Command add_calibrate_command(CLI::App& app) {
       ->capture_default_str();
   target->add_option("--out", t->out, "The SVG to write (.svg); NAME.yaml beside it")->required();
 
-  CLI::App* plan = sub->add_subcommand(
+  return [target, t] {
+    if (target->parsed()) fmt::print("{}", calibrate::run_calibrate_target(*t));
+  };
+}
+
+Action add_plan(CLI::App& sub) {
+  CLI::App* plan = sub.add_subcommand(
       "plan", "A joint-space exercise whose dwells make the extrinsics and the kinematics observable, each pose "
               "showing the cuff's tags to the camera (greedy on the information's log-determinant)");
   auto p = std::make_shared<calibrate::PlanRequest>();
@@ -88,26 +126,20 @@ Command add_calibrate_command(CLI::App& app) {
   add_seed_option(*plan, p->seed, "Seed of the candidate postures");
   plan->add_option("--out", p->out, "The exercise file to write (.yaml)")->required();
 
-  return {sub, [r, quiet, intrinsics, b, render, e, extrinsics, p, plan, t, target]() {
-            if (target->parsed()) {
-              fmt::print("{}", calibrate::run_calibrate_target(*t));
-            }
-            if (plan->parsed()) {
-              fmt::print("{}", calibrate::run_calibrate_plan(*p));
-            }
-            if (extrinsics->parsed()) {
-              calibrate::ExtrinsicsRequest request = *e;
-              request.show_progress = !*quiet;
-              fmt::print("{}", calibrate::run_calibrate_extrinsics(request));
-            }
-            if (render->parsed()) {
-              fmt::print("{}", calibrate::run_render_board(*b));
-            }
-            if (intrinsics->parsed()) {
-              calibrate::IntrinsicsRequest request = *r;
-              request.show_progress = !*quiet;
-              fmt::print("{}", calibrate::run_calibrate_intrinsics(request));
-            }
+  return [plan, p] {
+    if (plan->parsed()) fmt::print("{}", calibrate::run_calibrate_plan(*p));
+  };
+}
+
+}  // namespace
+
+Command add_calibrate_command(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("calibrate", "Calibrate the camera (docs/calibration.md)");
+  sub->require_subcommand(1);
+  const std::vector<Action> actions{add_intrinsics(*sub), add_render_board(*sub), add_extrinsics(*sub),
+                                    add_target(*sub), add_plan(*sub)};
+  return {sub, [actions]() {
+            for (const Action& action : actions) action();
             return kExitOk;
           }};
 }

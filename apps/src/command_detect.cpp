@@ -38,6 +38,68 @@ std::string pose_text(const core::Isometry3& T) {
                      q.x(), q.y(), q.z());
 }
 
+// One frame's tags and bundle pose as a JSON line (--json).
+std::string frame_json(const vision::Frame& frame, const std::vector<core::TagObservation>& tags,
+                       const std::optional<core::PoseMeasurement>& m, const vision::TagBundle& bundle) {
+  nlohmann::ordered_json line;
+  line["frame"] = frame.sequence;
+  line["t"] = frame.t_capture;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const core::TagObservation& tag : tags) {
+    nlohmann::ordered_json corners = nlohmann::ordered_json::array();
+    for (const core::Vector2& c : tag.corners) {
+      corners.push_back({c.x(), c.y()});
+    }
+    list.push_back({{"id", tag.id},
+                    {"corners", corners},
+                    {"T_cam_tag", pose_json(tag.T_cam_tag)},
+                    {"reprojection_error_px", tag.reprojection_error_px},
+                    {"decision_margin", tag.decision_margin}});
+  }
+  line["tags"] = list;
+  if (m) {
+    nlohmann::ordered_json ids = nlohmann::ordered_json::array();
+    for (int i = 0; i < m->tag_count; ++i) {
+      ids.push_back(m->tags[static_cast<std::size_t>(i)].id);
+    }
+    nlohmann::ordered_json b = {
+        {"name", bundle.name}, {"valid", m->valid()}, {"status", core::to_string(m->status)}};
+    if (m->tag_count > 0) {
+      b["T_cam_bundle"] = pose_json(m->T_cam_tag);
+      b["reprojection_error_px"] = m->reprojection_error_px;
+      b["ambiguity_ratio"] = m->ambiguity_ratio;
+    }
+    b["tags"] = ids;
+    line["bundle"] = b;
+  } else {
+    line["bundle"] = nullptr;
+  }
+  return line.dump();
+}
+
+// One frame's tags and bundle pose as text.
+void print_frame(const vision::Frame& frame, const std::vector<core::TagObservation>& tags,
+                 const std::optional<core::PoseMeasurement>& m, const vision::TagBundle& bundle) {
+  fmt::print("frame {} (t = {:.3f} s): {} tag{}\n", frame.sequence, frame.t_capture, tags.size(),
+             tags.size() == 1 ? "" : "s");
+  for (const core::TagObservation& tag : tags) {
+    fmt::print("  tag {}: corners", tag.id);
+    for (const core::Vector2& c : tag.corners) {
+      fmt::print(" ({:.2f}, {:.2f})", c.x(), c.y());
+    }
+    fmt::print("\n    T_cam_tag {}; reprojection {:.3f} px; decision margin {:.1f}\n", pose_text(tag.T_cam_tag),
+               tag.reprojection_error_px, tag.decision_margin);
+  }
+  if (m) {
+    fmt::print("  bundle {}: {}", bundle.name, core::to_string(m->status));
+    if (m->tag_count > 0) {
+      fmt::print(", {} tag(s), {}; reprojection {:.3f} px", m->tag_count, pose_text(m->T_cam_tag),
+                 m->reprojection_error_px);
+    }
+    fmt::print("\n");
+  }
+}
+
 int run_detect(const DetectOptions& o) {
   if (!(o.tag_size > 0.0) || o.tag_size > 2.0) {
     throw InputError("--tag-size: expected a tag size in metres, in (0, 2], got " + std::to_string(o.tag_size));
@@ -61,59 +123,9 @@ int run_detect(const DetectOptions& o) {
     const std::optional<core::PoseMeasurement> m =
         has_bundle ? std::optional<core::PoseMeasurement>(tracker.track(*frame)) : std::nullopt;
     if (o.json) {
-      nlohmann::ordered_json line;
-      line["frame"] = frame->sequence;
-      line["t"] = frame->t_capture;
-      nlohmann::ordered_json list = nlohmann::ordered_json::array();
-      for (const core::TagObservation& tag : tags) {
-        nlohmann::ordered_json corners = nlohmann::ordered_json::array();
-        for (const core::Vector2& c : tag.corners) {
-          corners.push_back({c.x(), c.y()});
-        }
-        list.push_back({{"id", tag.id},
-                        {"corners", corners},
-                        {"T_cam_tag", pose_json(tag.T_cam_tag)},
-                        {"reprojection_error_px", tag.reprojection_error_px},
-                        {"decision_margin", tag.decision_margin}});
-      }
-      line["tags"] = list;
-      if (m) {
-        nlohmann::ordered_json ids = nlohmann::ordered_json::array();
-        for (int i = 0; i < m->tag_count; ++i) {
-          ids.push_back(m->tags[static_cast<std::size_t>(i)].id);
-        }
-        nlohmann::ordered_json b = {
-            {"name", bundle.name}, {"valid", m->valid()}, {"status", core::to_string(m->status)}};
-        if (m->tag_count > 0) {
-          b["T_cam_bundle"] = pose_json(m->T_cam_tag);
-          b["reprojection_error_px"] = m->reprojection_error_px;
-          b["ambiguity_ratio"] = m->ambiguity_ratio;
-        }
-        b["tags"] = ids;
-        line["bundle"] = b;
-      } else {
-        line["bundle"] = nullptr;
-      }
-      fmt::print("{}\n", line.dump());
-      continue;
-    }
-    fmt::print("frame {} (t = {:.3f} s): {} tag{}\n", frame->sequence, frame->t_capture, tags.size(),
-               tags.size() == 1 ? "" : "s");
-    for (const core::TagObservation& tag : tags) {
-      fmt::print("  tag {}: corners", tag.id);
-      for (const core::Vector2& c : tag.corners) {
-        fmt::print(" ({:.2f}, {:.2f})", c.x(), c.y());
-      }
-      fmt::print("\n    T_cam_tag {}; reprojection {:.3f} px; decision margin {:.1f}\n", pose_text(tag.T_cam_tag),
-                 tag.reprojection_error_px, tag.decision_margin);
-    }
-    if (m) {
-      fmt::print("  bundle {}: {}", bundle.name, core::to_string(m->status));
-      if (m->tag_count > 0) {
-        fmt::print(", {} tag(s), {}; reprojection {:.3f} px", m->tag_count, pose_text(m->T_cam_tag),
-                   m->reprojection_error_px);
-      }
-      fmt::print("\n");
+      fmt::print("{}\n", frame_json(*frame, tags, m, bundle));
+    } else {
+      print_frame(*frame, tags, m, bundle);
     }
   }
   if (frames == 0) {

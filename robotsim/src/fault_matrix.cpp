@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <map>
 #include <set>
 
 #include "exoservo/session/config_paths.hpp"
+#include "exoservo/core/config_node.hpp"
 #include "exoservo/core/error.hpp"
 #include "exoservo/kinematics/robot_file.hpp"
 #include "exoservo/report/output_files.hpp"
@@ -43,6 +45,7 @@ struct SensorFault {
 struct FaultCase {
   std::string name;
   std::string what;
+  std::uint64_t seed = 0;  ///< its plant's and link's draws
   std::string exercise = "elbow-flexion-slow";
   std::string controller = "ctc";
   std::string subject = "s1";
@@ -152,128 +155,114 @@ class ProtocolLink final : public sim::PlantLink {
   double stuck_q_ = 0.0;
 };
 
-LinkFaults loss(double p) {
+// The windows [start, end) of a list of pairs, each 0 ≤ start < end.
+std::vector<std::pair<double, double>> windows(const core::ConfigNode& list) {
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::vector<double> w = list[i].as_doubles(2);
+    if (!(w[0] >= 0.0 && w[1] > w[0])) {
+      list[i].fail("expected [start, end] in seconds with 0 <= start < end");
+    }
+    out.emplace_back(w[0], w[1]);
+  }
+  return out;
+}
+
+LinkFaults parse_link_faults(const core::ConfigNode& node) {
+  node.allow_only({"loss", "burst_start_s", "burst_length", "delay_s", "delay_start_s", "delay_end_s", "duplicate",
+                   "reorder", "corrupt", "cut_at_s"});
   LinkFaults f;
-  f.loss = p;
+  const auto number = [&node](const char* key, double& value, double lo, double hi) {
+    if (const auto v = node.find(key)) value = v->as_double_in(lo, hi);
+  };
+  number("loss", f.loss, 0.0, 1.0);
+  number("burst_start_s", f.burst_start, 0.0, 3600.0);
+  if (const auto n = node.find("burst_length")) f.burst_length = n->as_int_in(1, 1000000);
+  number("delay_s", f.delay, 0.0, 10.0);
+  number("delay_start_s", f.delay_start, 0.0, 3600.0);
+  number("delay_end_s", f.delay_end, 0.0, 3600.0);
+  number("duplicate", f.duplicate, 0.0, 1.0);
+  number("reorder", f.reorder, 0.0, 1.0);
+  number("corrupt", f.corrupt, 0.0, 1.0);
+  number("cut_at_s", f.cut_at, 0.0, 3600.0);
   return f;
 }
 
+SensorFault parse_sensor_fault(const core::ConfigNode& node) {
+  node.allow_only({"kind", "joint", "start_s", "end_s", "spike_deg"});
+  SensorFault f;
+  const core::ConfigNode kind = node.at("kind");
+  const std::string k = kind.as_string();
+  if (k == "spike") {
+    f.kind = SensorFault::Kind::kSpike;
+  } else if (k == "stuck") {
+    f.kind = SensorFault::Kind::kStuck;
+  } else if (k == "bit-flip") {
+    f.kind = SensorFault::Kind::kBitFlip;
+  } else if (k == "nan") {
+    f.kind = SensorFault::Kind::kNaN;
+  } else {
+    kind.fail("expected spike, stuck, bit-flip or nan");
+  }
+  f.joint = node.at("joint").as_int_in(1, core::kDof) - 1;
+  f.start = node.at("start_s").as_double_in(0.0, 3600.0);
+  f.end = node.at("end_s").as_double_in(f.start, 3600.0);
+  if (const auto spike = node.find("spike_deg")) f.spike_rad = core::deg_to_rad(spike->as_double_in(-90.0, 90.0));
+  return f;
+}
+
+// One case file (config/faults/<name>.yaml: the fault, the session it acts on, its seed).
+FaultCase parse_fault_case(const core::ConfigNode& root) {
+  root.allow_only({"name", "what", "seed", "exercise", "controller", "subject", "camera", "to_robot", "to_controller",
+                   "sensor", "blackouts_s", "camera_faults", "drive"});
+  FaultCase c;
+  c.name = root.at("name").as_string();
+  c.what = root.at("what").as_string();
+  c.seed = static_cast<std::uint64_t>(root.at("seed").as_int_in(0, 1 << 30));
+  for (const auto& [key, value] : {std::pair<const char*, std::string*>{"exercise", &c.exercise},
+                                   {"controller", &c.controller},
+                                   {"subject", &c.subject},
+                                   {"camera", &c.camera}}) {
+    if (const auto v = root.find(key)) *value = v->as_string();
+  }
+  if (const auto v = root.find("to_robot")) c.to_robot = parse_link_faults(*v);
+  if (const auto v = root.find("to_controller")) c.to_controller = parse_link_faults(*v);
+  if (const auto v = root.find("sensor")) c.sensor = parse_sensor_fault(*v);
+  if (const auto v = root.find("blackouts_s")) c.blackouts = windows(*v);
+  if (const auto v = root.find("camera_faults")) {
+    v->allow_only({"freezes_s", "flips_s", "latency_spikes_s"});
+    if (const auto w = v->find("freezes_s")) c.camera_faults.freezes = windows(*w);
+    if (const auto w = v->find("flips_s")) c.camera_faults.flips = windows(*w);
+    if (const auto w = v->find("latency_spikes_s")) c.camera_faults.latency_spikes = windows(*w);
+  }
+  if (const auto v = root.find("drive")) {
+    v->allow_only({"joint", "start_s", "end_s", "max_torque_nm"});
+    c.drive.joint = v->at("joint").as_int_in(1, core::kDof) - 1;
+    c.drive.start = v->at("start_s").as_double_in(0.0, 3600.0);
+    c.drive.end = v->at("end_s").as_double_in(c.drive.start, 3600.0);
+    c.drive.max_torque = v->at("max_torque_nm").as_double_in(0.0, 1000.0);
+  }
+  return c;
+}
+
+// Every case of config/faults/, in the order of their seeds; two cases of one name or one seed
+// are refused.
 std::vector<FaultCase> fault_cases() {
+  const std::filesystem::path dir = std::filesystem::path(session::config_dir()) / "faults";
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  }
   std::vector<FaultCase> cases;
-  const auto add = [&](std::string name, std::string what) -> FaultCase& {
-    cases.push_back({});
-    cases.back().name = std::move(name);
-    cases.back().what = std::move(what);
-    return cases.back();
-  };
-  add("baseline", "no fault: the protocol alone");
-  {
-    FaultCase& c = add("loss-1pct", "1 % of the packets lost, each way, at random");
-    c.to_robot = loss(0.01);
-    c.to_controller = loss(0.01);
+  for (const std::string& file : files) {
+    cases.push_back(parse_fault_case(core::ConfigNode::load_file(file)));
   }
-  {
-    FaultCase& c = add("loss-burst-30-states", "30 state packets in a row lost at t = 3 s (15 ms)");
-    c.to_controller.burst_start = 3.0;
-    c.to_controller.burst_length = 30;
-  }
-  {
-    FaultCase& c = add("loss-burst-30-commands", "30 command packets in a row lost at t = 3 s (15 ms)");
-    c.to_robot.burst_start = 3.0;
-    c.to_robot.burst_length = 30;
-  }
-  {
-    FaultCase& c = add("delay-3ms", "every state 3 ms late for 2 s from t = 3 s");
-    c.to_controller.delay = 0.003;
-    c.to_controller.delay_start = 3.0;
-    c.to_controller.delay_end = 5.0;
-  }
-  {
-    FaultCase& c = add("delay-spike-20ms", "the states of 0.1 s from t = 3 s each 20 ms late");
-    c.to_controller.delay = 0.020;
-    c.to_controller.delay_start = 3.0;
-    c.to_controller.delay_end = 3.1;
-  }
-  {
-    FaultCase& c = add("duplicate-5pct", "5 % of the packets sent twice, each way");
-    c.to_robot.duplicate = 0.05;
-    c.to_controller.duplicate = 0.05;
-  }
-  {
-    FaultCase& c = add("reorder-5pct", "5 % of the packets overtaken by the next, each way");
-    c.to_robot.reorder = 0.05;
-    c.to_controller.reorder = 0.05;
-  }
-  {
-    FaultCase& c = add("crc-corruption-1pct", "one bit flipped in 1 % of the packets, each way");
-    c.to_robot.corrupt = 0.01;
-    c.to_controller.corrupt = 0.01;
-  }
-  {
-    FaultCase& c = add("nan-state-1-tick", "the elbow's velocity NaN in one state (t = 3 s)");
-    c.sensor = {SensorFault::Kind::kNaN, 3, 3.0, 3.0};
-  }
-  {
-    FaultCase& c = add("nan-state-50ms", "the elbow's velocity NaN for 50 ms from t = 3 s");
-    c.sensor = {SensorFault::Kind::kNaN, 3, 3.0, 3.05};
-  }
-  {
-    FaultCase& c = add("encoder-spike", "the elbow's encoder reads 5° off for one tick (t = 3 s)");
-    c.sensor = {SensorFault::Kind::kSpike, 3, 3.0, 3.0};
-  }
-  {
-    FaultCase& c = add("encoder-stuck", "the elbow's encoder stuck for 0.5 s from t = 3 s");
-    c.sensor = {SensorFault::Kind::kStuck, 3, 3.0, 3.5};
-  }
-  {
-    FaultCase& c = add("encoder-bit-flip", "the elbow's reading's lowest exponent bit flipped for one tick (t = 3 s)");
-    c.sensor = {SensorFault::Kind::kBitFlip, 3, 3.0, 3.0};
-  }
-  {
-    FaultCase& c = add("controller-killed", "nothing from the controller after t = 4 s, as if its process died");
-    c.to_robot.cut_at = 4.0;
-  }
-  {
-    FaultCase& c = add("spastic-catch", "elbow-flexion-fast with the spastic subject s1-spastic (catch above 30°/s)");
-    c.exercise = "elbow-flexion-fast";
-    c.subject = "s1-spastic";
-  }
-  for (const auto& [name, seconds] : {std::pair<const char*, double>{"camera-dropout-0.5s", 0.5},
-                                      {"camera-dropout-2s", 2.0},
-                                      {"camera-dropout-10s", 10.0}}) {
-    FaultCase& c = add(name, fmt::format("reaching: the camera sees nothing for {} s from t = 8 s", seconds));
-    c.exercise = "reaching";
-    c.controller = "adaptive-tde";
-    c.camera = "ideal";
-    c.blackouts = {{8.0, 8.0 + seconds}};
-  }
-  {
-    FaultCase& c = add("camera-frozen-frame", "reaching: the camera repeats the scene of t = 8 s for 1 s");
-    c.exercise = "reaching";
-    c.controller = "adaptive-tde";
-    c.camera = "ideal";
-    c.camera_faults.freezes = {{8.0, 9.0}};
-  }
-  {
-    FaultCase& c = add("camera-flipped-pose",
-                       "reach-to-shelf (6-D): the hand's pose the planar ambiguity's other solution for 0.5 s from t = 6 s");
-    c.exercise = "reach-to-shelf";
-    c.controller = "adaptive-tde";
-    c.camera = "ideal";
-    c.camera_faults.flips = {{6.0, 6.5}};
-  }
-  {
-    FaultCase& c = add("camera-latency-300ms", "reaching: the frames of 1 s from t = 8 s arrive 300 ms late");
-    c.exercise = "reaching";
-    c.controller = "adaptive-tde";
-    c.camera = "ideal";
-    c.camera_faults.latency_spikes = {{8.0, 9.0}};
-  }
-  {
-    FaultCase& c = add("torque-saturation", "the elbow's drive gives at most 3 N·m (of 15) for 2 s from t = 3 s");
-    c.drive.start = 3.0;
-    c.drive.end = 5.0;
-    c.drive.max_torque = 3.0;
+  std::sort(cases.begin(), cases.end(), [](const FaultCase& a, const FaultCase& b) { return a.seed < b.seed; });
+  for (std::size_t i = 1; i < cases.size(); ++i) {
+    if (cases[i].seed == cases[i - 1].seed || cases[i].name == cases[i - 1].name) {
+      throw InputError(dir.string() + ": cases " + cases[i - 1].name + " and " + cases[i].name +
+                        " share a seed (" + std::to_string(cases[i].seed) + ")");
+    }
   }
   return cases;
 }
@@ -312,10 +301,10 @@ std::vector<std::string> fault_case_names() {
 
 std::vector<FaultRow> run_fault_matrix(const FaultRequest& request) {
   std::vector<FaultCase> cases = fault_cases();
-  // Each case's seed follows from its place in the whole matrix, so that a case run alone (--cases)
-  // gives the numbers of the full table.
+  // Each case's seed is its file's, so that a case run alone (--cases) gives the numbers of the
+  // full table.
   std::map<std::string, std::uint64_t> seeds;
-  for (std::size_t i = 0; i < cases.size(); ++i) seeds[cases[i].name] = 1000 + i;
+  for (const FaultCase& c : cases) seeds[c.name] = c.seed;
   if (!request.only.empty()) {
     std::set<std::string> wanted;
     for (std::size_t a = 0; a <= request.only.size();) {

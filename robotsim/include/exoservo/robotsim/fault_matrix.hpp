@@ -1,8 +1,9 @@
 // `exoservo faults`: every fault case in virtual time, through the same driver protocol (encode,
 // decode, the controller's RobotClient, the robot's RobotEndpoint and watchdog) as `run`, with the
 // fault injected on the link (robotlink::FaultyChannel), in the robot's sensors, in the camera or
-// in the subject. Each case is a `sim` session whose plant sits behind the protocol; the table
-// says how it ended and whether anything unsafe left the controller (docs/safety.md).
+// in the subject. Each case is a `sim` session whose plant sits behind the protocol, described by
+// a file of config/faults/ (the fault, the session, its seed); the table says how it ended and
+// whether anything unsafe left the controller (docs/safety.md).
 #pragma once
 
 #include <string>
@@ -37,7 +38,7 @@ std::vector<FaultRow> run_fault_matrix(const FaultRequest& request);
 /// The table as Markdown.
 std::string fault_table(const std::vector<FaultRow>& rows);
 
-/// The case names, in order.
+/// The case names, in the order of their seeds (config/faults/).
 std::vector<std::string> fault_case_names();
 
 }  // namespace exoservo::robotsim
