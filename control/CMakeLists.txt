@@ -9,12 +9,14 @@ exoservo_add_module(control
     src/joint_controllers.cpp
     src/loop_config.cpp
     src/patient_envelope.cpp
+    src/reference_generator.cpp
     src/resistance_monitor.cpp
     src/supervisor.cpp
     src/supervisor_file.cpp
     src/session_loop.cpp
     src/session_phase.cpp
     src/session_tick.cpp
+    src/task_clock.cpp
     src/therapy_task.cpp
     src/trajectory.cpp
   PUBLIC_DEPS exoservo::kinematics exoservo::adaptive

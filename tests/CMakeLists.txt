@@ -56,7 +56,7 @@ exoservo_add_test(adaptive_test
 
 exoservo_add_test(control_test
   SOURCES control/adaptive_jacobian_test.cpp control/base_frame_reference_test.cpp control/cartesian_exercise_test.cpp control/controllers_test.cpp control/exercise_test.cpp
-          control/session_tick_test.cpp control/supervisor_test.cpp control/task_space_reference_test.cpp
+          control/session_tick_test.cpp control/supervisor_test.cpp control/task_clock_test.cpp control/task_space_reference_test.cpp
           control/trajectory_test.cpp
   LIBS exoservo::control exoservo_test_support)
 target_include_directories(control_test PRIVATE ${PROJECT_SOURCE_DIR}/control/src)  # task_space_reference.hpp

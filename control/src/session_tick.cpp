@@ -27,7 +27,8 @@ SessionTick::SessionTick(TherapyTask task, std::unique_ptr<Controller> controlle
                     ? std::optional<adaptive::JointObserver>(std::in_place, config.dt, config.observer)
                     : std::nullopt),
       phases_(task_.space(), config.settle_time, task_.duration()),
-      q_hold_(task_.rest()),
+      clock_(config.pause_ramp_time),
+      reference_(task_.rest()),
       joint_end_(static_cast<double>(task_.max_ticks(config.settle_after, config.settle_time, config.dt) - 1) *
                  config.dt) {
   if (!controller_) {
@@ -50,6 +51,7 @@ void SessionTick::take_measurements(double t, core::MeasurementMailbox& mailbox,
 
 void SessionTick::operator()(double t, core::RobotDriver& driver, core::MeasurementMailbox& mailbox, Recorder& recorder,
                              TickRecord& record) noexcept {
+  // 1. The driver's state, the joints' motion, the link, the camera's measurements.
   core::RobotState state = driver.read();
   state.t = t;
   estimate_joint_motion(t, state);
@@ -57,31 +59,22 @@ void SessionTick::operator()(double t, core::RobotDriver& driver, core::Measurem
     supervisor_.request_stop(t, SafetyEventKind::kCommunication);  // the communication watchdog
   }
   take_measurements(t, mailbox, recorder);
-  advance_task_clock(t);
+  clock_.advance(t, supervisor_.paused());
   fusion_.record(t, state.q, state.dq);
-  model_.evaluate(state.q);  // the tick's one forward kinematics pass
+  // 2. The tick's one forward-kinematics pass; 3. the fused hand pose.
+  model_.evaluate(state.q);
   const Isometry3 T_hat = fusion_.estimate(t, model_);
 
+  // 4. The phase; 5. the reference for it.
   const PhaseMachine::Change change = phases_.advance(t, fusion_.state());
-  if (change == PhaseMachine::Change::kLawTakesOver) {
-    x0_ = T_hat.translation();
-    R0_ = T_hat.linear();
-  }
-  if (change == PhaseMachine::Change::kPathStarts ||
-      (change == PhaseMachine::Change::kLawTakesOver && phases_.phase() == SessionPhase::kExercising)) {
-    path_start_lag_ = lag_;
-  } else if (change == PhaseMachine::Change::kCameraLost) {
-    q_hold_ = state.q;
-  }
+  reference_.on_change(change, phases_.phase(), T_hat, state.q, clock_.lag());
   const ControlInput in = control_input(state, T_hat);
   if (change == PhaseMachine::Change::kLawTakesOver) {
     controller_->reset(in, model_);
   }
-  if (phases_.law_active() && supervisor_.state() == SafetyState::kRunning) {
-    check_tracking(t, in, T_hat);
-    check_encoders(t, in);
-  }
 
+  // 6. The supervisor's checks, the law (or the hold), the supervisor's filter, the driver.
+  check_arm(t, in, T_hat);
   Vector7 command = Vector7::Zero();
   ControlStatus status = ControlStatus::kOk;
   if (phases_.law_active()) {
@@ -99,12 +92,14 @@ void SessionTick::operator()(double t, core::RobotDriver& driver, core::Measurem
   }
   driver.write(sent);
 
+  // 7. The adaptation, after the command has gone.
   Vector5 gamma = model_.gamma();
   const bool applied = supervisor_.state() == SafetyState::kRunning && sent == command;
   if (phases_.law_active() && controller_->adapt(in, model_, applied, gamma) != ControlStatus::kOk) {
     adaptation_fault_ = true;
     gamma = model_.gamma();
   }
+  // 8. The tracker's prior, the record, γ̂ for the next tick.
   mailbox.publish({t, model_.T_cam_tool()});  // the tracker's prior: this tick's prediction
   fill_record(in, T_hat, command, sent, record);
   record.gamma_hat = gamma;
@@ -122,57 +117,19 @@ void SessionTick::estimate_joint_motion(double t, core::RobotState& state) noexc
     ddq_ = observer_->acceleration();
     return;
   }
-  ddq_ = ticks_ > 0 ? Vector7((state.dq - dq_previous_) / config_.dt) : Vector7::Zero();
+  ddq_ = clock_.ticks() > 0 ? Vector7((state.dq - dq_previous_) / config_.dt) : Vector7::Zero();
   dq_previous_ = state.dq;
 }
 
-// The task's clock follows the supervisor's pause: its rate ramps to 0 over pause_ramp_time (the
-// reference decelerates and stands still: the law holds the arm where the reference stopped) and
-// back to 1 on resume. The reference's derivatives scale with it (d/dt r(τ(t)) = ṙ… below).
-void SessionTick::advance_task_clock(double t) noexcept {
-  const double dt = std::isnan(last_t_) ? 0.0 : t - last_t_;
-  last_t_ = t;
-  const double target = supervisor_.paused() && supervisor_.state() == SafetyState::kRunning ? 0.0 : 1.0;
-  const double step = config_.pause_ramp_time > 0.0 ? dt / config_.pause_ramp_time : 1.0;
-  const double before = rate_;
-  rate_ = target < rate_ ? std::max(target, rate_ - step) : std::min(target, rate_ + step);
-  rate_dot_ = dt > 0.0 ? (rate_ - before) / dt : 0.0;
-  const double grew = (1.0 - 0.5 * (rate_ + before)) * dt;  // exactly 0 while the rate stays 1
-  if (grew != 0.0) {
-    lag_ += grew;
-    lag_changed_at_ = t;
-  }
-  lag_history_[static_cast<std::size_t>(ticks_ % kLagHistory)] = {t, lag_};
-  ++ticks_;
-}
-
-// The lag at an earlier loop time (a camera sample's capture): this tick's when it has not changed
-// since; else the newest of the last kLagHistory ticks at or before it (ticks need not be evenly
-// spaced: live ones are late, replayed ones the recording's), the oldest kept for an older one.
-double SessionTick::lag_at(double t_past) const noexcept {
-  if (t_past >= lag_changed_at_) {
-    return lag_;
-  }
-  const std::int64_t oldest = std::max<std::int64_t>(0, ticks_ - kLagHistory);
-  for (std::int64_t k = ticks_ - 1; k >= oldest; --k) {
-    const LagSample& s = lag_history_[static_cast<std::size_t>(k % kLagHistory)];
-    if (s.t <= t_past) {
-      return s.lag;
-    }
-  }
-  return ticks_ > 0 ? lag_history_[static_cast<std::size_t>(oldest % kLagHistory)].lag : 0.0;
-}
-
 double SessionTick::progress(double t) const noexcept {
-  return std::clamp((t - lag_) / (joint_end_ + config_.dt), 0.0, 1.0);
+  return std::clamp((t - clock_.lag()) / (joint_end_ + config_.dt), 0.0, 1.0);
 }
 
 bool SessionTick::tracking(double t) const noexcept {
-  if (phases_.phase() != SessionPhase::kExercising || rate_ == 0.0) {
+  if (phases_.phase() != SessionPhase::kExercising || clock_.rate() == 0.0) {
     return false;  // the reference stands still: no path, or paused for resistance
   }
-  const double path_t0 = task_.is_cartesian() ? phases_.exercise_start() - path_start_lag_ : 0.0;
-  return t - lag_ - path_t0 <= task_.duration();
+  return t - clock_.lag() - reference_.path_t0(task_, phases_) <= task_.duration();
 }
 
 bool SessionTick::finished(double t) const noexcept {
@@ -180,53 +137,23 @@ bool SessionTick::finished(double t) const noexcept {
     return false;  // the stop sequence runs to its end
   }
   if (!task_.is_cartesian()) {
-    return t - lag_ >= joint_end_ - 0.5 * config_.dt;  // the loop's count of ticks, unpaused, ends here too
+    return t - clock_.lag() >= joint_end_ - 0.5 * config_.dt;  // the loop's count of ticks, unpaused, ends here too
   }
-  return phases_.finished(t, t - lag_ - (phases_.exercise_start() - path_start_lag_));
+  return phases_.finished(t, t - clock_.lag() - reference_.path_t0(task_, phases_));
 }
 
-// The tracking-error bound: measured against the reference the law follows, in its own space.
-void SessionTick::check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept {
-  const SupervisorLimits& limits = supervisor_.limits();
-  if (task_.is_cartesian()) {
-    const double e = (in.cartesian_reference.x - T_hat.translation()).norm();
-    if (e > limits.tracking_error_cartesian) {
-      supervisor_.request_stop(t, SafetyEventKind::kTrackingError, -1, e, limits.tracking_error_cartesian);
-    }
+// Step 6's checks, while the law runs: the tracking-error bound in the reference's own space, and
+// a joint task's encoder plausibility (the supervisor's, docs/safety.md).
+void SessionTick::check_arm(double t, const ControlInput& in, const Isometry3& T_hat) noexcept {
+  if (!phases_.law_active() || supervisor_.state() != SafetyState::kRunning) {
     return;
   }
-  int joint = 0;
-  const double e = (in.joint_reference.q - in.state.q).cwiseAbs().maxCoeff(&joint);
-  if (e > limits.tracking_error_joint) {
-    supervisor_.request_stop(t, SafetyEventKind::kTrackingError, joint, e, limits.tracking_error_joint);
-  }
-}
-
-// Encoder plausibility: a joint whose reading has not changed by a single count while its
-// reference moved `stall_reference` is not being measured (a stuck encoder, whose law would push
-// the real joint on to close an error it cannot see) or cannot move (blocked): either way the
-// stop must not rely on that reading, so it brakes. Joint tasks, whose reference is per joint.
-void SessionTick::check_encoders(double t, const ControlInput& in) noexcept {
   if (task_.is_cartesian()) {
+    supervisor_.check_hand_tracking(t, in.cartesian_reference.x, T_hat.translation());
     return;
   }
-  if (!in.state.fresh) {
-    return;  // no state arrived this tick: a repeated reading says nothing (the link's watchdog does)
-  }
-  const Vector7& limit = supervisor_.limits().stall_reference;
-  for (int j = 0; j < core::kDof; ++j) {
-    const double q = in.state.q[j];
-    if (q != last_reading_[j]) {  // a new count (or the first reading): NaN never equals
-      last_reading_[j] = q;
-      reference_at_reading_[j] = in.joint_reference.q[j];
-      continue;
-    }
-    const double moved = std::abs(in.joint_reference.q[j] - reference_at_reading_[j]);
-    if (moved > limit[j]) {
-      supervisor_.request_stop(t, SafetyEventKind::kSensorFault, j, moved, limit[j]);
-      return;
-    }
-  }
+  supervisor_.check_joint_tracking(t, in.joint_reference.q, in.state.q);
+  supervisor_.check_encoders(t, in.state, in.joint_reference.q);
 }
 
 ControlInput SessionTick::control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept {
@@ -237,39 +164,12 @@ ControlInput SessionTick::control_input(const core::RobotState& state, const Iso
   in.dt = config_.dt;
   in.T_cam_tool = T_hat;
   in.camera.anchor = fusion_.anchor();
-  if (!task_.is_cartesian()) {
-    const TrajectorySample r = task_.joint_sample(state.t - lag_);
-    in.joint_reference = {r.q, rate_ * r.dq, rate_ * rate_ * r.ddq + rate_dot_ * r.dq};
-    return in;
-  }
-  in.joint_reference.q = q_hold_;
-  CartesianReference& ref = in.cartesian_reference;
-  ref.x = x0_;
-  ref.R = R0_;
-  // The path's own time: the task's clock since the path started.
-  const double path_t0 = phases_.exercise_start() - path_start_lag_;
-  const bool exercising = phases_.phase() == SessionPhase::kExercising;
-  // The path's offsets are in the base frame (the patient's); the calibration's rotation maps
-  // them into the camera frame, once, here.
-  const Matrix3 R = model_.T_cam_base().linear();
-  if (exercising) {
-    const PathSample<3> p = task_.path_sample(state.t - lag_ - path_t0);
-    ref.x = x0_ + R * p.q;
-    ref.dx = rate_ * (R * p.dq);
-    ref.ddx = R * (rate_ * rate_ * p.ddq + rate_dot_ * p.dq);
-  }
-  // Where the reference was when the camera captured its last measurement: the camera's own
-  // error, which (unlike the fused one) does not move when γ̂ does.
-  in.camera.x_reference = x0_;
-  if (exercising && in.camera.anchor != nullptr && in.camera.anchor->t_capture > phases_.exercise_start()) {
-    const double t_capture = in.camera.anchor->t_capture;
-    in.camera.x_reference += R * task_.path_sample(t_capture - lag_at(t_capture) - path_t0).q;
-  }
+  reference_.fill(in, task_, phases_, clock_, model_.T_cam_base().linear());
   return in;
 }
 
 Vector7 SessionTick::hold_torque(const core::RobotState& s) const noexcept {
-  return kinematics::gravity_torque(model_.model(), model_.frames()) + config_.hold_kp.cwiseProduct(q_hold_ - s.q) -
+  return kinematics::gravity_torque(model_.model(), model_.frames()) + config_.hold_kp.cwiseProduct(reference_.q_hold() - s.q) -
          config_.hold_kd.cwiseProduct(s.dq);
 }
 
@@ -304,7 +204,7 @@ void SessionTick::fill_record(const ControlInput& in, const Isometry3& T_hat, co
   r.prediction_error = d.prediction_error;
   r.resistance = supervisor_.resistance();
   r.tracking = tracking(in.state.t);
-  r.task_rate = rate_;
+  r.task_rate = clock_.rate();
   r.paused = supervisor_.paused();
 }
 

@@ -216,4 +216,40 @@ Vector7 SafetySupervisor::filter(const core::RobotState& s, const Vector7& comma
   return out;
 }
 
+void SafetySupervisor::check_joint_tracking(double t, const Vector7& q_reference, const Vector7& q) noexcept {
+  int joint = 0;
+  const double e = (q_reference - q).cwiseAbs().maxCoeff(&joint);
+  if (e > limits_.tracking_error_joint) {
+    request_stop(t, SafetyEventKind::kTrackingError, joint, e, limits_.tracking_error_joint);
+  }
+}
+
+void SafetySupervisor::check_hand_tracking(double t, const core::Vector3& x_reference,
+                                           const core::Vector3& x) noexcept {
+  const double e = (x_reference - x).norm();
+  if (e > limits_.tracking_error_cartesian) {
+    request_stop(t, SafetyEventKind::kTrackingError, -1, e, limits_.tracking_error_cartesian);
+  }
+}
+
+void SafetySupervisor::check_encoders(double t, const core::RobotState& state, const Vector7& q_reference) noexcept {
+  if (!state.fresh) {
+    return;
+  }
+  const Vector7& limit = limits_.stall_reference;
+  for (int j = 0; j < core::kDof; ++j) {
+    const double q = state.q[j];
+    if (q != last_reading_[j]) {  // a new count (or the first reading): NaN never equals
+      last_reading_[j] = q;
+      reference_at_reading_[j] = q_reference[j];
+      continue;
+    }
+    const double moved = std::abs(q_reference[j] - reference_at_reading_[j]);
+    if (moved > limit[j]) {
+      request_stop(t, SafetyEventKind::kSensorFault, j, moved, limit[j]);
+      return;
+    }
+  }
+}
+
 }  // namespace exoservo::control

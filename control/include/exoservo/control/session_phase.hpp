@@ -10,11 +10,10 @@
 
 #include "exoservo/adaptive/camera_fusion.hpp"
 #include "exoservo/control/controller.hpp"
+#include "exoservo/control/session_states.hpp"
 
 namespace exoservo::control {
 
-enum class SessionPhase { kAcquiring, kSettling, kExercising, kHolding };
-const char* to_string(SessionPhase phase) noexcept;
 
 class PhaseMachine {
  public:

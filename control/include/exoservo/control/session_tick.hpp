@@ -1,12 +1,14 @@
-// The one tick body of every session (`sim`, and `replay` and `run` to come). Each tick, in order:
+// The one tick body of every session (`sim`, `replay` and `run`; session::make_session_tick builds
+// it). Each tick, in order:
 //   1. read the driver; the joints' velocity and acceleration from its counts (the observer); take the camera's measurements from the mailbox into the fusion;
 //   2. evaluate the estimated model once at the measured joints (adaptive::EstimatedKinematics);
 //   3. fuse: the hand's pose now, from the last measurement and the joints' motion since;
 //   4. advance the phase machine (session_phase.hpp);
-//   5. the reference for this phase: the joint trajectory, or the path mapped into the camera frame,
-//      on the task's clock, which slows to a stop while the supervisor pauses for resistance and
-//      speeds up again when it resumes (decelerate, hold, go on: the reference stays smooth);
-//   6. the control law (or the joint hold outside it), through the supervisor, to the driver;
+//   5. the reference for this phase (reference_generator.hpp): the joint trajectory, or the path
+//      mapped into the camera frame, on the task's clock (task_clock.hpp), which slows to a stop
+//      while the supervisor pauses for resistance and speeds up again when it resumes;
+//   6. the supervisor's checks of the arm against its reference (tracking bound, encoders); the
+//      control law (or the joint hold outside it), through the supervisor, to the driver;
 //   7. the adaptation law, after the command has gone (a non-finite estimate is never applied: it
 //      stops the exercise through the supervisor at the next tick);
 //   8. publish the prediction as the tracker's prior; record; apply the new γ̂ for the next tick.
@@ -25,9 +27,11 @@
 #include "exoservo/adaptive/estimated_kinematics.hpp"
 #include "exoservo/adaptive/joint_observer.hpp"
 #include "exoservo/control/controller.hpp"
+#include "exoservo/control/reference_generator.hpp"
 #include "exoservo/core/robot_driver.hpp"
 #include "exoservo/control/session_phase.hpp"
 #include "exoservo/control/supervisor.hpp"
+#include "exoservo/control/task_clock.hpp"
 #include "exoservo/control/therapy_task.hpp"
 #include "exoservo/control/tick_record.hpp"
 #include "exoservo/core/measurement_mailbox.hpp"
@@ -77,17 +81,14 @@ class SessionTick {
   void request_stop(double t, SafetyEventKind cause) noexcept { supervisor_.request_stop(t, cause); }
 
  private:
-  void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;
-  void estimate_joint_motion(double t, core::RobotState& state) noexcept;
-  void advance_task_clock(double t) noexcept;
-  double lag_at(double t_past) const noexcept;
+  void take_measurements(double t, core::MeasurementMailbox& mailbox, Recorder& recorder) noexcept;  // step 1
+  void estimate_joint_motion(double t, core::RobotState& state) noexcept;                            // step 1
+  ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;  // step 5
+  void check_arm(double t, const ControlInput& in, const Isometry3& T_hat) noexcept;                // step 6
+  Vector7 hold_torque(const core::RobotState& s) const noexcept;                                     // step 6
   bool tracking(double t) const noexcept;  // TickRecord::tracking
-  ControlInput control_input(const core::RobotState& state, const Isometry3& T_hat) const noexcept;
-  void check_tracking(double t, const ControlInput& in, const Isometry3& T_hat) noexcept;
-  void check_encoders(double t, const ControlInput& in) noexcept;
-  Vector7 hold_torque(const core::RobotState& s) const noexcept;
   void fill_record(const ControlInput& in, const Isometry3& T_hat, const Vector7& command, const Vector7& sent,
-                   TickRecord& r) const noexcept;
+                   TickRecord& r) const noexcept;  // step 8
 
   TherapyTask task_;
   std::unique_ptr<Controller> controller_;
@@ -100,31 +101,10 @@ class SessionTick {
   Vector7 ddq_ = Vector7::Zero();          // the acceleration over the last tick
   Vector7 sent_previous_ = Vector7::Zero();  // what the supervisor sent last tick
   PhaseMachine phases_;
-  Vector3 x0_ = Vector3::Zero();  // Cartesian: where the hand was first seen (camera frame)
-  Matrix3 R0_ = Matrix3::Identity();
-  Vector7 q_hold_ = Vector7::Zero();
+  TaskClock clock_;
+  ReferenceGenerator reference_;
   bool adaptation_fault_ = false;  // a non-finite γ̂: the supervisor stops the exercise next tick
-  // Encoder plausibility (joint tasks): each joint's last reading and its reference when that
-  // reading first appeared. NaN: not yet seen.
-  Vector7 last_reading_ = Vector7::Constant(std::numeric_limits<double>::quiet_NaN());
-  Vector7 reference_at_reading_ = Vector7::Zero();
-  // The task's clock: task time = t − lag_; rate_ is its speed (1 running, 0 paused), rate_dot_
-  // its change per second this tick. The (t, lag) of the last kLagHistory ticks since the lag
-  // last changed give the task time at a camera sample's capture.
-  double lag_ = 0.0;
-  double rate_ = 1.0;
-  double rate_dot_ = 0.0;
-  double last_t_ = std::numeric_limits<double>::quiet_NaN();
-  double lag_changed_at_ = -std::numeric_limits<double>::infinity();  // the last tick the lag grew
-  double path_start_lag_ = 0.0;  // lag_ when the Cartesian path started
-  double joint_end_ = 0.0;       // task time of the planned last tick (where a joint task ends)
-  struct LagSample {
-    double t = 0.0;
-    double lag = 0.0;
-  };
-  static constexpr std::int64_t kLagHistory = 2048;  // ticks (1.02 s at 2 kHz)
-  std::array<LagSample, kLagHistory> lag_history_{};
-  std::int64_t ticks_ = 0;
+  double joint_end_ = 0.0;         // task time of the planned last tick (where a joint task ends)
 };
 
 }  // namespace exoservo::control

@@ -8,9 +8,11 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include "exoservo/control/patient_envelope.hpp"
 #include "exoservo/control/resistance_monitor.hpp"
+#include "exoservo/control/session_states.hpp"
 #include "exoservo/core/types.hpp"
 #include "exoservo/kinematics/forward_kinematics.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
@@ -52,29 +54,6 @@ struct SupervisorLimits {
   ResistanceLimits resistance;
 };
 
-/// kBraking: the stop for a sensor that cannot be trusted (a hold would act on its reading): the
-/// torque ramps to zero at the rate limit with the robot's brakes engaged, for hold_time.
-enum class SafetyState { kRunning, kHolding, kStopped, kBraking };  // log.csv codes 0–3
-
-enum class SafetyEventKind {
-  kWorkspace,
-  kVelocity,
-  kTorqueLimit,
-  kNonFinite,
-  kControllerFault,
-  kTrackingError,  ///< the arm is too far from its reference
-  kOperatorStop,   ///< the operator asked the session to stop (SIGINT, SIGTERM)
-  kCommunication,  ///< the robot's state stopped arriving
-  kSensorFault,    ///< a joint's reading does not change while its reference moves (stuck or blocked): brake
-  kActuatorFault,  ///< a drive does not apply the torque it is sent: brake
-  kResistancePause,  ///< sustained resistance: the exercise pauses (the session goes on)
-  kResumed,          ///< the resistance subsided: the exercise resumes (value: the pause, s)
-  kResistanceStop,   ///< the resistance outlasted the session's pause budget: stop
-};
-
-/// False for the events after which the session goes on (a pause, a resume).
-bool stops_session(SafetyEventKind kind) noexcept;
-
 struct SafetyEvent {
   double t = 0.0;
   SafetyEventKind kind = SafetyEventKind::kNonFinite;
@@ -82,9 +61,6 @@ struct SafetyEvent {
   double value = 0.0;  ///< the offending value (rad, rad/s, N·m)
   double limit = 0.0;
 };
-
-const char* to_string(SafetyEventKind kind) noexcept;
-const char* to_string(SafetyState state) noexcept;
 
 class SafetySupervisor {
  public:
@@ -99,6 +75,19 @@ class SafetySupervisor {
   /// The torque to send this tick, given the measured state and the controller's command.
   /// `command_ok` false (a controller fault) stops like any violation.
   Vector7 filter(const core::RobotState& state, const Vector7& command, bool command_ok) noexcept;
+
+  /// The tracking-error bound, in the reference's own space, while the law runs: the arm not
+  /// following its reference (whatever the reason) stops the exercise. A joint task's worst joint
+  /// against tracking_error_joint; a Cartesian task's hand (the fused estimate, camera frame)
+  /// against tracking_error_cartesian.
+  void check_joint_tracking(double t, const Vector7& q_reference, const Vector7& q) noexcept;
+  void check_hand_tracking(double t, const core::Vector3& x_reference, const core::Vector3& x) noexcept;
+  /// Encoder plausibility (joint tasks, while the law runs): a joint whose reading has not changed
+  /// by a single count while its reference moved stall_reference is not being measured (a stuck
+  /// encoder, whose law would push the real joint on to close an error it cannot see) or cannot
+  /// move (blocked): either way the stop must not rely on that reading, so it brakes. A repeated
+  /// state (none arrived this tick: RobotState::fresh false) says nothing; the link's watchdog does.
+  void check_encoders(double t, const core::RobotState& state, const Vector7& q_reference) noexcept;
 
   /// Stops the exercise from outside the tick (an operator's stop, a lost link) as a violation
   /// does: the hold, then zero torque. Real-time safe; call between ticks on the loop's thread.
@@ -149,6 +138,10 @@ class SafetySupervisor {
   Vector7 mismatch_since_ = Vector7::Constant(-1.0);    // time each drive began to differ, −1: not
   kinematics::Frames frames_;
   ResistanceMonitor resistance_;
+  // Encoder plausibility: each joint's last reading and its reference when that reading first
+  // appeared. NaN: not yet seen.
+  Vector7 last_reading_ = Vector7::Constant(std::numeric_limits<double>::quiet_NaN());
+  Vector7 reference_at_reading_ = Vector7::Zero();
 };
 
 }  // namespace exoservo::control

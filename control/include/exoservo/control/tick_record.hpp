@@ -8,12 +8,17 @@
 #include <vector>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
-#include "exoservo/control/session_phase.hpp"
-#include "exoservo/control/supervisor.hpp"
+#include "exoservo/control/session_states.hpp"
 #include "exoservo/core/pose_measurement.hpp"
 #include "exoservo/kinematics/regressor.hpp"
 
 namespace exoservo::control {
+
+using core::Isometry3;
+using core::Matrix3;
+using core::Vector3;
+using core::Vector7;
+using kinematics::Vector5;
 
 struct TickRecord {
   double t = 0.0;  ///< loop time, s
