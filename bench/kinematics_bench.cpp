@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "exoservo/kinematics/dynamic_regressor.hpp"
-#include "exoservo/kinematics/tick_evaluation.hpp"
+#include "tick_evaluation.hpp"
 #include "kdl_reference.hpp"
 #include "models.hpp"
 #include "random_state.hpp"

@@ -10,5 +10,4 @@ exoservo_add_module(kinematics
     src/robot_file.cpp
     src/robot_model.cpp
     src/swivel_angle.cpp
-    src/tick_evaluation.cpp
   PUBLIC_DEPS exoservo::core)

@@ -7,7 +7,7 @@
 namespace exoservo::control {
 
 AdaptiveJacobianController::AdaptiveJacobianController(const NominalModel& nominal, AdaptiveJacobianConfig config)
-    : config_(std::move(config)), gamma0_(kinematics::kinematic_parameters(nominal.model)), gamma_hat_(gamma0_) {
+    : config_(std::move(config)), gamma0_(nominal.gamma_start()), gamma_hat_(gamma0_) {
   const AdaptiveJacobianGains& g = config_.gains;
   if (!(g.kp > 0 && g.kv >= 0 && g.alpha > 0 && g.ks > 0 && g.null_space_gain >= 0 &&
         (g.kinematic_rate.array() >= 0).all() && g.mass_rate >= 0 && g.first_moment_rate >= 0 &&

@@ -25,7 +25,7 @@ AdaptiveTdeController::AdaptiveTdeController(const NominalModel& nominal, Adapti
     : config_(std::move(config)),
       armature_extra_(config_.gains.armature_fraction * config_.armature),
       filter_(config_.gains.lambda, config_.dt),
-      adaptation_(adaptation_gains(config_.gains), kinematics::kinematic_parameters(nominal.model), config_.gamma_lower,
+      adaptation_(adaptation_gains(config_.gains), nominal.gamma_start(), config_.gamma_lower,
                   config_.gamma_upper),
       tde_(config_.dt, config_.gains.tde_cutoff_hz),
       recursive_(config_.gains.k4, config_.gains.k4_forgetting_time, config_.dt) {
@@ -33,7 +33,7 @@ AdaptiveTdeController::AdaptiveTdeController(const NominalModel& nominal, Adapti
   if (!(g.k1 > 0 && g.k2 > 0 && g.k3 >= 0 && g.beta > 0 && g.k4 >= 0 && g.null_space_gain >= 0)) {
     throw InputError("adaptive TDE: k1, k2, β must be positive, k3, k4 and k_n not negative");
   }
-  const Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
+  const Vector5 gamma0 = nominal.gamma_start();
   if (!(gamma0.array() >= config_.gamma_lower.array()).all() ||
       !(gamma0.array() <= config_.gamma_upper.array()).all()) {
     throw InputError("adaptive TDE: the nominal kinematic parameters lie outside the adaptation bounds");

@@ -36,7 +36,7 @@ GammaBounds read_gamma_bounds(const ConfigNode& root) {
 }
 
 void set_gamma_bounds(const NominalModel& nominal, const GammaBounds& bounds, Vector5& lower, Vector5& upper) {
-  const kinematics::Vector5 gamma0 = kinematics::kinematic_parameters(nominal.model);
+  const kinematics::Vector5 gamma0 = nominal.gamma_start();
   lower = gamma0;
   upper = gamma0;
   for (int i : {kinematics::kUpperArm, kinematics::kForearm}) {

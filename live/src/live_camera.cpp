@@ -134,7 +134,7 @@ struct LiveCamera::Impl {
   std::optional<vision::Frame> first;        // a recording's first frame, read by the constructor
   std::optional<double> recording_start;     // a recording's first timestamp
   bool source_ended = false;
-  LiveCameraFigures figures;
+  LiveCameraCounts figures;
   std::thread capture;
   std::thread track;
 };
@@ -182,6 +182,6 @@ void LiveCamera::stop() {
   impl_->figures.before_start = impl_->before_start.load();
 }
 
-const LiveCameraFigures& LiveCamera::figures() const noexcept { return impl_->figures; }
+const LiveCameraCounts& LiveCamera::figures() const noexcept { return impl_->figures; }
 
 }  // namespace exoservo::live

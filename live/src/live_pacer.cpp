@@ -67,7 +67,7 @@ bool LivePacer::await_next_tick(const control::TickRecord& done) {
 // them (the robot is then not under this controller: what an operator must know first); else the
 // first event that stopped the session, so that a Ctrl-C during a stop the supervisor had already
 // begun (its hold) does not make the stop the operator's.
-std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked) {
+std::string stop_cause(const LiveLoopLog& f, const control::SafetySupervisor& supervisor, bool robot_braked) {
   if (f.link_lost) return "the robot's state stopped arriving";
   if (robot_braked) return "the robot's watchdog braked it";
   for (std::size_t i = 0; i < supervisor.event_count(); ++i) {

@@ -267,7 +267,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   std::atomic<bool> done{false};
   std::exception_ptr failure;
   control::LoopStats stats;
-  LiveFigures figures;
+  LiveLoopLog figures;
   std::thread control_thread([&] {
     try {
       if (request.realtime) {
@@ -313,7 +313,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.moving_joints = task.moving_joints();  // a Cartesian task's too (all seven), as a live report has them
   figures.finished = figures.finished || session::path_finished(tick, stats);
   if (camera) {
-    const LiveCameraFigures& f = camera->figures();
+    const LiveCameraCounts& f = camera->figures();
     info.camera_frames = static_cast<int>(f.frames);
     info.camera_detections = static_cast<int>(f.detections);
     info.camera_latency_ms = f.delay_ms;
@@ -352,7 +352,7 @@ LiveOutcome run_live(const LiveRequest& request) {
                {"realtime_requested", request.realtime},
                {"realtime_warnings", rt_warnings}};
   if (camera) {
-    const LiveCameraFigures& f = camera->figures();
+    const LiveCameraCounts& f = camera->figures();
     const double span = f.last_s - f.first_s;
     j["live"]["camera"] = {{"source", request.camera},
                            {"frames", f.frames},

@@ -132,7 +132,7 @@ const RecordedTick* TickPrefetcher::next() {
 }
 
 ReplayPacer::ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
-                         core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures,
+                         core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayComparison& figures,
                          ReplayLog& log)
     : dataset_(dataset),
       dt_(dt),
@@ -269,7 +269,7 @@ void ReplayPacer::score_against_truth(const core::PoseMeasurement& replayed, con
   if (!truth) {
     return;
   }
-  ReplayFigures::AgainstTruth& s = figures_.truth;
+  ReplayComparison::AgainstTruth& s = figures_.truth;
   const core::Isometry3& T_true = truth->T_cam_tool;
   if (replayed.valid()) {
     const double e = (replayed.T_cam_tag.translation() - T_true.translation()).norm();

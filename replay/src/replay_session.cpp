@@ -40,7 +40,7 @@ namespace fs = std::filesystem;
 using datasets::from_ns;
 using datasets::to_ns;
 
-std::string replay_html(const std::string& dataset, const ReplayFigures& f, const nlohmann::ordered_json& replay) {
+std::string replay_html(const std::string& dataset, const ReplayComparison& f, const nlohmann::ordered_json& replay) {
   std::string html = replay_html_head(dataset,
                                       "<b>Open loop</b>: the recorded motion drove the replay; the figures say what the "
                                       "estimators and the law would have done on it, not how the arm would have moved.",
@@ -135,7 +135,7 @@ void check_ticks_replayed(const std::string& dataset, std::uint64_t counted, std
 }
 
 // The `replay` section of metrics.json (report/README.md).
-nlohmann::ordered_json replay_section(const ReplayFigures& figures, const control::LoopStats& stats, double dt,
+nlohmann::ordered_json replay_section(const ReplayComparison& figures, const control::LoopStats& stats, double dt,
                                       bool tracked, bool complete) {
   const double duration = static_cast<double>(figures.ticks) * dt;
   nlohmann::ordered_json replay;
@@ -164,8 +164,8 @@ nlohmann::ordered_json replay_section(const ReplayFigures& figures, const contro
 
 // `replay.against_truth`: null, not 0, where no measurement met a truth row (a figure of nothing
 // is not a zero error).
-nlohmann::ordered_json against_truth(const ReplayFigures& figures) {
-  const ReplayFigures::AgainstTruth& t = figures.truth;
+nlohmann::ordered_json against_truth(const ReplayComparison& figures) {
+  const ReplayComparison::AgainstTruth& t = figures.truth;
   const nlohmann::ordered_json none;
   const auto rms = [&](double sq, std::uint64_t n) {
     return n > 0 ? nlohmann::ordered_json(std::sqrt(sq / static_cast<double>(n))) : none;
@@ -189,7 +189,7 @@ nlohmann::ordered_json against_truth(const ReplayFigures& figures) {
 
 // What is printed at the end.
 std::string replay_summary(const ReplayRequest& request, const nlohmann::ordered_json& replay,
-                           const ReplayFigures& figures, bool complete, double duration, double wall_s) {
+                           const ReplayComparison& figures, bool complete, double duration, double wall_s) {
   std::string truth;
   if (replay.contains("against_truth") && !replay["against_truth"]["position_error_rms_m"].is_null() &&
       !replay["against_truth"]["recorded_position_error_rms_m"].is_null()) {
@@ -283,7 +283,7 @@ std::string run_replay(const ReplayRequest& request) {
   ReplayDriver driver;
   core::MeasurementMailbox mailbox;
   control::SessionLog log;
-  ReplayFigures figures;
+  ReplayComparison figures;
   figures.stride = static_cast<std::size_t>(control::log_stride(config));
   figures.reserve_series(ticks);
   ReplayLog log_csv(static_cast<std::size_t>(ticks) / figures.stride + 1);

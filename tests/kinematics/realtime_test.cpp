@@ -7,7 +7,7 @@
 #include "alloc_counter.hpp"
 #include "exoservo/kinematics/dynamic_regressor.hpp"
 #include "exoservo/kinematics/regressor.hpp"
-#include "exoservo/kinematics/tick_evaluation.hpp"
+#include "tick_evaluation.hpp"
 #include "models.hpp"
 #include "random_state.hpp"
 

@@ -140,7 +140,7 @@ TEST(LiveCamera, MeasuresTheServedHandAndStampsItOnTheSessionClock) {
   for (std::size_t i = 1; i < got.size(); ++i) {
     EXPECT_GT(got[i].t_capture, got[i - 1].t_capture);
   }
-  const LiveCameraFigures& f = camera.figures();
+  const LiveCameraCounts& f = camera.figures();
   EXPECT_GE(f.measured, got.size());
   EXPECT_EQ(f.detections, f.measured);
   EXPECT_EQ(f.delay_ms.size(), f.measured);

@@ -13,7 +13,7 @@ using control::SafetyEventKind;
 
 TEST(StopCause, IsTheFirstStopUnlessTheLinkWasLostOrTheRobotBraked) {
   const kinematics::RobotModel model = testing::shipped_robot();
-  LiveFigures f;
+  LiveLoopLog f;
   {
     control::SafetySupervisor supervisor(model, control::SupervisorLimits{});
     f.finished = true;

@@ -30,7 +30,7 @@ class KdlReference {
   core::Matrix7 mass_matrix(const core::Vector7& q);
   core::Vector7 coriolis(const core::Vector7& q, const core::Vector7& dq);
   core::Vector7 gravity(const core::Vector7& q);
-  /// Everything a controller tick needs, as exoservo's evaluate_tick computes it.
+  /// Everything a controller tick needs, as tick_evaluation.hpp's evaluate_tick computes it with exoservo's primitives.
   void evaluate(const core::Vector7& q, const core::Vector7& dq, KdlQuantities& out);
 
  private:

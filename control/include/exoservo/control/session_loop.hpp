@@ -1,9 +1,10 @@
 // The one session loop. It owns no clock, robot or camera: it is handed them.
 //   sim:    a virtual clock; the simulated plant as the driver; the camera rig posting into the
 //           mailbox on the loop's thread; a pacer that steps the plant and the rig between ticks.
-//   replay: a virtual clock; recorded states and images (datasets issue).
+//   replay: a virtual clock; the recorded encoders as the driver; the tracker run again on the
+//           recorded images (or the recorded measurements) at their arrival (replay/).
 //   run:    the wall clock; a robot over the network; camera and tracker threads posting into the
-//           mailbox; a pacer that sleeps to the next absolute deadline (live-run issue).
+//           mailbox; a pacer that sleeps to the next absolute deadline (live/).
 // Each iteration reads the clock, runs the one tick body (session_tick.hpp), hands its record to
 // the recorder and lets the pacer bring the next tick. Joint and Cartesian tasks alike.
 #pragma once

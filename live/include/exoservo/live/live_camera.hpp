@@ -32,7 +32,7 @@ struct LiveCameraConfig {
   double latency_s = 0.0;
 };
 
-struct LiveCameraFigures {
+struct LiveCameraCounts {
   std::uint64_t frames = 0;        ///< read from the source during the session
   std::uint64_t before_start = 0;  ///< read before the session's first tick (not measured)
   std::uint64_t skipped = 0;       ///< replaced by a newer frame before the tracker took them
@@ -68,7 +68,7 @@ class LiveCamera {
   /// read timeout for a stream that has gone silent).
   void stop();
   /// After stop().
-  const LiveCameraFigures& figures() const noexcept;
+  const LiveCameraCounts& figures() const noexcept;
 
  private:
   struct Impl;

@@ -27,7 +27,7 @@ struct LiveStatus {
   std::atomic<std::uint64_t> stale{0};  ///< ticks without a new state
 };
 
-struct LiveFigures {
+struct LiveLoopLog {
   std::vector<double> lateness;  ///< s after its deadline each tick woke (reserved up front)
   std::uint64_t overruns = 0;    ///< ticks whose body and recording ended after the next deadline
   /// Per tick that took a new state: its robot time minus the tick's time, s (reserved up front).
@@ -42,7 +42,7 @@ struct LiveFigures {
 /// What ended the session, in metrics.json's words (live.stop_cause): a lost link or the robot's
 /// watchdog brake (`robot_braked`) first, whatever came before them; else the first event that
 /// stopped the session (a Ctrl-C during a stop the supervisor had begun leaves it the supervisor's).
-std::string stop_cause(const LiveFigures& f, const control::SafetySupervisor& supervisor, bool robot_braked);
+std::string stop_cause(const LiveLoopLog& f, const control::SafetySupervisor& supervisor, bool robot_braked);
 
 class LivePacer final : public control::TickPacer {
  public:
@@ -54,7 +54,7 @@ class LivePacer final : public control::TickPacer {
             std::size_t reserve_ticks);
 
   bool await_next_tick(const control::TickRecord& done) override;
-  const LiveFigures& figures() const noexcept { return figures_; }
+  const LiveLoopLog& figures() const noexcept { return figures_; }
 
  private:
   const core::SteadyClock& clock_;
@@ -67,7 +67,7 @@ class LivePacer final : public control::TickPacer {
   control::SessionTick& tick_;
   const std::atomic<bool>& stop_requested_;
   LiveStatus& status_;
-  LiveFigures figures_;
+  LiveLoopLog figures_;
 };
 
 }  // namespace exoservo::live

@@ -123,7 +123,7 @@ class ReplayDriver final : public core::RobotDriver {
 };
 
 /// What a replay found, tick by tick and measurement by measurement.
-struct ReplayFigures {
+struct ReplayComparison {
   std::size_t stride = 1;                 ///< the series keep every stride-th tick (the log's rate)
   std::uint64_t tracked_valid = 0;
   std::uint64_t measurements = 0;         ///< reached the loop in the replay
@@ -167,7 +167,7 @@ class ReplayPacer final : public control::TickPacer {
  public:
   /// `tracker` nullptr: the recorded measurements are replayed.
   ReplayPacer(const std::string& dataset, double dt, ReplayClock& clock, ReplayDriver& driver,
-              core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayFigures& figures, ReplayLog& log);
+              core::MeasurementMailbox& mailbox, vision::TagTracker* tracker, ReplayComparison& figures, ReplayLog& log);
   /// Loads the first recorded tick; false when there is none.
   bool start();
   bool await_next_tick(const control::TickRecord& done) override;
@@ -188,7 +188,7 @@ class ReplayPacer final : public control::TickPacer {
   ReplayDriver& driver_;
   core::MeasurementMailbox& mailbox_;
   vision::TagTracker* tracker_;
-  ReplayFigures& figures_;
+  ReplayComparison& figures_;
   ReplayLog& log_;  ///< the series' rows, printed as they come
   TickPrefetcher ticks_;
   datasets::StreamReader<datasets::MeasurementRow> measurements_;

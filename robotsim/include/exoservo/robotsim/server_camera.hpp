@@ -27,7 +27,7 @@ struct ServerCameraConfig {
   int jpeg_quality = 90;
 };
 
-struct ServerCameraFigures {
+struct ServerCameraCounts {
   std::uint64_t exposed = 0;  ///< frames the cycle exposed
   std::uint64_t skipped = 0;  ///< exposures the render thread was still busy for (not rendered)
   std::uint64_t published = 0;
@@ -46,7 +46,7 @@ class ServerCamera {
   /// joint positions at t. Never waits for the render thread.
   void tick(double t, const core::Vector7& q_true) noexcept;
   std::string url() const;
-  ServerCameraFigures figures() const;
+  ServerCameraCounts figures() const;
 
  private:
   struct Impl;
