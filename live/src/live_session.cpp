@@ -238,7 +238,7 @@ LiveOutcome run_live(const LiveRequest& request) {
     session::RecordingSource source;
     source.producer = "run";
     source.truth = false;
-    source.files = loaded.files;
+    source.files = loaded.files.by_role();
     if (camera) {  // what a replay of the images needs: the tracker, its lens, the bundle
       source.files.emplace_back("bundle", camera_files.bundle_file);
       source.files.emplace_back("tracker", camera_files.detector_file);

@@ -25,13 +25,27 @@ std::int64_t max_ticks(const LoopSetup& loop) noexcept {
   return control::session_max_ticks(loop.task, loop.tick, loop.supervisor);
 }
 
+SessionFiles resolve_files(const SessionRequest& request) {
+  SessionFiles f;
+  f.robot = resolve_config_file("robots", request.robot);
+  f.exercise = resolve_config_file("exercises", request.exercise);
+  f.subject = resolve_config_file("subjects", request.subject);
+  f.session = request.config.empty() ? resolve_config_file("sim", "default") : request.config;
+  f.controller = resolve_config_file("controllers", request.controller.empty()
+                                                        ? control::default_controller(control::exercise_space(f.exercise))
+                                                        : request.controller);
+  f.intrinsics = request.intrinsics.empty() ? "" : resolve_config_file("cameras", request.intrinsics);
+  f.calibration = request.calibration;
+  return f;
+}
+
 namespace {
 
 // The tracker's lens: --intrinsics, else the calibration's (the lens its placement is right for),
 // else the session file's; one of another image size than the session's camera is refused.
 void choose_lens(const SessionRequest& request, LoadedSession& s) {
-  if (!request.intrinsics.empty()) {
-    s.lens = vision::load_camera(resolve_config_file("cameras", request.intrinsics));
+  if (!s.files.intrinsics.empty()) {
+    s.lens = vision::load_camera(s.files.intrinsics);
     s.lens_source = "--intrinsics " + request.intrinsics;
   } else if (s.calibration && s.calibration->camera) {
     s.lens = *s.calibration->camera;
@@ -53,23 +67,22 @@ void choose_lens(const SessionRequest& request, LoadedSession& s) {
 LoadedSession load_session(const SessionRequest& request) {
   LoadedSession s;
   s.request = request;
-  const std::string robot_path = resolve_config_file("robots", request.robot);
-  s.loop.robot = kinematics::load_robot_model(robot_path);
+  s.files = resolve_files(request);
+  const SessionFiles& files = s.files;
+  s.loop.robot = kinematics::load_robot_model(files.robot);
   const kinematics::RobotModel& robot = s.loop.robot;
-  const std::string exercise_path = resolve_config_file("exercises", request.exercise);
   // The exercise loads on a thread of its own (a Cartesian path's reachability check is a third
   // of the setup) while this one reads the rest; its errors come after theirs.
   std::future<control::TherapyTask> task = std::async(
-      std::launch::async, [&exercise_path, &robot] { return control::load_therapy_task(exercise_path, robot); });
-  s.file = load_session_file(request.config.empty() ? resolve_config_file("sim", "default") : request.config);
+      std::launch::async, [&files, &robot] { return control::load_therapy_task(files.exercise, robot); });
+  s.file = load_session_file(files.session);
   s.loop.nominal = control::make_nominal_model(robot, s.file.loop.nominal);
-  if (!request.calibration.empty()) {
-    s.calibration = calibration::load_calibration_file(request.calibration);
-    calibration::check_robot(*s.calibration, robot, request.calibration);
+  if (!files.calibration.empty()) {
+    s.calibration = calibration::load_calibration_file(files.calibration);
+    calibration::check_robot(*s.calibration, robot, files.calibration);
     s.loop.nominal.model = calibration::apply_corrections(s.loop.nominal.model, *s.calibration);
   }
-  const std::string subject_path = resolve_config_file("subjects", request.subject);
-  const control::Patient patient = control::load_patient(subject_path);
+  const control::Patient patient = control::load_patient(files.subject);
   s.subject_name = patient.name;
   s.loop.envelope = patient.envelope;
   control::check_envelope(s.loop.envelope, robot);
@@ -79,15 +92,8 @@ LoadedSession load_session(const SessionRequest& request) {
   s.loop.supervisor = s.file.loop.supervisor;
   s.loop.fusion = s.file.loop.fusion;
   s.loop.tick = control::session_tick_config(s.file.loop, robot, s.loop.nominal.model);
-  const std::string controller_path = resolve_config_file(
-      "controllers", request.controller.empty() ? control::default_controller(s.loop.task.space()) : request.controller);
-  s.controller = control::load_controller(controller_path, s.loop.nominal, s.loop.task, robot, s.file.loop.dt);
+  s.controller = control::load_controller(files.controller, s.loop.nominal, s.loop.task, robot, s.file.loop.dt);
   s.controller_name = s.controller->name();
-  s.files = {{"robot", robot_path},
-             {"exercise", exercise_path},
-             {"controller", controller_path},
-             {"subject", subject_path},
-             {"session", s.file.path}};
   return s;
 }
 

@@ -78,7 +78,7 @@ report::RunInfo run_info(const SimulationRequest& request, const sim::SessionSet
 sim::SessionSetup simulated_setup(const SimulationRequest& request, session::LoadedSession& loaded,
                                   const sim::SimulationConfig& simulation, sim::CameraMode camera_mode) {
   sim::SessionSetup setup;
-  setup.subject = sim::load_subject(session::resolve_config_file("subjects", request.subject));
+  setup.subject = sim::load_subject(loaded.files.subject);
   const bool cartesian = loaded.loop.task.is_cartesian();
   // The arm's and camera's uncertainty is what seed 001's adaptation handles: drawn for Cartesian
   // exercises and for calibration plans (which must see the arm as it really is); joint-space
@@ -121,9 +121,8 @@ SimulationOutcome run_simulation(const SimulationRequest& request) {
   const sim::SimulationConfig simulation = sim::load_simulation_config(loaded.file.path);
   const sim::CameraMode camera_mode =
       request.camera.empty() ? simulation.camera_mode : sim::parse_camera_mode("--camera", request.camera);
-  const std::string intrinsics_file = request.intrinsics.empty()
-                                          ? loaded.file.camera.intrinsics_file
-                                          : session::resolve_config_file("cameras", request.intrinsics);
+  const std::string intrinsics_file =
+      loaded.files.intrinsics.empty() ? loaded.file.camera.intrinsics_file : loaded.files.intrinsics;
   const control::LoopConfig config = loaded.file.loop;
   const std::optional<calibration::CalibrationFile> calibration = loaded.calibration;
   std::unique_ptr<control::Controller> controller = std::move(loaded.controller);
@@ -140,7 +139,7 @@ SimulationOutcome run_simulation(const SimulationRequest& request) {
   std::unique_ptr<session::Recording> recording;
   if (!request.record_dir.empty()) {
     session::RecordingSource source;
-    source.files = loaded.files;
+    source.files = loaded.files.by_role();
     source.files.emplace_back("bundle", loaded.file.camera.bundle_file);
     source.files.emplace_back("tracker", loaded.file.camera.detector_file);
     source.files.emplace_back("simulated_camera", simulation.simulated_camera_file);

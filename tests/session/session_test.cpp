@@ -21,12 +21,11 @@ TEST(LoadSession, WithoutALawNamedTheTaskGetsItsOwn) {
   const LoadedSession reaching = load_session(request_for("reaching"));
   EXPECT_TRUE(reaching.loop.task.is_cartesian());
   EXPECT_EQ(reaching.controller->space(), control::TaskSpace::kCartesian);
-  EXPECT_EQ(reaching.files[2].first, "controller");
-  EXPECT_NE(reaching.files[2].second.find("adaptive-tde.yaml"), std::string::npos);
+  EXPECT_NE(reaching.files.controller.find("adaptive-tde.yaml"), std::string::npos);
   const LoadedSession elbow = load_session(request_for("elbow-flexion-slow"));
   EXPECT_FALSE(elbow.loop.task.is_cartesian());
   EXPECT_EQ(elbow.controller->space(), control::TaskSpace::kJoint);
-  EXPECT_NE(elbow.files[2].second.find("ctc.yaml"), std::string::npos);
+  EXPECT_NE(elbow.files.controller.find("ctc.yaml"), std::string::npos);
 }
 
 // A law for the other kind of task is still refused, naming it.

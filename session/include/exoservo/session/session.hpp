@@ -36,6 +36,27 @@ struct SessionRequest {
   std::string intrinsics;   ///< the tracker's lens; "": the calibration's, else the session file's
 };
 
+/// A request's files, every name resolved to its path once (resolve_config_file), before any is
+/// read: what a recording keeps copies of.
+struct SessionFiles {
+  std::string robot;
+  std::string exercise;
+  std::string controller;  ///< the task's default law when the request names none
+  std::string subject;
+  std::string session;
+  std::string intrinsics;   ///< "": none named
+  std::string calibration;  ///< "": none
+  /// By role (robot, exercise, controller, subject, session), as meta.yaml's `files` lists them.
+  std::vector<std::pair<std::string, std::string>> by_role() const {
+    return {{"robot", robot}, {"exercise", exercise}, {"controller", controller}, {"subject", subject},
+            {"session", session}};
+  }
+};
+
+/// Every name of the request resolved (InputError for one that names neither a file nor a shipped
+/// entry); the default law is the exercise's space's.
+SessionFiles resolve_files(const SessionRequest& request);
+
 /// Everything a session's tick is built from but its law and the camera placement it believes.
 struct LoopSetup {
   kinematics::RobotModel robot;  ///< as the robot file describes it (the supervisor's rotor inertia)
@@ -67,9 +88,7 @@ struct LoadedSession {
   vision::CameraModel lens;  ///< the tracker's
   /// Where the lens came from: "" the session file's intrinsics, else the option that gave it.
   std::string lens_source;
-  /// Every file read, by role (robot, exercise, controller, subject, session): what a recording
-  /// keeps copies of.
-  std::vector<std::pair<std::string, std::string>> files;
+  SessionFiles files;  ///< every file read
 
   /// The camera placement the loop believes where nothing draws it: the calibration's, else the
   /// session file's.
