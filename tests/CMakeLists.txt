@@ -67,7 +67,7 @@ exoservo_add_test(sim_test
 
 exoservo_add_test(session_test
   SOURCES session/session_test.cpp
-  LIBS exoservo::session)
+  LIBS exoservo::session exoservo_test_support)
 
 exoservo_add_test(replay_test
   SOURCES replay/read_ahead_test.cpp replay/write_behind_test.cpp

@@ -107,6 +107,9 @@ void check_task_within(const PatientEnvelope& e, const TherapyTask& task, const 
 
 Patient load_patient(const std::string& subject_file) {
   const core::ConfigNode root = core::ConfigNode::load_file(subject_file);
+  // The subject file's keys, all of them (the body is the simulator's, sim::parse_subject): a
+  // misspelt `envelope` must be refused here too, or a live session would run without it.
+  root.allow_only({"name", "description", "age_years", "height_m", "mass_kg", "passive", "spasticity", "envelope"});
   Patient patient;
   patient.name = root.at("name").as_string();
   if (const auto envelope = root.find("envelope")) {

@@ -182,6 +182,6 @@ void LiveCamera::stop() {
   impl_->figures.before_start = impl_->before_start.load();
 }
 
-const LiveCameraCounts& LiveCamera::figures() const noexcept { return impl_->figures; }
+const LiveCameraCounts& LiveCamera::counts() const noexcept { return impl_->figures; }
 
 }  // namespace exoservo::live

@@ -284,7 +284,7 @@ LiveOutcome run_live(const LiveRequest& request) {
       LivePacer pacer(now, config.dt, 0.0, static_cast<double>(max_ticks - stop_ticks) * config.dt, client, tick,
                       core::StopSignals::flag(), status, static_cast<std::size_t>(max_ticks));
       stats = control::run_session_loop(tick, {now, client, mailbox, recorder, pacer}, max_ticks);
-      figures = pacer.figures();
+      figures = pacer.loop_log();
       brake(client, clock);
     } catch (...) {
       keep_alive.stop();  // one thread at a time on the client
@@ -313,7 +313,7 @@ LiveOutcome run_live(const LiveRequest& request) {
   info.moving_joints = task.moving_joints();  // a Cartesian task's too (all seven), as a live report has them
   figures.finished = figures.finished || session::path_finished(tick, stats);
   if (camera) {
-    const LiveCameraCounts& f = camera->figures();
+    const LiveCameraCounts& f = camera->counts();
     info.camera_frames = static_cast<int>(f.frames);
     info.camera_detections = static_cast<int>(f.detections);
     info.camera_latency_ms = f.delay_ms;
@@ -352,7 +352,7 @@ LiveOutcome run_live(const LiveRequest& request) {
                {"realtime_requested", request.realtime},
                {"realtime_warnings", rt_warnings}};
   if (camera) {
-    const LiveCameraCounts& f = camera->figures();
+    const LiveCameraCounts& f = camera->counts();
     const double span = f.last_s - f.first_s;
     j["live"]["camera"] = {{"source", request.camera},
                            {"frames", f.frames},

@@ -45,9 +45,9 @@ struct SensorFault {
 struct FaultCase {
   std::string name;
   std::string what;
-  std::uint64_t seed = 0;  ///< its plant's and link's draws
+  std::uint64_t seed = 0;  ///< the link's random faults (the plant runs `sim`'s seed 1)
   std::string exercise = "elbow-flexion-slow";
-  std::string controller = "ctc";
+  std::string controller;  ///< "": the task's default law (session::load_session)
   std::string subject = "s1";
   std::string camera = "off";
   LinkFaults to_robot;
@@ -245,25 +245,34 @@ FaultCase parse_fault_case(const core::ConfigNode& root) {
   return c;
 }
 
-// Every case of config/faults/, in the order of their seeds; two cases of one name or one seed
-// are refused.
+// Every case of config/faults/, in the order of their seeds. Each file is named for its case
+// (<name>.yaml); two cases of one name or one seed are refused.
 std::vector<FaultCase> fault_cases() {
   const std::filesystem::path dir = std::filesystem::path(session::config_dir()) / "faults";
-  std::vector<std::string> files;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(dir.string() + ": no such folder (the fault matrix's cases, one file each)");
+  }
+  std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
   std::vector<FaultCase> cases;
-  for (const std::string& file : files) {
-    cases.push_back(parse_fault_case(core::ConfigNode::load_file(file)));
-  }
-  std::sort(cases.begin(), cases.end(), [](const FaultCase& a, const FaultCase& b) { return a.seed < b.seed; });
-  for (std::size_t i = 1; i < cases.size(); ++i) {
-    if (cases[i].seed == cases[i - 1].seed || cases[i].name == cases[i - 1].name) {
-      throw InputError(dir.string() + ": cases " + cases[i - 1].name + " and " + cases[i].name +
-                        " share a seed (" + std::to_string(cases[i].seed) + ")");
+  std::set<std::string> names;
+  std::set<std::uint64_t> seeds;
+  for (const std::filesystem::path& file : files) {
+    const core::ConfigNode root = core::ConfigNode::load_file(file.string());
+    cases.push_back(parse_fault_case(root));
+    const FaultCase& c = cases.back();
+    if (c.name != file.stem().string()) {
+      root.at("name").fail("the case in " + file.filename().string() + " must be named " + file.stem().string());
+    }
+    if (!names.insert(c.name).second || !seeds.insert(c.seed).second) {
+      root.at("seed").fail("another case of " + dir.string() + " has the name " + c.name + " or the seed " +
+                           std::to_string(c.seed));
     }
   }
+  std::sort(cases.begin(), cases.end(), [](const FaultCase& a, const FaultCase& b) { return a.seed < b.seed; });
   return cases;
 }
 

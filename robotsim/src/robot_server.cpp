@@ -218,7 +218,7 @@ int run_robot_server(const ServerRequest& request) {
              "order, {} refused unarmed, {} watchdog brakes\n",
              c.commands, c.corrupt, c.wrong_version, c.foreign, c.out_of_order, c.unarmed, c.watchdog_brakes);
   if (camera) {
-    const ServerCameraCounts f = camera->figures();
+    const ServerCameraCounts f = camera->counts();
     fmt::print("robot-server: camera: {} frames exposed, {} published, {} sent, {} skipped (render busy); render and "
                "encode at most {:.1f} ms\n",
                f.exposed, f.published, f.sent, f.skipped, f.render_ms_max);

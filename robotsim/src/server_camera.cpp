@@ -103,7 +103,7 @@ void ServerCamera::tick(double t, const core::Vector7& q_true) noexcept {
 
 std::string ServerCamera::url() const { return impl_->stream.url(); }
 
-ServerCameraCounts ServerCamera::figures() const {
+ServerCameraCounts ServerCamera::counts() const {
   const std::lock_guard lock(impl_->mutex);
   return {impl_->exposed, impl_->skipped.load(), impl_->stream.published(), impl_->stream.sent(), impl_->render_ms_max};
 }

@@ -34,8 +34,10 @@ TEST(Statistics, AgreeWithAFullSortOnRandomSamples) {
     std::vector<double> sorted = v;
     std::sort(sorted.begin(), sorted.end());
     for (const double p : {1.0, 25.0, 50.0, 75.0, 99.0, 99.9}) {
-      const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(n)));
-      EXPECT_EQ(percentile(v, p), sorted[std::max<std::size_t>(rank, 1) - 1]) << n << " " << p;
+      // The definition itself: the smallest sample with at least p % of the samples at or below it.
+      std::size_t i = 0;
+      while (100.0 * static_cast<double>(i + 1) < p * static_cast<double>(n)) ++i;
+      EXPECT_EQ(percentile(v, p), sorted[i]) << n << " " << p;
     }
     const double expected = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     EXPECT_EQ(median(v), expected) << n;

@@ -140,7 +140,7 @@ TEST(LiveCamera, MeasuresTheServedHandAndStampsItOnTheSessionClock) {
   for (std::size_t i = 1; i < got.size(); ++i) {
     EXPECT_GT(got[i].t_capture, got[i - 1].t_capture);
   }
-  const LiveCameraCounts& f = camera.figures();
+  const LiveCameraCounts& f = camera.counts();
   EXPECT_GE(f.measured, got.size());
   EXPECT_EQ(f.detections, f.measured);
   EXPECT_EQ(f.delay_ms.size(), f.measured);
@@ -148,7 +148,7 @@ TEST(LiveCamera, MeasuresTheServedHandAndStampsItOnTheSessionClock) {
     EXPECT_GT(d, 0.0);
   }
   EXPECT_TRUE(f.ended.empty()) << f.ended;
-  EXPECT_GT(server.figures().published, 0u);
+  EXPECT_GT(server.counts().published, 0u);
 }
 
 TEST(LiveCamera, RefusesAnotherCamerasFrames) {
@@ -204,8 +204,8 @@ TEST(LiveCamera, ARecordingIsReleasedAtItsOwnTimesFromTheSessionsStart) {
     EXPECT_NEAR(got[i].first, 0.1 * static_cast<double>(i), 1e-9);  // from the session's start
     EXPECT_GE(got[i].second, got[i].first);                         // never before its time
   }
-  EXPECT_EQ(camera.figures().before_start, 0u);
-  EXPECT_EQ(camera.figures().ended, "the source ended");
+  EXPECT_EQ(camera.counts().before_start, 0u);
+  EXPECT_EQ(camera.counts().ended, "the source ended");
 }
 
 }  // namespace

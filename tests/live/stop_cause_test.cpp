@@ -1,4 +1,4 @@
-// metrics.json's live.stop_cause (apps/src/live_pacer.hpp): the first event that stopped the
+// metrics.json's live.stop_cause (live/live_pacer.hpp): the first event that stopped the
 // session names it, unless the link was lost or the robot's watchdog braked it.
 #include <gtest/gtest.h>
 

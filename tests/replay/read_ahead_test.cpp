@@ -1,4 +1,4 @@
-// ReadAhead (apps/src/read_ahead.hpp), which the replay reads its rows, images and truth through:
+// ReadAhead (replay/read_ahead.hpp), which the replay reads its rows, images and truth through:
 // every value arrives once and in order however the two sides' speeds compare (the producer is
 // woken only when the queue is down to half), a producer left waiting is stopped, and a producer's
 // error reaches the consumer after what came before it.

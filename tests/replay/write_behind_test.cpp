@@ -1,4 +1,4 @@
-// WriteBehind (apps/src/write_behind.hpp), which prints a replay's log.csv while the loop runs:
+// WriteBehind (replay/write_behind.hpp), which prints a replay's log.csv while the loop runs:
 // every value handed over is consumed once and in order, finish() waits for all of them and passes
 // on what the consumer threw, and a WriteBehind dropped without finish() ends its thread.
 #include "exoservo/replay/write_behind.hpp"

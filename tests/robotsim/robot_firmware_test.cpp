@@ -1,4 +1,4 @@
-// The robot's firmware (apps/src/robot_firmware.hpp): torque passes within the ratings, a hold
+// The robot's firmware (robotsim/robot_firmware.hpp): torque passes within the ratings, a hold
 // carries the arm where it began, and a brake keeps the motors holding until the brakes have had
 // their engagement time, then sends nothing.
 #include "exoservo/robotsim/robot_firmware.hpp"

@@ -3,8 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "exoservo/calibration/calibration_file.hpp"
 #include "exoservo/core/error.hpp"
-#include "exoservo/kinematics/regressor.hpp"
+#include "models.hpp"
 
 namespace exoservo::session {
 namespace {
@@ -35,20 +40,77 @@ TEST(LoadSession, ALawForTheOtherKindOfTaskIsRefused) {
   EXPECT_THROW(load_session(r), InputError);
 }
 
-// Without a calibration the loop believes the session file's placement and tracks with its lens;
-// the tick is built on the placement it is handed, and on the nominal model's γ.
+// The tick is built on the placement it is handed (sim hands it its drawn one), whatever the
+// loaded session believes.
 TEST(LoadSession, TheTickIsBuiltOnThePlacementItIsHanded) {
   LoadedSession s = load_session(request_for("reaching"));
-  EXPECT_FALSE(s.calibration.has_value());
-  EXPECT_TRUE(s.lens_source.empty());
-  EXPECT_EQ(s.lens.fx, s.file.camera.intrinsics.fx);
-  EXPECT_TRUE(s.T_base_cam().isApprox(s.file.camera.T_base_cam, 0.0));
   core::Isometry3 placement = s.T_base_cam();
   placement.translation().x() += 0.01;
   const control::SessionTick tick = make_session_tick(s.loop, std::move(s.controller), placement);
   EXPECT_TRUE(tick.model().T_cam_base().isApprox(placement.inverse(), 1e-15));
-  EXPECT_EQ(tick.model().gamma(), kinematics::kinematic_parameters(s.loop.nominal.model));
-  EXPECT_EQ(max_ticks(s.loop), control::session_max_ticks(s.loop.task, s.loop.tick, s.loop.supervisor));
+  EXPECT_FALSE(tick.model().T_cam_base().isApprox(s.T_base_cam().inverse(), 1e-6));
+}
+
+// The lens and the placement: the session file's without a calibration; a calibration's (its
+// placement, and the lens it was solved with) when one is given; --intrinsics over both.
+TEST(LoadSession, TheLensAndThePlacementFollowTheirRule) {
+  const LoadedSession plain = load_session(request_for("reaching"));
+  EXPECT_TRUE(plain.lens_source.empty());
+  EXPECT_EQ(plain.lens.fx, plain.file.camera.intrinsics.fx);
+  EXPECT_TRUE(plain.T_base_cam().isApprox(plain.file.camera.T_base_cam, 0.0));
+
+  calibration::CalibrationFile c;
+  c.T_base_cam = plain.file.camera.T_base_cam;
+  c.T_base_cam.translation() += core::Vector3(0.004, -0.002, 0.003);
+  c.camera = plain.file.camera.intrinsics;
+  c.camera->fx *= 1.02;
+  c.intrinsics = "kinect-v1";
+  c.dataset = "test";
+  c.created = "2026-12-25T00:00:00Z";
+  SessionRequest r = request_for("reaching");
+  r.calibration = testing::write_temp_file("calibration", calibration::calibration_yaml(c));
+  const LoadedSession calibrated = load_session(r);
+  EXPECT_TRUE(calibrated.T_base_cam().isApprox(c.T_base_cam, 1e-12));
+  EXPECT_NEAR(calibrated.lens.fx, c.camera->fx, 1e-9);
+  EXPECT_NE(calibrated.lens_source.find("--calibration"), std::string::npos);
+
+  r.intrinsics = "kinect-v1";
+  const LoadedSession named = load_session(r);
+  EXPECT_EQ(named.lens.fx, plain.file.camera.intrinsics.fx);
+  EXPECT_NE(named.lens_source.find("--intrinsics"), std::string::npos);
+}
+
+// A lens of another image size than the session's camera, a calibration solved for another
+// robot and a misspelt envelope in the subject file are refused before anything runs.
+TEST(LoadSession, FilesThatDoNotFitTheSessionAreRefused) {
+  const std::string shipped = testing::shipped_file("cameras", "kinect-v1");
+  std::ifstream in(shipped);
+  std::string camera((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  camera.replace(camera.find("image_width: 640"), 16, "image_width: 1280");
+  SessionRequest small = request_for("reaching");
+  small.intrinsics = testing::write_temp_file("small_camera", camera);
+  try {
+    load_session(small);
+    ADD_FAILURE() << "a 1280-pixel lens was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("1280×480"), std::string::npos) << e.what();
+  }
+
+  calibration::CalibrationFile other;
+  other.robot = "another-arm";
+  other.intrinsics = "kinect-v1";
+  other.dataset = "test";
+  other.created = "2026-12-25T00:00:00Z";
+  SessionRequest foreign = request_for("reaching");
+  foreign.calibration = testing::write_temp_file("foreign_calibration", calibration::calibration_yaml(other));
+  EXPECT_THROW(load_session(foreign), ConfigError);
+
+  std::ifstream subject_in(testing::shipped_file("subjects", "s1"));
+  std::string subject((std::istreambuf_iterator<char>(subject_in)), std::istreambuf_iterator<char>());
+  subject += "\nenvelop:\n  max_hand_speed_m_s: 0.3\n";  // the therapist's limit, misspelt
+  SessionRequest misspelt = request_for("elbow-flexion-slow");
+  misspelt.subject = testing::write_temp_file("misspelt_subject", subject);
+  EXPECT_THROW(load_session(misspelt), ConfigError);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ class LiveCamera {
   /// read timeout for a stream that has gone silent).
   void stop();
   /// After stop().
-  const LiveCameraCounts& figures() const noexcept;
+  const LiveCameraCounts& counts() const noexcept;
 
  private:
   struct Impl;

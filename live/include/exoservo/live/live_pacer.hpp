@@ -54,7 +54,7 @@ class LivePacer final : public control::TickPacer {
             std::size_t reserve_ticks);
 
   bool await_next_tick(const control::TickRecord& done) override;
-  const LiveLoopLog& figures() const noexcept { return figures_; }
+  const LiveLoopLog& loop_log() const noexcept { return figures_; }
 
  private:
   const core::SteadyClock& clock_;

@@ -46,7 +46,7 @@ class ServerCamera {
   /// joint positions at t. Never waits for the render thread.
   void tick(double t, const core::Vector7& q_true) noexcept;
   std::string url() const;
-  ServerCameraCounts figures() const;
+  ServerCameraCounts counts() const;
 
  private:
   struct Impl;

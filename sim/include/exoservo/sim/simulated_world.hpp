@@ -22,7 +22,7 @@ namespace exoservo::sim {
 
 /// Something between the loop and the plant, as a robot's controller and its link are: handed
 /// the plant, it gives the loop its driver, and is called around each plant step on the loop's
-/// thread in virtual time (the fault matrix puts the driver protocol here: apps/src/fault_matrix.cpp).
+/// thread in virtual time (the fault matrix puts the driver protocol here: robotsim/src/fault_matrix.cpp).
 class PlantLink {
  public:
   virtual ~PlantLink() = default;
