@@ -7,7 +7,7 @@ namespace exoservo::adaptive {
 EstimatedKinematics::EstimatedKinematics(const kinematics::RobotModel& model, const Isometry3& T_cam_base)
     : model_(model),
       T_cam_base_(T_cam_base),
-      gamma_(kinematics::kinematic_parameters(model)),
+      gamma_(start_gamma(model)),
       lengths_(kinematics::chain_lengths(model)) {
   evaluate(Vector7::Zero());
 }

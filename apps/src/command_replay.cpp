@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "exoservo/replay/replay_session.hpp"
+#include "summary.hpp"
 
 namespace exoservo::apps {
 
@@ -29,7 +30,7 @@ Command add_replay_command(CLI::App& app) {
   return {sub, [r, quiet]() {
             replay::ReplayRequest request = *r;
             request.show_progress = !*quiet;
-            fmt::print("{}", replay::run_replay(request));
+            fmt::print("{}", replay_summary(request, replay::run_replay(request)));
             return kExitOk;
           }};
 }

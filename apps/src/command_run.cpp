@@ -61,7 +61,7 @@ Command add_run_command(CLI::App& app) {
             }
             r.show_status = !*quiet;
             const live::LiveOutcome outcome = live::run_live(r);
-            fmt::print("{}", outcome.summary);
+            fmt::print("{}", live_summary(r, outcome));
             if (outcome.link_lost || outcome.robot_braked) {
               fmt::print(stderr, "exoservo: error: the robot at {} {}; files written to {}\n", r.robot_url,
                          outcome.link_lost ? "stopped answering (its watchdog brakes it)"

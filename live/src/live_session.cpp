@@ -176,6 +176,65 @@ class StatusLine {
   std::uint64_t last_frames_ = 0;
 };
 
+// What a recording of the live session keeps: its files, and with the camera what a replay of
+// the images needs (the tracker, its lens, the bundle); the calibration the loop used (the file
+// whole, else the placement it believed).
+session::RecordingSource recording_source(const LiveRequest& request, const session::LoadedSession& loaded,
+                                          bool camera, const core::Isometry3& T_base_cam) {
+  session::RecordingSource source;
+  source.producer = "run";
+  source.truth = false;
+  source.files = loaded.files.by_role();
+  if (camera) {
+    source.files.emplace_back("bundle", loaded.file.camera.bundle_file);
+    source.files.emplace_back("tracker", loaded.file.camera.detector_file);
+    source.texts.emplace_back("intrinsics", vision::camera_file_text(loaded.lens, vision::CameraFileFormat::kOpenCv));
+    source.images = true;
+    source.camera = request.camera;
+  }
+  calibration::CalibrationFile placement;
+  placement.T_base_cam = T_base_cam;
+  source.calibration_yaml = calibration::calibration_yaml(loaded.calibration ? *loaded.calibration : placement);
+  return source;
+}
+
+// metrics.json's `live` section (report/README.md): what ended the session, the ticks' lateness,
+// the robot clock's offset, the real-time request, the camera's figures.
+nlohmann::ordered_json live_section(const LiveRequest& request, const LiveLoopLog& figures,
+                                    const control::SafetySupervisor& supervisor, bool robot_braked,
+                                    std::size_t log_rows_dropped, const std::vector<std::string>& rt_warnings,
+                                    const LiveCameraCounts* camera) {
+  const bool have_offset = !figures.robot_clock_offset.empty();
+  const double robot_clock_offset = have_offset ? core::percentile(figures.robot_clock_offset, 50) : 0.0;
+  nlohmann::ordered_json live = {{"stop_cause", stop_cause(figures, supervisor, robot_braked)},
+                                 {"tick_lateness_ms_p50", ms(core::percentile(figures.lateness, 50))},
+                                 {"tick_lateness_ms_p99", ms(core::percentile(figures.lateness, 99))},
+                                 {"tick_lateness_ms_p999", ms(core::percentile(figures.lateness, 99.9))},
+                                 {"tick_lateness_ms_max", ms(core::percentile(figures.lateness, 100))},
+                                 {"overruns", figures.overruns},
+                                 {"robot_clock_offset_s", have_offset ? nlohmann::ordered_json(robot_clock_offset) : nullptr},
+                                 {"log_rows_dropped", log_rows_dropped},
+                                 {"realtime_requested", request.realtime},
+                                 {"realtime_warnings", rt_warnings}};
+  if (camera != nullptr) {
+    const LiveCameraCounts& f = *camera;
+    const double span = f.last_s - f.first_s;
+    live["camera"] = {{"source", request.camera},
+                      {"frames", f.frames},
+                      {"rate_hz", f.frames > 1 && span > 0.0 ? static_cast<double>(f.frames - 1) / span : 0.0},
+                      {"measured", f.measured},
+                      {"detections", f.detections},
+                      {"skipped", f.skipped},
+                      {"before_start", f.before_start},
+                      {"latency_compensation_ms", request.camera_latency_ms},
+                      {"delay_ms_p50", core::percentile(f.delay_ms, 50)},
+                      {"delay_ms_p99", core::percentile(f.delay_ms, 99)},
+                      {"delay_ms_max", core::percentile(f.delay_ms, 100)},
+                      {"ended", f.ended}};
+  }
+  return live;
+}
+
 }  // namespace
 
 LiveOutcome run_live(const LiveRequest& request) {
@@ -192,7 +251,6 @@ LiveOutcome run_live(const LiveRequest& request) {
   const kinematics::RobotModel& robot = loaded.loop.robot;
   const control::NominalModel& nominal = loaded.loop.nominal;
   const control::TherapyTask& task = loaded.loop.task;
-  const std::optional<calibration::CalibrationFile>& calibration = loaded.calibration;
   const bool cartesian = task.is_cartesian();
   if (cartesian && request.camera.empty()) {
     throw InputError("--exercise " + request.exercise +
@@ -235,21 +293,8 @@ LiveOutcome run_live(const LiveRequest& request) {
   report::prepare_output_dir(request.out_dir);
   std::unique_ptr<session::Recording> recording;
   if (!request.record_dir.empty()) {
-    session::RecordingSource source;
-    source.producer = "run";
-    source.truth = false;
-    source.files = loaded.files.by_role();
-    if (camera) {  // what a replay of the images needs: the tracker, its lens, the bundle
-      source.files.emplace_back("bundle", camera_files.bundle_file);
-      source.files.emplace_back("tracker", camera_files.detector_file);
-      source.texts.emplace_back("intrinsics", vision::camera_file_text(lens, vision::CameraFileFormat::kOpenCv));
-      source.images = true;
-      source.camera = request.camera;
-    }
-    calibration::CalibrationFile placement;
-    placement.T_base_cam = T_base_cam;
-    source.calibration_yaml = calibration::calibration_yaml(calibration ? *calibration : placement);
-    recording = std::make_unique<session::Recording>(request.record_dir, source);
+    recording = std::make_unique<session::Recording>(
+        request.record_dir, recording_source(request, loaded, camera != nullptr, T_base_cam));
   }
 
   control::SessionTick tick = session::make_session_tick(loaded.loop, std::move(loaded.controller), T_base_cam);
@@ -341,70 +386,12 @@ LiveOutcome run_live(const LiveRequest& request) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(report::metrics_json(metrics, info));
   j["link"] = nlohmann::ordered_json::parse(robotlink::link_json(client));
   const bool robot_braked = (client.last_state().faults & robotlink::fault::kWatchdog) != 0;
-  j["live"] = {{"stop_cause", stop_cause(figures, supervisor, robot_braked)},
-               {"tick_lateness_ms_p50", ms(core::percentile(figures.lateness, 50))},
-               {"tick_lateness_ms_p99", ms(core::percentile(figures.lateness, 99))},
-               {"tick_lateness_ms_p999", ms(core::percentile(figures.lateness, 99.9))},
-               {"tick_lateness_ms_max", ms(core::percentile(figures.lateness, 100))},
-               {"overruns", figures.overruns},
-               {"robot_clock_offset_s", have_offset ? nlohmann::ordered_json(robot_clock_offset) : nullptr},
-               {"log_rows_dropped", log.dropped()},
-               {"realtime_requested", request.realtime},
-               {"realtime_warnings", rt_warnings}};
-  if (camera) {
-    const LiveCameraCounts& f = camera->counts();
-    const double span = f.last_s - f.first_s;
-    j["live"]["camera"] = {{"source", request.camera},
-                           {"frames", f.frames},
-                           {"rate_hz", f.frames > 1 && span > 0.0 ? static_cast<double>(f.frames - 1) / span : 0.0},
-                           {"measured", f.measured},
-                           {"detections", f.detections},
-                           {"skipped", f.skipped},
-                           {"before_start", f.before_start},
-                           {"latency_compensation_ms", request.camera_latency_ms},
-                           {"delay_ms_p50", core::percentile(f.delay_ms, 50)},
-                           {"delay_ms_p99", core::percentile(f.delay_ms, 99)},
-                           {"delay_ms_max", core::percentile(f.delay_ms, 100)},
-                           {"ended", f.ended}};
-  }
+  j["live"] = live_section(request, figures, supervisor, robot_braked, log.dropped(), rt_warnings,
+                           camera ? &camera->counts() : nullptr);
   session::write_run_files(request.out_dir, view, info, metrics, config, j.dump(2) + "\n");
 
-  const auto& live = j["live"];
-  const robotlink::ClientCounters& c = client.counters();
-  std::string s = fmt::format("{} · {} · {} on {} → {}\n", info.exercise, info.controller, info.subject,
-                              request.robot_url, request.out_dir);
-  s += fmt::format("  {:.2f} s live, ended by {}\n", metrics.duration_s, live["stop_cause"].get<std::string>());
-  if (cartesian) {
-    s += fmt::format("  hand: RMS error {:.2f} mm (max {:.2f} mm) against the encoders, {:.2f} mm as the camera "
-                     "measures it\n",
-                     metrics.cartesian_rms_m * 1000, metrics.cartesian_max_m * 1000,
-                     metrics.cartesian_rms_measured_m * 1000);
-    s += fmt::format("  while the path runs ({:.1f} s): RMS {:.2f} mm against the encoders, {:.2f} mm in the base frame\n",
-                     metrics.tracking.seconds, metrics.tracking.rms_m * 1000,
-                     metrics.base_frame_tracking.rms_m * 1000);
-  } else {
-    for (int joint : info.moving_joints) {
-      s += fmt::format("  joint {} {}: RMS error {:.3f}° (max {:.3f}°) against the encoders\n", joint + 1,
-                       info.joint_names[static_cast<std::size_t>(joint)], metrics.rms_error_deg[joint],
-                       metrics.max_abs_error_deg[joint]);
-    }
-  }
-  if (camera) {
-    const auto& cam = j["live"]["camera"];
-    s += fmt::format("  camera: {} frames at {:.1f} Hz, {} poses, {} skipped; frame to mailbox p50 {:.1f} ms, p99 {:.1f} ms{}\n",
-                     cam["frames"].get<std::uint64_t>(), cam["rate_hz"].get<double>(), cam["detections"].get<std::uint64_t>(),
-                     cam["skipped"].get<std::uint64_t>(), cam["delay_ms_p50"].get<double>(), cam["delay_ms_p99"].get<double>(),
-                     cam["ended"].get<std::string>().empty() ? "" : "; " + cam["ended"].get<std::string>());
-  }
-  s += fmt::format("  tick lateness p50 {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms; {} overruns; tick body {:.1f} µs median\n",
-                   live["tick_lateness_ms_p50"].get<double>(), live["tick_lateness_ms_p99"].get<double>(),
-                   live["tick_lateness_ms_max"].get<double>(), figures.overruns, metrics.tick_us_p50);
-  s += fmt::format("  link: {} states, {} lost, {} late, {} stale ticks, {} corrupt; round trip p50 {:.3f} ms\n", c.states,
-                   c.lost, c.late, c.stale_ticks, c.corrupt, j["link"]["round_trip_ms_p50"].get<double>());
-  for (const report::SafetyEventRecord& e : info.events) {
-    s += fmt::format("  safety: {} at t = {:.3f} s\n", e.kind, e.t);
-  }
-  return {s, figures.link_lost, robot_braked};
+
+  return {j.dump(2) + "\n", info, metrics, client.counters(), figures.overruns, figures.link_lost, robot_braked};
 }
 
 }  // namespace exoservo::live

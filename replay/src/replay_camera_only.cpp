@@ -101,7 +101,7 @@ Tracked track_images(const ReplayRequest& request, vision::TagTracker& tracker, 
 
 }  // namespace
 
-std::string replay_camera_only(const ReplayRequest& request, const datasets::ExtractedFiles& files) {
+ReplayOutcome replay_camera_only(const ReplayRequest& request, const datasets::ExtractedFiles& files) {
   if (request.recorded_measurements) {
     throw InputError("--recorded-measurements: " + request.dataset +
                      " is camera-only (imported): it has no recorded measurements, only images to track");
@@ -159,12 +159,7 @@ std::string replay_camera_only(const ReplayRequest& request, const datasets::Ext
   report::write_file_atomically(request.out_dir + "/log.csv", tracked.csv);
   report::write_file_atomically(request.out_dir + "/report.html", html);
   report::write_file_atomically(request.out_dir + "/metrics.json", j.dump(2) + "\n");
-  return fmt::format(
-      "replay of {} (camera only: the tracker on {} images) → {}\n  {} valid poses (detection rate {:.1f} %), median "
-      "reprojection {:.3g} px\n  {:.1f} s of images tracked in {:.2f} s ({:.1f}× real time)\n",
-      request.dataset, tracked.frames, request.out_dir, tracked.t.size(),
-      100.0 * replay["detection_rate"].get<double>(), median_px, duration, tracked.wall_s,
-      replay["real_time_factor"].get<double>());
+  return {j.dump(2) + "\n"};
 }
 
 }  // namespace exoservo::replay

@@ -11,6 +11,6 @@ namespace exoservo::replay {
 
 /// Tracks every image, writes metrics.json, log.csv (a pose per image) and report.html into
 /// request.out_dir once done, and returns the summary to print.
-std::string replay_camera_only(const ReplayRequest& request, const datasets::ExtractedFiles& files);
+ReplayOutcome replay_camera_only(const ReplayRequest& request, const datasets::ExtractedFiles& files);
 
 }  // namespace exoservo::replay

@@ -187,36 +187,9 @@ nlohmann::ordered_json against_truth(const ReplayComparison& figures) {
   return truth;
 }
 
-// What is printed at the end.
-std::string replay_summary(const ReplayRequest& request, const nlohmann::ordered_json& replay,
-                           const ReplayComparison& figures, bool complete, double duration, double wall_s) {
-  std::string truth;
-  if (replay.contains("against_truth") && !replay["against_truth"]["position_error_rms_m"].is_null() &&
-      !replay["against_truth"]["recorded_position_error_rms_m"].is_null()) {
-    const nlohmann::ordered_json& t = replay["against_truth"];
-    truth = fmt::format("  against the truth: measured position RMS {:.3g} mm (recorded {:.3g} mm), final γ̂ − true d_e "
-                        "{:+.2f} mm, d_w {:+.2f} mm\n",
-                        t["position_error_rms_m"].get<double>() * 1000.0,
-                        t["recorded_position_error_rms_m"].get<double>() * 1000.0,
-                        t["gamma_hat_final_error_m"][0].get<double>() * 1000.0,
-                        t["gamma_hat_final_error_m"][1].get<double>() * 1000.0);
-  }
-  return fmt::format(
-      "replay of {} ({}) → {}\n  open loop: the recorded motion drove it{}\n  {} measurements ({} frames tracked), "
-      "detection rate {:.1f} %, {} compared with the recording: position within {:.3g} mm, rotation within {:.3g}°, "
-      "{} with another status\n  γ̂ within {:.3g} mm of the recorded trace; would-be torque against recorded RMS "
-      "{:.4g} N·m\n{}  the loop replayed {:.1f} s in {:.2f} s ({:.0f}× real time)\n",
-      request.dataset, replay["mode"].get<std::string>(), request.out_dir,
-      complete ? "" : "\n  note: the recording did not close cleanly (complete: false): replayed up to its last whole tick",
-      figures.measurements, figures.frames_tracked, 100.0 * replay["detection_rate"].get<double>(), figures.compared,
-      figures.max_position_difference_m * 1000.0, figures.max_rotation_difference_deg, figures.status_differences,
-      figures.gamma_max_difference_m * 1000.0, replay["torque_rms_difference_nm"].get<double>(), truth, duration,
-      wall_s, replay["real_time_factor"].get<double>());
-}
-
 }  // namespace
 
-std::string run_replay(const ReplayRequest& request) {
+ReplayOutcome run_replay(const ReplayRequest& request) {
   // Everything read and checked before --out is touched.
   const datasets::DatasetMeta meta = datasets::read_meta(request.dataset);
   report::check_new_or_empty(request.out_dir, "--out");
@@ -322,7 +295,7 @@ std::string run_replay(const ReplayRequest& request) {
   outputs.emplace_back(request.out_dir + "/metrics.json", j.dump(2) + "\n");
   report::prepare_output_dir(request.out_dir);  // only now: a replay that failed left nothing there
   report::write_files_together(outputs);
-  return replay_summary(request, replay, figures, meta.complete, duration, stats.wall_seconds);
+  return {j.dump(2) + "\n"};
 }
 
 }  // namespace exoservo::replay

@@ -34,8 +34,14 @@ struct AnchorKinematics {
 
 class EstimatedKinematics {
  public:
-  /// `model`: the loop's nominal model (γ̂ starts at its parameters); `T_cam_base`: the calibration.
+  /// `model`: the loop's nominal model (γ̂ starts at start_gamma(model)); `T_cam_base`: the calibration.
   EstimatedKinematics(const kinematics::RobotModel& model, const Isometry3& T_cam_base);
+
+  /// γ̂'s start for a nominal model, the one definition the loop and the adaptive laws' bounds
+  /// share: its kinematic parameters (seed 001 eq. 5), the nominal lengths and tool offset.
+  static Vector5 start_gamma(const kinematics::RobotModel& model) noexcept {
+    return kinematics::kinematic_parameters(model);
+  }
 
   /// Forward kinematics at q with the current γ̂: the tick's one pass. Real-time safe.
   void evaluate(const Vector7& q) noexcept;

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "exoservo/adaptive/camera_fusion.hpp"
+#include "exoservo/adaptive/estimated_kinematics.hpp"
 #include "exoservo/control/task_space.hpp"
 #include "exoservo/control/trajectory.hpp"
 #include "exoservo/core/types.hpp"
-#include "exoservo/kinematics/regressor.hpp"
 #include "exoservo/kinematics/robot_model.hpp"
 
 namespace exoservo::control {
@@ -28,9 +28,9 @@ struct NominalModel {
   /// Velocity over which sgn(q̇) in eq. (2) is smoothed (tanh(q̇/v)) so encoder noise around zero
   /// speed does not chatter the friction term, rad/s.
   double coulomb_smoothing = 0.02;
-  /// γ̂'s start, where the adaptive laws' bounds are centred: the nominal model's kinematic
-  /// parameters (seed 001 eq. 5; adaptive::EstimatedKinematics starts the loop's γ̂ there too).
-  Vector5 gamma_start() const noexcept { return kinematics::kinematic_parameters(model); }
+  /// γ̂'s start, where the adaptive laws' bounds are centred and the loop's γ̂ begins
+  /// (adaptive::EstimatedKinematics::start_gamma).
+  Vector5 gamma_start() const noexcept { return adaptive::EstimatedKinematics::start_gamma(model); }
 };
 
 /// The hand reference in the camera frame: x_d, ẋ_d, ẍ_d and, for the pose task, the orientation.

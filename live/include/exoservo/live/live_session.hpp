@@ -5,7 +5,11 @@
 // encoders: a live run has no truth), and with --record the session as a dataset.
 #pragma once
 
+#include <cstdint>
 #include <string>
+
+#include "exoservo/report/metrics.hpp"
+#include "exoservo/robotlink/robot_client.hpp"
 
 namespace exoservo::live {
 
@@ -32,7 +36,11 @@ struct LiveRequest {
 };
 
 struct LiveOutcome {
-  std::string summary;     ///< what is printed
+  std::string metrics_json;  ///< metrics.json as written (its `live` and `link` sections included)
+  report::RunInfo info;
+  report::Metrics metrics;
+  robotlink::ClientCounters link;  ///< the link's counts
+  std::uint64_t overruns = 0;      ///< ticks whose body and recording ended after the next deadline
   bool link_lost = false;  ///< the robot stopped answering: the session ended without its stop sequence
   bool robot_braked = false;  ///< the robot's watchdog braked it (it heard no command in time)
 };

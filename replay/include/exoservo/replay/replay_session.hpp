@@ -24,8 +24,12 @@ struct ReplayRequest {
   bool show_progress = true;
 };
 
-/// Replays, writes metrics.json (with its `replay` section), log.csv and report.html, and returns
-/// the summary to print. Every input is read and checked before --out is touched.
-std::string run_replay(const ReplayRequest& request);
+struct ReplayOutcome {
+  std::string metrics_json;  ///< metrics.json as written: its `replay` section is what is printed
+};
+
+/// Replays, writes metrics.json (with its `replay` section), log.csv and report.html. Every input
+/// is read and checked before --out is touched.
+ReplayOutcome run_replay(const ReplayRequest& request);
 
 }  // namespace exoservo::replay
