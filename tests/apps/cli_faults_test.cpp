@@ -1,6 +1,10 @@
 // `exoservo faults`: the fault matrix in virtual time through the driver protocol.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
@@ -93,6 +97,51 @@ TEST(Faults, AStuckEncoderAndAWeakDriveBrakeInsteadOfHolding) {
   const nlohmann::json m = nlohmann::json::parse(slurp(dir + "/encoder-stuck/metrics.json"));
   EXPECT_EQ(m["safety"]["events"][0]["kind"], "sensor_fault");
   EXPECT_EQ(m["safety"]["events"][0]["joint"], 4);
+}
+
+}  // namespace
+}  // namespace exoservo
+
+namespace exoservo {
+namespace {
+
+// A copy of the shipped configuration whose faults/ the test spoils, used through
+// EXOSERVO_CONFIG_DIR; `faults --list` must refuse it with exit 2 and name the problem.
+testing::CliRun list_with_faults(const std::string& stem, const std::function<void(const std::string&)>& spoil) {
+  const std::string dir = fresh_dir(stem);
+  std::filesystem::copy(EXOSERVO_SOURCE_CONFIG_DIR, dir, std::filesystem::copy_options::recursive);
+  spoil(dir + "/faults");
+  setenv("EXOSERVO_CONFIG_DIR", dir.c_str(), 1);
+  const testing::CliRun r = run("faults --list");
+  unsetenv("EXOSERVO_CONFIG_DIR");
+  return r;
+}
+
+TEST(Faults, CaseFilesThatCannotBeTrustedAreRefused) {
+  const auto write = [](const std::string& path, const std::string& text) { std::ofstream(path) << text; };
+  const std::string base = "what: \"x\"\nexercise: elbow-flexion-slow\n";
+  // A file that does not carry its own case's name.
+  testing::CliRun r = list_with_faults("faults_misnamed", [&](const std::string& d) {
+    write(d + "/extra.yaml", "name: baseline\nseed: 5000\n" + base);
+  });
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("must be named extra"), std::string::npos) << r.err;
+  // A second case with a seed another already has (whatever its place in the folder).
+  r = list_with_faults("faults_same_seed", [&](const std::string& d) {
+    write(d + "/zz-late.yaml", "name: zz-late\nseed: 1000\n" + base);
+  });
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("seed 1000"), std::string::npos) << r.err;
+  // An unknown key in a case.
+  r = list_with_faults("faults_unknown_key", [&](const std::string& d) {
+    write(d + "/odd.yaml", "name: odd\nseed: 5001\nsensors: {}\n" + base);
+  });
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("sensors"), std::string::npos) << r.err;
+  // No cases at all: a clear error, not an internal one.
+  r = list_with_faults("faults_none", [](const std::string& d) { std::filesystem::remove_all(d); });
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("faults: no such folder"), std::string::npos) << r.err;
 }
 
 }  // namespace
